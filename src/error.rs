@@ -1,0 +1,68 @@
+//! The library's one error type.
+//!
+//! Every error a user can cause names the parameter (as its command-line flag), the value given
+//! and what is allowed, so the binary can print it as one line and exit with status 2.
+
+use std::fmt;
+use std::path::PathBuf;
+
+/// Everything that can go wrong between a [`Scene`](crate::Scene) and a PNG file.
+#[derive(Debug)]
+pub enum Error {
+    /// A scene parameter is outside what can be rendered.
+    InvalidParameter {
+        /// The parameter, spelled as its command-line flag without the dashes (`light-dir`).
+        name: &'static str,
+        /// The value that was given, as the user would type it.
+        value: String,
+        /// What is allowed instead.
+        allowed: String,
+    },
+    /// Reading or writing a file failed.
+    Io {
+        /// The file or directory concerned.
+        path: PathBuf,
+        /// The operating system's error.
+        source: std::io::Error,
+    },
+    /// The PNG encoder refused the image (a broken invariant rather than bad input).
+    Encode(String),
+}
+
+impl Error {
+    /// Shorthand for [`Error::InvalidParameter`].
+    pub fn invalid(
+        name: &'static str,
+        value: impl fmt::Display,
+        allowed: impl Into<String>,
+    ) -> Self {
+        Error::InvalidParameter {
+            name,
+            value: value.to_string(),
+            allowed: allowed.into(),
+        }
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::InvalidParameter {
+                name,
+                value,
+                allowed,
+            } => write!(f, "invalid value '{value}' for --{name}: {allowed}"),
+            Error::Io { path, source } => write!(f, "{}: {source}", path.display()),
+            Error::Encode(message) => write!(f, "PNG encoding failed: {message}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Error::Io { source, .. } => Some(source),
+            _ => None,
+        }
+    }
+}

@@ -1,0 +1,3 @@
+//! Figures: panels laid out with captions, overlays and text.
+
+pub mod text;

@@ -1,0 +1,149 @@
+//! # phong-figures
+//!
+//! Teaching figures of the Phong lighting model, rendered on the CPU.
+//!
+//! A unit sphere lit by one directional light, shaded in one of four modes
+//! ([`ShadingMode`]): flat (one colour per triangle), Gouraud (colours interpolated from the
+//! vertices), Phong (normals interpolated, lit per pixel) and analytic (the exact sphere, the
+//! reference the others are measured against).
+//!
+//! The modules follow the data flow of one render:
+//!
+//! ```text
+//! scene ─▶ geometry ─▶ triangulate ─▶ normals ─▶ shading ─▶ raster ─▶ output
+//! Scene    samples     Mesh (spade)   per face,   Phong      tiny-skia  PNG + pHYs,
+//!          of the                     averaged,   terms      fills and  atomic write
+//!          visible half               exact                  a per-pixel pass
+//! ```
+//!
+//! ```
+//! # fn main() -> Result<(), phong_figures::Error> {
+//! use phong_figures::{Scene, ShadingMode};
+//! let scene = Scene { size: 64, shading: ShadingMode::Flat, ..Scene::default() };
+//! let pixmap = phong_figures::render(&scene)?;
+//! assert_eq!(pixmap.width(), 64);
+//! let png = phong_figures::output::encode_png(&pixmap, scene.dpi, Default::default())?;
+//! assert!(png.starts_with(b"\x89PNG"));
+//! # Ok(()) }
+//! ```
+
+#![warn(missing_docs)]
+#![forbid(unsafe_code)]
+#![deny(rustdoc::broken_intra_doc_links)]
+
+pub mod error;
+pub mod figure;
+pub mod geometry;
+pub mod normals;
+pub mod output;
+pub mod raster;
+pub mod scene;
+pub mod shading;
+pub mod triangulate;
+
+use std::time::{Duration, Instant};
+
+pub use error::Error;
+pub use scene::{Background, Camera, DirectionalLight, Material, Scene, ShadingMode};
+pub use shading::Shader;
+pub use tiny_skia;
+pub use triangulate::Mesh;
+
+/// Renders a scene into a new pixmap (premultiplied RGBA, as tiny-skia stores it).
+pub fn render(scene: &Scene) -> Result<tiny_skia::Pixmap, Error> {
+    render_timed(scene).map(|(pixmap, _)| pixmap)
+}
+
+/// How long each stage of one render took.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StageTimes {
+    /// Sampling the visible hemisphere and triangulating it with spade.
+    pub triangulate: Duration,
+    /// Face and averaged vertex normals.
+    pub normals: Duration,
+    /// Lighting, rasterising and compositing over the background.
+    pub shade: Duration,
+}
+
+/// [`render`], also reporting how long each stage took.
+pub fn render_timed(scene: &Scene) -> Result<(tiny_skia::Pixmap, StageTimes), Error> {
+    scene.validate()?;
+    let camera = scene.camera();
+    let shader = Shader::new(scene);
+    let mut times = StageTimes::default();
+    let mut pixmap = raster::new_pixmap(camera)?;
+
+    if scene.shading == ShadingMode::Analytic {
+        let start = Instant::now();
+        let mask = raster::disc_mask(camera)?;
+        raster::draw_analytic(&mut pixmap, camera, &mask, &shader);
+        raster::composite(&mut pixmap, &mask, scene.background);
+        times.shade = start.elapsed();
+        return Ok((pixmap, times));
+    }
+
+    let start = Instant::now();
+    let mesh = triangulate::sphere_mesh(scene.vertices)?;
+    times.triangulate = start.elapsed();
+
+    let start = Instant::now();
+    let face_normals = normals::face_normals(&mesh);
+    let vertex_normals = match scene.shading {
+        ShadingMode::Flat => Vec::new(),
+        _ => normals::vertex_normals(&mesh, &face_normals),
+    };
+    times.normals = start.elapsed();
+
+    let start = Instant::now();
+    draw_mesh(
+        &mut pixmap,
+        scene,
+        &shader,
+        &mesh,
+        &face_normals,
+        &vertex_normals,
+    );
+    let mask = raster::silhouette_mask(camera, &mesh)?;
+    raster::composite(&mut pixmap, &mask, scene.background);
+    times.shade = start.elapsed();
+    Ok((pixmap, times))
+}
+
+/// Shades a mesh in the scene's (mesh-based) mode into `pixmap`, without compositing.
+pub fn draw_mesh(
+    pixmap: &mut tiny_skia::Pixmap,
+    scene: &Scene,
+    shader: &Shader,
+    mesh: &Mesh,
+    face_normals: &[glam::Vec3],
+    vertex_normals: &[glam::Vec3],
+) {
+    let camera = scene.camera();
+    match scene.shading {
+        ShadingMode::Flat => {
+            let colours: Vec<[u8; 3]> = (0..mesh.num_triangles())
+                .map(|t| {
+                    let [a, b, c] = mesh.corners(t);
+                    let centroid = (a + b + c) / 3.0;
+                    shader.encode(shader.shade(centroid, face_normals[t]))
+                })
+                .collect();
+            raster::draw_flat(pixmap, camera, mesh, &colours);
+        }
+        ShadingMode::Gouraud => {
+            let colours: Vec<glam::Vec3> = mesh
+                .positions
+                .iter()
+                .zip(vertex_normals)
+                .map(|(p, n)| shader.shade(*p, *n))
+                .collect();
+            raster::draw_gouraud(pixmap, camera, mesh, &colours, shader);
+        }
+        ShadingMode::Phong => raster::draw_phong(pixmap, camera, mesh, vertex_normals, shader),
+        ShadingMode::Analytic => {
+            let mask = raster::disc_mask(camera)
+                .expect("invariant broken: the mask has the pixmap's size");
+            raster::draw_analytic(pixmap, camera, &mask, shader);
+        }
+    }
+}

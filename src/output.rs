@@ -1,0 +1,141 @@
+//! PNG encoding (8-bit RGBA with the resolution in a pHYs chunk) and atomic file writes.
+
+use std::io::Write;
+use std::path::Path;
+
+use tiny_skia::Pixmap;
+
+use crate::Error;
+
+/// How hard the PNG encoder compresses: a trade of encoding time against file size only (the
+/// pixels are identical).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum PngCompression {
+    /// Quick to write, larger files: for drafts.
+    Fast,
+    /// The `png` crate's balanced default.
+    #[default]
+    Balanced,
+    /// Smallest files, slowest.
+    Best,
+}
+
+/// Encodes a pixmap as an 8-bit RGBA PNG with `dpi` recorded in its pHYs chunk (as pixels per
+/// metre). The same pixmap always encodes to the same bytes.
+pub fn encode_png(
+    pixmap: &Pixmap,
+    dpi: f32,
+    compression: PngCompression,
+) -> Result<Vec<u8>, Error> {
+    let (width, height) = (pixmap.width(), pixmap.height());
+    let mut bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut bytes, width, height);
+    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_compression(match compression {
+        PngCompression::Fast => png::Compression::Fast,
+        PngCompression::Balanced => png::Compression::Balanced,
+        PngCompression::Best => png::Compression::High,
+    });
+    let per_metre = (dpi as f64 / 0.0254).round() as u32;
+    encoder.set_pixel_dims(Some(png::PixelDimensions {
+        xppu: per_metre,
+        yppu: per_metre,
+        unit: png::Unit::Meter,
+    }));
+    let encode_error = |e: png::EncodingError| Error::Encode(e.to_string());
+    let mut writer = encoder.write_header().map_err(encode_error)?;
+    {
+        // Stream row by row, un-premultiplying as we go, so no second full-size copy is made.
+        let mut stream = writer.stream_writer().map_err(encode_error)?;
+        let mut row = vec![0u8; 4 * width as usize];
+        for source in pixmap.pixels().chunks_exact(width as usize) {
+            for (out, pixel) in row.chunks_exact_mut(4).zip(source) {
+                let c = pixel.demultiply();
+                out.copy_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
+            }
+            stream
+                .write_all(&row)
+                .map_err(|e| Error::Encode(e.to_string()))?;
+        }
+        stream.finish().map_err(encode_error)?;
+    }
+    writer.finish().map_err(encode_error)?;
+    Ok(bytes)
+}
+
+/// Checks, before any rendering, that `path` can be written: its directory exists.
+pub fn check_writable(path: &Path) -> Result<(), Error> {
+    let dir = parent_dir(path);
+    if dir.is_dir() {
+        Ok(())
+    } else {
+        Err(Error::Io {
+            path: path.to_path_buf(),
+            source: std::io::Error::new(
+                std::io::ErrorKind::NotFound,
+                format!("the output directory '{}' does not exist", dir.display()),
+            ),
+        })
+    }
+}
+
+/// Writes `bytes` to `path` atomically: into a temporary file beside it, flushed to disk, then
+/// renamed over the target. A failed or interrupted run leaves either the old file or none, never
+/// a truncated one.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Error> {
+    let io_error = |source| Error::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    check_writable(path)?;
+    let mut file = tempfile::Builder::new()
+        .prefix(".phong-figures-")
+        .suffix(".tmp")
+        .tempfile_in(parent_dir(path))
+        .map_err(io_error)?;
+    file.write_all(bytes).map_err(io_error)?;
+    file.as_file().sync_all().map_err(io_error)?;
+    file.persist(path).map_err(|e| io_error(e.error))?;
+    Ok(())
+}
+
+fn parent_dir(path: &Path) -> &Path {
+    match path.parent() {
+        Some(dir) if !dir.as_os_str().is_empty() => dir,
+        _ => Path::new("."),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn png_records_the_dpi_and_round_trips() {
+        let mut pixmap = Pixmap::new(3, 2).unwrap();
+        pixmap.fill(tiny_skia::Color::from_rgba8(10, 20, 30, 128));
+        let bytes = encode_png(&pixmap, 300.0, PngCompression::Balanced).unwrap();
+        let decoder = png::Decoder::new(std::io::Cursor::new(&bytes));
+        let reader = decoder.read_info().unwrap();
+        let dims = reader.info().pixel_dims.unwrap();
+        assert_eq!(dims.xppu, 11811); // 300 / 0.0254
+        assert_eq!(reader.info().color_type, png::ColorType::Rgba);
+        let image = image::load_from_memory(&bytes).unwrap().to_rgba8();
+        let p = image.get_pixel(2, 1).0;
+        assert_eq!(p[3], 128);
+        assert!((p[0] as i32 - 10).abs() <= 1 && (p[2] as i32 - 30).abs() <= 1);
+    }
+
+    #[test]
+    fn atomic_write_replaces_whole_files_and_leaves_no_temporaries() {
+        let dir = tempfile::tempdir().unwrap();
+        let target = dir.path().join("figure.png");
+        write_atomic(&target, b"first").unwrap();
+        write_atomic(&target, b"second").unwrap();
+        assert_eq!(std::fs::read(&target).unwrap(), b"second");
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+        let missing = dir.path().join("no/such/dir/figure.png");
+        assert!(write_atomic(&missing, b"x").is_err());
+    }
+}

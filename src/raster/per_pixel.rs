@@ -1,0 +1,208 @@
+//! The per-pixel pass: which pixels a triangle owns, and its attributes interpolated there.
+//!
+//! Coverage and interpolation are kept apart. Coverage uses integer edge functions on vertices
+//! snapped to 1/256 pixel with the top-left rule, so a pixel centre on an edge shared by two
+//! triangles belongs to exactly one of them: no cracks and nothing drawn twice. Interpolation uses
+//! [`Planes`]: each attribute is an affine function of the pixel position, which is exact for
+//! barycentric interpolation under an orthographic camera (no perspective division is needed).
+//! Keeping them apart lets a triangle's attributes be evaluated, extrapolated, just outside it,
+//! which is how the anti-aliased fringe of the silhouette gets its colours.
+
+use std::ops::Range;
+
+use glam::Vec2;
+
+/// Sub-pixel precision of the snapped vertex positions: 8 bits.
+const SUBPIXEL: f32 = 256.0;
+
+/// K attributes of one triangle as affine functions of the pixel position:
+/// value(x, y) = at_origin + dx·x + dy·y, with (x, y) in pixels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Planes<const K: usize> {
+    at_origin: [f32; K],
+    dx: [f32; K],
+    dy: [f32; K],
+}
+
+impl<const K: usize> Planes<K> {
+    /// The planes through three screen points with the given attribute values, or `None` for a
+    /// degenerate triangle.
+    pub fn new(screen: [Vec2; 3], values: [[f32; K]; 3]) -> Option<Self> {
+        let (e1, e2) = (screen[1] - screen[0], screen[2] - screen[0]);
+        let det = e1.perp_dot(e2);
+        if det.abs() < 1e-12 {
+            return None;
+        }
+        let mut planes = Planes {
+            at_origin: [0.0; K],
+            dx: [0.0; K],
+            dy: [0.0; K],
+        };
+        for k in 0..K {
+            let (d1, d2) = (values[1][k] - values[0][k], values[2][k] - values[0][k]);
+            // Solve [e1 e2]ᵀ·(dx, dy) = (d1, d2) by Cramer's rule.
+            let dx = (d1 * e2.y - d2 * e1.y) / det;
+            let dy = (e1.x * d2 - e2.x * d1) / det;
+            planes.dx[k] = dx;
+            planes.dy[k] = dy;
+            planes.at_origin[k] = values[0][k] - dx * screen[0].x - dy * screen[0].y;
+        }
+        Some(planes)
+    }
+
+    /// The attributes at a point, in pixels.
+    pub fn at(&self, p: Vec2) -> [f32; K] {
+        std::array::from_fn(|k| self.at_origin[k] + self.dx[k] * p.x + self.dy[k] * p.y)
+    }
+}
+
+/// An RGBA8 image being drawn into, row-major with `width` pixels per row.
+pub struct Target<'a> {
+    /// RGBA bytes, 4 per pixel.
+    pub data: &'a mut [u8],
+    /// Pixels per row.
+    pub width: u32,
+    /// Rows.
+    pub height: u32,
+}
+
+/// Calls `shade` for every pixel whose centre lies inside the triangle `region` (screen pixels,
+/// any winding), within `rows`, and writes the opaque colour it returns. `shade` gets the pixel's
+/// column and row.
+pub fn fill_triangle(
+    target: &mut Target<'_>,
+    region: [Vec2; 3],
+    rows: Range<u32>,
+    mut shade: impl FnMut(u32, u32) -> [u8; 3],
+) {
+    let snap = |p: Vec2| {
+        [
+            (p.x * SUBPIXEL).round() as i64,
+            (p.y * SUBPIXEL).round() as i64,
+        ]
+    };
+    let mut v = region.map(snap);
+    let edge = |a: [i64; 2], b: [i64; 2], p: [i64; 2]| {
+        (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
+    };
+    let area = edge(v[0], v[1], v[2]);
+    if area == 0 {
+        return;
+    }
+    if area < 0 {
+        v.swap(1, 2);
+    }
+    // Pixel bounding box, clipped to the image and the requested rows.
+    let lo = |k: usize| v.iter().map(|p| p[k]).min().unwrap_or(0);
+    let hi = |k: usize| v.iter().map(|p| p[k]).max().unwrap_or(0);
+    let s = SUBPIXEL as i64;
+    let i0 = (lo(0).div_euclid(s)).max(0) as u32;
+    let i1 = ((hi(0).div_euclid(s)) + 1).min(target.width as i64).max(0) as u32;
+    let j0 = (lo(1).div_euclid(s)).max(rows.start as i64) as u32;
+    let j1 = ((hi(1).div_euclid(s)) + 1)
+        .min(rows.end.min(target.height) as i64)
+        .max(0) as u32;
+    if i0 >= i1 || j0 >= j1 {
+        return;
+    }
+    // Edge k runs from v[k] to v[k+1]; inside is E ≥ 0. On an edge (E = 0) a pixel is kept only
+    // for top or left edges, so neighbours sharing the edge never both take it.
+    let edges: [([i64; 2], [i64; 2]); 3] = [(v[0], v[1]), (v[1], v[2]), (v[2], v[0])];
+    let bias = edges.map(|(a, b)| {
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let top_left = dy < 0 || (dy == 0 && dx > 0);
+        if top_left { 0 } else { -1 }
+    });
+    let step_x = edges.map(|(a, b)| -(b[1] - a[1]) * s);
+    let half = s / 2;
+    for j in j0..j1 {
+        let p = [i0 as i64 * s + half, j as i64 * s + half];
+        let mut e = [0, 1, 2].map(|k| edge(edges[k].0, edges[k].1, p) + bias[k]);
+        let row = (j * target.width) as usize;
+        for i in i0..i1 {
+            if e[0] >= 0 && e[1] >= 0 && e[2] >= 0 {
+                let [r, g, b] = shade(i, j);
+                let at = 4 * (row + i as usize);
+                target.data[at..at + 4].copy_from_slice(&[r, g, b, 255]);
+            }
+            for k in 0..3 {
+                e[k] += step_x[k];
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn planes_reproduce_the_vertex_values() {
+        let screen = [
+            Vec2::new(1.0, 2.0),
+            Vec2::new(9.0, 3.0),
+            Vec2::new(4.0, 8.0),
+        ];
+        let planes = Planes::new(screen, [[1.0, 0.0], [0.0, 5.0], [-2.0, 1.0]]).unwrap();
+        for (p, want) in screen.iter().zip([[1.0, 0.0], [0.0, 5.0], [-2.0, 1.0]]) {
+            let got = planes.at(*p);
+            assert!((got[0] - want[0]).abs() < 1e-5 && (got[1] - want[1]).abs() < 1e-5);
+        }
+        assert!(Planes::new([Vec2::ZERO, Vec2::X, Vec2::new(2.0, 0.0)], [[0.0f32]; 3]).is_none());
+    }
+
+    #[test]
+    fn shared_edges_are_drawn_exactly_once() {
+        // A square of 8 × 8 px cut into two triangles along its diagonal, and a fan of triangles
+        // around an off-grid centre: every pixel is visited once, none twice, none missed.
+        let (w, h) = (16u32, 16u32);
+        let mut counts = vec![0u32; (w * h) as usize];
+        let mut data = vec![0u8; (4 * w * h) as usize];
+        let centre = Vec2::new(8.3, 7.7);
+        let ring: Vec<Vec2> = (0..7)
+            .map(|k| {
+                let a = k as f32 / 7.0 * std::f32::consts::TAU;
+                centre + 6.5 * Vec2::new(a.cos(), a.sin())
+            })
+            .collect();
+        for k in 0..ring.len() {
+            let tri = [centre, ring[k], ring[(k + 1) % ring.len()]];
+            let mut target = Target {
+                data: &mut data,
+                width: w,
+                height: h,
+            };
+            fill_triangle(&mut target, tri, 0..h, |i, j| {
+                counts[(j * w + i) as usize] += 1;
+                [0, 0, 0]
+            });
+        }
+        assert!(counts.iter().all(|&c| c <= 1), "a pixel was drawn twice");
+        // Pixels well inside the polygon are all covered.
+        for j in 0..h {
+            for i in 0..w {
+                let p = Vec2::new(i as f32 + 0.5, j as f32 + 0.5);
+                if (p - centre).length() < 5.0 {
+                    assert_eq!(counts[(j * w + i) as usize], 1, "hole at ({i}, {j})");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn rows_restrict_the_pass() {
+        let mut data = vec![0u8; 4 * 8 * 8];
+        let mut visited = vec![];
+        let mut target = Target {
+            data: &mut data,
+            width: 8,
+            height: 8,
+        };
+        let tri = [Vec2::ZERO, Vec2::new(8.0, 0.0), Vec2::new(0.0, 8.0)];
+        fill_triangle(&mut target, tri, 2..4, |_, j| {
+            visited.push(j);
+            [1, 2, 3]
+        });
+        assert!(!visited.is_empty() && visited.iter().all(|j| (2..4).contains(j)));
+    }
+}

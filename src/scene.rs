@@ -1,0 +1,394 @@
+//! What a figure shows: plain data with defaults, and the checks it must pass before any work.
+//!
+//! The scene is deliberately small. One unit sphere at the origin, one directional light, one
+//! material, an orthographic camera looking down −z (x right, y up, z towards the viewer). That is
+//! all the lecture's pictures need, so it is all that is modelled.
+
+use glam::{Vec2, Vec3};
+
+use crate::Error;
+
+/// How a surface's colour is computed across each triangle (the lecture's "flat" vs "Phong
+/// shading", plus Gouraud and an exact reference).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum ShadingMode {
+    /// One colour per triangle, lit with the face normal.
+    Flat,
+    /// Lit at the vertices with the averaged normals; colours interpolated across each triangle.
+    Gouraud,
+    /// Averaged vertex normals interpolated across each triangle, renormalised, lit per pixel.
+    #[default]
+    Phong,
+    /// The exact sphere normal at every pixel: the reference every other mode is measured against.
+    Analytic,
+}
+
+impl ShadingMode {
+    /// Every mode, in the order the lecture introduces them.
+    pub const ALL: [ShadingMode; 4] = [
+        ShadingMode::Flat,
+        ShadingMode::Gouraud,
+        ShadingMode::Phong,
+        ShadingMode::Analytic,
+    ];
+
+    /// The name used on the command line (`flat`, `gouraud`, `phong`, `analytic`).
+    pub fn name(self) -> &'static str {
+        match self {
+            ShadingMode::Flat => "flat",
+            ShadingMode::Gouraud => "gouraud",
+            ShadingMode::Phong => "phong",
+            ShadingMode::Analytic => "analytic",
+        }
+    }
+
+    /// Whether the mode needs a mesh at all (the analytic reference does not).
+    pub fn uses_mesh(self) -> bool {
+        self != ShadingMode::Analytic
+    }
+}
+
+/// A light without a position: parallel rays from infinitely far away, like the sun.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DirectionalLight {
+    /// The direction the light travels (not normalised; must not be zero).
+    pub direction: Vec3,
+    /// The light's colour, each channel in [0, ∞).
+    pub colour: Vec3,
+}
+
+impl DirectionalLight {
+    /// L: the unit vector from the surface towards the light, the same at every point.
+    pub fn to_light(&self) -> Vec3 {
+        -self.direction.normalize()
+    }
+}
+
+impl Default for DirectionalLight {
+    fn default() -> Self {
+        DirectionalLight {
+            direction: Vec3::new(1.0, -1.0, -1.0),
+            colour: Vec3::ONE,
+        }
+    }
+}
+
+/// The object's colour and how strongly it shows each Phong term.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Material {
+    /// objectColour, each channel in [0, ∞) (values above 1 are allowed and clamp at output).
+    pub colour: Vec3,
+    /// ambientStrength.
+    pub ambient: f32,
+    /// diffuseStrength.
+    pub diffuse: f32,
+    /// specularStrength.
+    pub specular: f32,
+    /// The specular exponent: higher is a smaller, sharper highlight.
+    pub shininess: f32,
+}
+
+impl Default for Material {
+    fn default() -> Self {
+        Material {
+            colour: Vec3::new(1.0, 0.5, 0.31),
+            ambient: 0.1,
+            diffuse: 1.0,
+            specular: 0.5,
+            shininess: 32.0,
+        }
+    }
+}
+
+/// What is behind the sphere.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Background {
+    /// An opaque colour (sRGB values in [0, 1]).
+    Colour(Vec3),
+    /// Fully transparent, so the figure can sit on any slide.
+    Transparent,
+}
+
+impl Default for Background {
+    fn default() -> Self {
+        Background::Colour(Vec3::ONE)
+    }
+}
+
+/// Everything one rendered panel depends on. `Scene::default()` is the lecture's example.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    /// Width and height of the square image in pixels.
+    pub size: u32,
+    /// The approximate number of mesh vertices on the visible hemisphere.
+    pub vertices: u32,
+    /// How colours are computed across triangles.
+    pub shading: ShadingMode,
+    /// The one directional light.
+    pub light: DirectionalLight,
+    /// The sphere's material.
+    pub material: Material,
+    /// Where the viewer is; `None` is a viewer at infinity along +z (V = (0, 0, 1) everywhere).
+    pub viewer: Option<Vec3>,
+    /// What is behind the sphere.
+    pub background: Background,
+    /// Resolution written into the PNG, so the figure lands in a document at a known size.
+    pub dpi: f32,
+    /// Compute in linear light (colours are read as sRGB, decoded, lit, and encoded back), instead
+    /// of the lecture's shader arithmetic on the stored values.
+    pub linear: bool,
+}
+
+impl Default for Scene {
+    fn default() -> Self {
+        Scene {
+            size: 512,
+            vertices: 400,
+            shading: ShadingMode::Phong,
+            light: DirectionalLight::default(),
+            material: Material::default(),
+            viewer: None,
+            background: Background::default(),
+            dpi: 300.0,
+            linear: false,
+        }
+    }
+}
+
+/// The fewest vertices that mesh the disc: the centre and four on the silhouette (four triangles).
+pub const MIN_VERTICES: u32 = 5;
+/// The most vertices a mesh may have: about 200 MB of triangulation, far beyond any visible detail.
+pub const MAX_VERTICES: u32 = 2_000_000;
+/// Bytes of memory a rendered pixel needs at peak: the colour pixmap (4), the silhouette mask (1),
+/// and the PNG encoder's row buffers and compressed output (at most about 5).
+pub const BYTES_PER_PIXEL: u64 = 10;
+
+impl Scene {
+    /// The orthographic framing of this scene's image.
+    pub fn camera(&self) -> Camera {
+        Camera { size: self.size }
+    }
+
+    /// Checks every parameter before any work is done, so bad input fails fast with a message that
+    /// names the flag, the value and what is allowed.
+    pub fn validate(&self) -> Result<(), Error> {
+        let max = max_size();
+        if self.size == 0 || self.size > max {
+            return Err(Error::invalid(
+                "size",
+                self.size,
+                format!(
+                    "must be between 1 and {max} pixels (the largest image that fits in the available memory at {BYTES_PER_PIXEL} bytes per pixel)"
+                ),
+            ));
+        }
+        if self.vertices < MIN_VERTICES || self.vertices > MAX_VERTICES {
+            return Err(Error::invalid(
+                "vertices",
+                self.vertices,
+                format!(
+                    "must be between {MIN_VERTICES} (the fewest that mesh a disc) and {MAX_VERTICES}"
+                ),
+            ));
+        }
+        let d = self.light.direction;
+        if !d.is_finite() {
+            return Err(Error::invalid(
+                "light-dir",
+                triple(d),
+                "each component must be a finite number",
+            ));
+        }
+        if d.length_squared() < 1e-12 {
+            return Err(Error::invalid(
+                "light-dir",
+                triple(d),
+                "the light direction must not be zero",
+            ));
+        }
+        colour("light-colour", self.light.colour)?;
+        colour("colour", self.material.colour)?;
+        strength("ambient", self.material.ambient)?;
+        strength("diffuse", self.material.diffuse)?;
+        strength("specular", self.material.specular)?;
+        strength("shininess", self.material.shininess)?;
+        if let Some(v) = self.viewer {
+            if !v.is_finite() {
+                return Err(Error::invalid(
+                    "viewer",
+                    triple(v),
+                    "each component must be a finite number",
+                ));
+            }
+            if v.length() <= 1.0 + 1e-6 {
+                return Err(Error::invalid(
+                    "viewer",
+                    triple(v),
+                    "the viewer must be outside the unit sphere (|viewer| > 1)",
+                ));
+            }
+        }
+        if let Background::Colour(c) = self.background {
+            if !c.is_finite() || c.min_element() < 0.0 || c.max_element() > 1.0 {
+                return Err(Error::invalid(
+                    "background",
+                    triple(c),
+                    "each channel must be in [0, 1], or the word 'transparent'",
+                ));
+            }
+        }
+        if !(self.dpi.is_finite() && self.dpi > 0.0 && self.dpi <= 100_000.0) {
+            return Err(Error::invalid(
+                "dpi",
+                self.dpi,
+                "must be a number in (0, 100000]",
+            ));
+        }
+        Ok(())
+    }
+}
+
+fn triple(v: Vec3) -> String {
+    format!("{},{},{}", v.x, v.y, v.z)
+}
+
+fn colour(name: &'static str, c: Vec3) -> Result<(), Error> {
+    if c.is_finite() && c.min_element() >= 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            name,
+            triple(c),
+            "each channel must be a finite number ≥ 0",
+        ))
+    }
+}
+
+fn strength(name: &'static str, s: f32) -> Result<(), Error> {
+    if s.is_finite() && s >= 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(name, s, "must be a finite number ≥ 0"))
+    }
+}
+
+/// The largest `--size` allowed: half the memory available now, at [`BYTES_PER_PIXEL`], and never
+/// more than 32768 (a 4 GiB colour buffer).
+pub fn max_size() -> u32 {
+    let budget = available_memory_bytes() / 2;
+    let side = ((budget / BYTES_PER_PIXEL) as f64).sqrt() as u64;
+    side.clamp(1, 32_768) as u32
+}
+
+/// `MemAvailable` from `/proc/meminfo`; 4 GiB where that cannot be read.
+fn available_memory_bytes() -> u64 {
+    std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|info| {
+            info.lines()
+                .find_map(|line| line.strip_prefix("MemAvailable:"))
+                .and_then(|rest| {
+                    rest.trim()
+                        .trim_end_matches("kB")
+                        .trim()
+                        .parse::<u64>()
+                        .ok()
+                })
+        })
+        .map_or(4 << 30, |kib| kib * 1024)
+}
+
+/// The orthographic framing contract: the unit sphere is centred in a square image of `size`
+/// pixels and its silhouette has radius 0.45·size pixels. Pixel (i, j), i to the right and j
+/// downwards, is sampled at its centre.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Camera {
+    /// Width and height of the image in pixels.
+    pub size: u32,
+}
+
+impl Camera {
+    /// Pixels per world unit: the silhouette radius in pixels.
+    pub fn scale(&self) -> f32 {
+        0.45 * self.size as f32
+    }
+
+    /// Where a world point lands in the image, in pixels (x right, y down; pixel (i, j) spans
+    /// [i, i+1] × [j, j+1]).
+    pub fn project(&self, p: Vec3) -> Vec2 {
+        let half = 0.5 * self.size as f32;
+        Vec2::new(half + p.x * self.scale(), half - p.y * self.scale())
+    }
+
+    /// The world (x, y) seen at the centre of pixel (i, j):
+    /// x = (i + 0.5 − N/2)/(0.45·N), y = (N/2 − j − 0.5)/(0.45·N).
+    pub fn pixel_centre(&self, i: u32, j: u32) -> Vec2 {
+        let half = 0.5 * self.size as f32;
+        Vec2::new(
+            (i as f32 + 0.5 - half) / self.scale(),
+            (half - j as f32 - 0.5) / self.scale(),
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_scene_is_valid() {
+        Scene::default().validate().unwrap();
+    }
+
+    #[test]
+    fn framing_contract() {
+        let camera = Camera { size: 100 };
+        // The centre pixel straddles the origin; the silhouette is 45 px from the centre.
+        assert_eq!(camera.project(Vec3::ZERO), Vec2::new(50.0, 50.0));
+        assert_eq!(camera.project(Vec3::X), Vec2::new(95.0, 50.0));
+        assert_eq!(camera.project(Vec3::Y), Vec2::new(50.0, 5.0));
+        let c = camera.pixel_centre(0, 0);
+        assert!((c - Vec2::new(-49.5 / 45.0, 49.5 / 45.0)).length() < 1e-6);
+        // project inverts pixel_centre.
+        let p = camera.project(c.extend(0.0));
+        assert!((p - Vec2::new(0.5, 0.5)).length() < 1e-5);
+    }
+
+    #[test]
+    fn rejects_each_bad_parameter_by_name() {
+        let cases: Vec<(&str, Box<dyn Fn(&mut Scene)>)> = vec![
+            ("size", Box::new(|s| s.size = 0)),
+            ("size", Box::new(|s| s.size = u32::MAX)),
+            ("vertices", Box::new(|s| s.vertices = 4)),
+            ("light-dir", Box::new(|s| s.light.direction = Vec3::ZERO)),
+            (
+                "light-dir",
+                Box::new(|s| s.light.direction = Vec3::new(f32::NAN, 0.0, 1.0)),
+            ),
+            (
+                "light-colour",
+                Box::new(|s| s.light.colour = Vec3::new(-1.0, 0.0, 0.0)),
+            ),
+            (
+                "colour",
+                Box::new(|s| s.material.colour = Vec3::splat(f32::INFINITY)),
+            ),
+            ("ambient", Box::new(|s| s.material.ambient = -0.1)),
+            ("shininess", Box::new(|s| s.material.shininess = f32::NAN)),
+            (
+                "viewer",
+                Box::new(|s| s.viewer = Some(Vec3::new(0.0, 0.0, 0.5))),
+            ),
+            ("viewer", Box::new(|s| s.viewer = Some(Vec3::Z))),
+            ("dpi", Box::new(|s| s.dpi = 0.0)),
+        ];
+        for (flag, break_it) in cases {
+            let mut scene = Scene::default();
+            break_it(&mut scene);
+            match scene.validate() {
+                Err(Error::InvalidParameter { name, .. }) => assert_eq!(name, flag),
+                other => panic!("expected an error for --{flag}, got {other:?}"),
+            }
+        }
+    }
+}
