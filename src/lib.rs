@@ -34,6 +34,7 @@
 pub mod error;
 pub mod figure;
 pub mod geometry;
+pub mod measure;
 pub mod normals;
 pub mod output;
 pub mod raster;

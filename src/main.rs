@@ -1,16 +1,14 @@
-//! `phong-figures`: parse the flags, build the scene, render, write the PNG. Nothing else.
+//! `phong-figures`: parse the flags, run the subcommand, report errors. Nothing else.
 
 mod cli;
 
 use std::process::ExitCode;
 
 use clap::Parser;
-use cli::{Cli, Command};
-use phong_figures::{Error, output};
 
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
-        Ok(cli) => cli,
+    let args = match cli::Cli::try_parse() {
+        Ok(args) => args,
         Err(e) if !e.use_stderr() => e.exit(), // --help and --version
         Err(e) => {
             // clap's first line names the flag, the value and what is allowed.
@@ -25,24 +23,11 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    match run(cli) {
+    match cli::run(args) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::from(2)
-        }
-    }
-}
-
-fn run(cli: Cli) -> Result<(), Error> {
-    match cli.command {
-        Command::Render(args) => {
-            let scene = args.scene.to_scene();
-            scene.validate()?;
-            output::check_writable(&args.output)?;
-            let pixmap = phong_figures::render(&scene)?;
-            let png = output::encode_png(&pixmap, scene.dpi, args.scene.png.into())?;
-            output::write_atomic(&args.output, &png)
         }
     }
 }

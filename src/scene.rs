@@ -356,7 +356,8 @@ mod tests {
 
     #[test]
     fn rejects_each_bad_parameter_by_name() {
-        let cases: Vec<(&str, Box<dyn Fn(&mut Scene)>)> = vec![
+        type BreakIt = Box<dyn Fn(&mut Scene)>;
+        let cases: Vec<(&str, BreakIt)> = vec![
             ("size", Box::new(|s| s.size = 0)),
             ("size", Box::new(|s| s.size = u32::MAX)),
             ("vertices", Box::new(|s| s.vertices = 4)),

@@ -38,6 +38,7 @@ impl<const K: usize> Planes<K> {
             dx: [0.0; K],
             dy: [0.0; K],
         };
+        #[allow(clippy::needless_range_loop)] // k indexes four arrays in step
         for k in 0..K {
             let (d1, d2) = (values[1][k] - values[0][k], values[2][k] - values[0][k]);
             // Solve [e1 e2]ᵀ·(dx, dy) = (d1, d2) by Cramer's rule.

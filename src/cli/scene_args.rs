@@ -1,39 +1,9 @@
-//! The command line: clap definitions and their translation into a [`Scene`].
+//! The scene and lighting flags every figure shares, and their translation into a [`Scene`].
 
-use std::path::PathBuf;
-
-use clap::{Args, Parser, Subcommand, ValueEnum};
+use clap::{Args, ValueEnum};
 use glam::Vec3;
 use phong_figures::output::PngCompression;
 use phong_figures::{Background, DirectionalLight, Material, Scene, ShadingMode};
-
-/// Teaching figures of the Phong lighting model: a sphere shaded flat, Gouraud, Phong or
-/// analytically, rendered on the CPU to PNG.
-#[derive(Parser, Debug)]
-#[command(name = "phong-figures", version, about, long_about = None)]
-pub struct Cli {
-    /// What to draw.
-    #[command(subcommand)]
-    pub command: Command,
-}
-
-/// The figures the tool makes.
-#[derive(Subcommand, Debug)]
-pub enum Command {
-    /// One lit sphere in one shading mode.
-    Render(RenderArgs),
-}
-
-/// `phong-figures render`.
-#[derive(Args, Debug)]
-pub struct RenderArgs {
-    /// Every scene and lighting parameter.
-    #[command(flatten)]
-    pub scene: SceneArgs,
-    /// The PNG file to write (written atomically: a failed run leaves any old file intact).
-    #[arg(short, long, default_value = "figure.png")]
-    pub output: PathBuf,
-}
 
 /// The scene and lighting flags shared by every figure.
 #[derive(Args, Debug, Clone)]
@@ -42,10 +12,10 @@ pub struct SceneArgs {
     #[arg(long, value_enum, default_value_t = Shading::Phong)]
     pub shading: Shading,
     /// Image width and height in pixels; the sphere's silhouette has radius 0.45·size.
-    #[arg(long, default_value_t = 512)]
+    #[arg(long, default_value_t = 512, allow_hyphen_values = true)]
     pub size: u32,
     /// Approximate number of mesh vertices on the visible hemisphere (at least 5).
-    #[arg(long, default_value_t = 400)]
+    #[arg(long, default_value_t = 400, allow_hyphen_values = true)]
     pub vertices: u32,
     /// The direction the light travels, x,y,z (x right, y up, z towards the viewer).
     #[arg(long, value_name = "X,Y,Z", default_value = "1,-1,-1", value_parser = parse_triple, allow_hyphen_values = true)]
@@ -179,12 +149,8 @@ fn parse_background(text: &str) -> Result<Background, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn cli_is_well_formed() {
-        use clap::CommandFactory;
-        Cli::command().debug_assert();
-    }
+    use crate::cli::{Cli, Command};
+    use clap::Parser;
 
     #[test]
     fn defaults_are_the_library_defaults() {

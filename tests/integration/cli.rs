@@ -1,0 +1,139 @@
+//! The binary: flags, files, errors.
+
+use assert_cmd::Command;
+use std::path::Path;
+
+fn phong_figures() -> Command {
+    Command::cargo_bin("phong-figures").unwrap()
+}
+
+#[test]
+fn render_writes_a_png_with_the_dpi() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sphere.png");
+    phong_figures()
+        .args([
+            "render",
+            "--size",
+            "64",
+            "--dpi",
+            "150",
+            "--light-dir",
+            "-1,-1,-1",
+            "-o",
+        ])
+        .arg(&out)
+        .assert()
+        .success();
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&out).unwrap()));
+    let reader = decoder.read_info().unwrap();
+    assert_eq!((reader.info().width, reader.info().height), (64, 64));
+    assert_eq!(reader.info().pixel_dims.unwrap().xppu, 5906); // 150 / 0.0254
+}
+
+#[test]
+fn the_same_command_writes_the_same_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let render_to = |name: &str| {
+        let out = dir.path().join(name);
+        phong_figures()
+            .args([
+                "render",
+                "--size",
+                "96",
+                "--shading",
+                "gouraud",
+                "--color=0.2,0.4,0.9",
+                "-o",
+            ])
+            .arg(&out)
+            .assert()
+            .success();
+        std::fs::read(out).unwrap()
+    };
+    assert_eq!(render_to("a.png"), render_to("b.png"));
+}
+
+fn refused(args: &[&str], flag: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("figure.png");
+    std::fs::write(&out, b"an older, good figure").unwrap();
+    let assert = phong_figures()
+        .arg("render")
+        .args(args)
+        .arg("-o")
+        .arg(&out)
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert_eq!(
+        stderr.trim_end().lines().count(),
+        1,
+        "{args:?}: not one line: {stderr}"
+    );
+    assert!(
+        stderr.contains(flag),
+        "{args:?}: message does not name {flag}: {stderr}"
+    );
+    // Nothing written, nothing clobbered, no temporary left behind.
+    assert_eq!(std::fs::read(&out).unwrap(), b"an older, good figure");
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+}
+
+#[test]
+fn bad_input_is_refused_with_one_line_naming_the_flag() {
+    refused(&["--size", "0"], "--size");
+    refused(&["--size", "4000000000"], "--size");
+    refused(&["--size", "-3"], "--size");
+    refused(&["--vertices", "3"], "--vertices");
+    refused(&["--ambient", "-0.5"], "--ambient");
+    refused(&["--diffuse", "NaN"], "--diffuse");
+    refused(&["--specular", "inf"], "--specular");
+    refused(&["--shininess", "-1"], "--shininess");
+    refused(&["--light-dir", "0,0,0"], "--light-dir");
+    refused(&["--light-dir", "1,2"], "--light-dir");
+    refused(&["--light-dir", "1,x,2"], "--light-dir");
+    refused(&["--colour", "1,1"], "--colour");
+    refused(&["--light-colour", "-1,0,0"], "--light-colour");
+    refused(&["--background", "purple"], "--background");
+    refused(&["--viewer", "0,0,0.5"], "--viewer");
+    refused(&["--shading", "toon"], "--shading");
+    refused(&["--dpi", "0"], "--dpi");
+}
+
+#[test]
+fn a_missing_output_directory_is_refused_before_rendering() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("missing/figure.png");
+    let assert = phong_figures()
+        .args(["render", "-o"])
+        .arg(&out)
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert!(stderr.contains("does not exist"), "{stderr}");
+    assert!(!Path::new(&out).exists());
+}
+
+#[test]
+fn help_shows_every_default() {
+    let assert = phong_figures()
+        .args(["render", "--help"])
+        .assert()
+        .success();
+    let help = String::from_utf8(assert.get_output().stdout.clone()).unwrap();
+    for default in [
+        "[default: phong]",
+        "[default: 512]",
+        "[default: 400]",
+        "[default: 1,-1,-1]",
+        "[default: 1,0.5,0.31]",
+        "[default: 0.1]",
+        "[default: 0.5]",
+        "[default: 32]",
+        "[default: 300]",
+    ] {
+        assert!(help.contains(default), "--help lacks {default}");
+    }
+    assert!(help.contains("--light-color") && help.contains("--color"));
+}

@@ -1,0 +1,5 @@
+//! Integration tests: one binary, a module per topic.
+
+mod accuracy;
+mod cli;
+mod raster;
