@@ -52,7 +52,7 @@ pub use triangulate::Mesh;
 
 /// Renders a scene into a new pixmap (premultiplied RGBA, as tiny-skia stores it).
 pub fn render(scene: &Scene) -> Result<tiny_skia::Pixmap, Error> {
-    render_timed(scene).map(|(pixmap, _)| pixmap)
+    render_frame(scene).map(|frame| frame.pixmap)
 }
 
 /// How long each stage of one render took.
@@ -66,8 +66,31 @@ pub struct StageTimes {
     pub shade: Duration,
 }
 
-/// [`render`], also reporting how long each stage took.
-pub fn render_timed(scene: &Scene) -> Result<(tiny_skia::Pixmap, StageTimes), Error> {
+/// The mesh a frame was drawn from, with its normals, for overlays and measurements.
+#[derive(Clone, Debug, Default)]
+pub struct ShadedMesh {
+    /// The triangles.
+    pub mesh: Mesh,
+    /// One unit normal per triangle.
+    pub face_normals: Vec<glam::Vec3>,
+    /// One averaged unit normal per vertex (empty for flat shading, which does not need them).
+    pub vertex_normals: Vec<glam::Vec3>,
+}
+
+/// One rendered panel: its pixels, the mesh behind them (none for the analytic mode) and how
+/// long each stage took.
+#[derive(Clone, Debug)]
+pub struct Frame {
+    /// The image, premultiplied RGBA.
+    pub pixmap: tiny_skia::Pixmap,
+    /// The mesh and normals the image was shaded from; `None` in analytic mode.
+    pub mesh: Option<ShadedMesh>,
+    /// Stage timings of this render.
+    pub times: StageTimes,
+}
+
+/// [`render`], keeping the mesh and the stage timings.
+pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
     scene.validate()?;
     let camera = scene.camera();
     let shader = Shader::new(scene);
@@ -80,7 +103,11 @@ pub fn render_timed(scene: &Scene) -> Result<(tiny_skia::Pixmap, StageTimes), Er
         raster::draw_analytic(&mut pixmap, camera, &mask, &shader);
         raster::composite(&mut pixmap, &mask, scene.background);
         times.shade = start.elapsed();
-        return Ok((pixmap, times));
+        return Ok(Frame {
+            pixmap,
+            mesh: None,
+            times,
+        });
     }
 
     let start = Instant::now();
@@ -107,7 +134,15 @@ pub fn render_timed(scene: &Scene) -> Result<(tiny_skia::Pixmap, StageTimes), Er
     let mask = raster::silhouette_mask(camera, &mesh)?;
     raster::composite(&mut pixmap, &mask, scene.background);
     times.shade = start.elapsed();
-    Ok((pixmap, times))
+    Ok(Frame {
+        pixmap,
+        mesh: Some(ShadedMesh {
+            mesh,
+            face_normals,
+            vertex_normals,
+        }),
+        times,
+    })
 }
 
 /// Shades a mesh in the scene's (mesh-based) mode into `pixmap`, without compositing.
