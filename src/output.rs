@@ -95,9 +95,27 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Error> {
         .tempfile_in(parent_dir(path))
         .map_err(io_error)?;
     file.write_all(bytes).map_err(io_error)?;
+    // Temporary files are private (0600); a figure gets the permissions of the file it replaces,
+    // or the usual 0644 when it is new.
+    if let Some(permissions) = target_permissions(path) {
+        file.as_file().set_permissions(permissions).map_err(io_error)?;
+    }
     file.as_file().sync_all().map_err(io_error)?;
     file.persist(path).map_err(|e| io_error(e.error))?;
     Ok(())
+}
+
+fn target_permissions(path: &Path) -> Option<std::fs::Permissions> {
+    if let Ok(existing) = std::fs::metadata(path) {
+        return Some(existing.permissions());
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        Some(std::fs::Permissions::from_mode(0o644))
+    }
+    #[cfg(not(unix))]
+    None
 }
 
 fn parent_dir(path: &Path) -> &Path {
@@ -135,6 +153,12 @@ mod tests {
         write_atomic(&target, b"second").unwrap();
         assert_eq!(std::fs::read(&target).unwrap(), b"second");
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            let mode = std::fs::metadata(&target).unwrap().permissions().mode();
+            assert_eq!(mode & 0o777, 0o644, "a new figure is readable by others");
+        }
         let missing = dir.path().join("no/such/dir/figure.png");
         assert!(write_atomic(&missing, b"x").is_err());
     }
