@@ -2,10 +2,13 @@
 
 use std::path::PathBuf;
 
-use clap::Args;
+use clap::{ArgMatches, Args};
+use phong_figures::figure::render_panel;
 use phong_figures::{Error, output};
 
-use super::SceneArgs;
+use super::config::{Config, Flags};
+use super::figure_args::{OverlayArgs, RunArgs};
+use super::{SceneArgs, figure_run};
 
 /// `phong-figures render`.
 #[derive(Args, Debug)]
@@ -13,17 +16,32 @@ pub struct RenderArgs {
     /// Every scene and lighting parameter.
     #[command(flatten)]
     pub scene: SceneArgs,
+    /// Overlays on the sphere.
+    #[command(flatten)]
+    pub overlays: OverlayArgs,
+    /// Scene file.
+    #[command(flatten)]
+    pub run: RunArgs,
     /// The PNG file to write (written atomically: a failed run leaves any old file intact).
     #[arg(short, long, default_value = "figure.png")]
     pub output: PathBuf,
 }
 
 /// Validates everything, then renders and writes the PNG.
-pub fn run(args: &RenderArgs) -> Result<(), Error> {
-    let scene = args.scene.to_scene();
-    scene.validate()?;
+pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
+    let config = Config::build(Flags {
+        scene: &args.scene,
+        overlays: &args.overlays,
+        layout: None,
+        run: &args.run,
+        sweep: None,
+        matches,
+    })?;
+    config.single(true, true)?;
+    if figure_run::print_scene(&config, &args.run, "render")? {
+        return Ok(());
+    }
     output::check_writable(&args.output)?;
-    let pixmap = phong_figures::render(&scene)?;
-    let png = output::encode_png(&pixmap, scene.dpi, args.scene.png.into())?;
-    output::write_atomic(&args.output, &png)
+    let pixmap = render_panel(&config.scene, config.overlays)?;
+    figure_run::write_png(&config, &pixmap, &args.output)
 }

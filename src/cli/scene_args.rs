@@ -8,9 +8,9 @@ use phong_figures::{Background, DirectionalLight, Material, Scene, ShadingMode};
 /// The scene and lighting flags shared by every figure.
 #[derive(Args, Debug, Clone)]
 pub struct SceneArgs {
-    /// How colour is computed across each triangle.
-    #[arg(long, value_enum, default_value_t = Shading::Phong)]
-    pub shading: Shading,
+    /// How colour is computed across each triangle (`compare` takes a list: flat,phong).
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "phong")]
+    pub shading: Vec<Shading>,
     /// Image width and height in pixels; the sphere's silhouette has radius 0.45·size.
     #[arg(long, default_value_t = 512, allow_hyphen_values = true)]
     pub size: u32,
@@ -35,9 +35,10 @@ pub struct SceneArgs {
     /// specularStrength.
     #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
     pub specular: f32,
-    /// The specular exponent (0 gives a uniform specular term wherever the surface is lit).
-    #[arg(long, default_value_t = 32.0, allow_hyphen_values = true)]
-    pub shininess: f32,
+    /// The specular exponent (0 gives a uniform specular term wherever the surface is lit);
+    /// `sweep` takes a list (1,8,64) or a doubling range (1..1024).
+    #[arg(long, value_delimiter = ',', default_value = "32", value_parser = parse_values, allow_hyphen_values = true)]
+    pub shininess: Vec<Values>,
     /// The viewer's position x,y,z (outside the sphere) [default: at infinity along +z].
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_triple, allow_hyphen_values = true)]
     pub viewer: Option<Vec3>,
@@ -100,13 +101,35 @@ impl From<Shading> for ShadingMode {
     }
 }
 
+/// The numbers one `--shininess` item stands for: `32`, or a range such as `1..1024`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Values(pub Vec<f32>);
+
+fn parse_values(text: &str) -> Result<Values, String> {
+    phong_figures::figure::sweep::parse_item(text).map(Values)
+}
+
 impl SceneArgs {
-    /// The scene these flags describe (not yet validated).
+    /// Every `--shading` mode given, in order.
+    pub fn shadings(&self) -> Vec<ShadingMode> {
+        self.shading.iter().map(|&s| s.into()).collect()
+    }
+
+    /// Every `--shininess` value given, ranges expanded, in order.
+    pub fn shininess_values(&self) -> Vec<f32> {
+        self.shininess
+            .iter()
+            .flat_map(|v| v.0.iter().copied())
+            .collect()
+    }
+
+    /// The scene these flags describe (not yet validated). Where a list was given, the scene
+    /// takes its first value.
     pub fn to_scene(&self) -> Scene {
         Scene {
             size: self.size,
             vertices: self.vertices,
-            shading: self.shading.into(),
+            shading: self.shadings().first().copied().unwrap_or_default(),
             light: DirectionalLight {
                 direction: self.light_dir,
                 colour: self.light_colour,
@@ -116,7 +139,7 @@ impl SceneArgs {
                 ambient: self.ambient,
                 diffuse: self.diffuse,
                 specular: self.specular,
-                shininess: self.shininess,
+                shininess: self.shininess_values().first().copied().unwrap_or(32.0),
             },
             viewer: self.viewer,
             background: self.background,
@@ -155,7 +178,9 @@ mod tests {
     #[test]
     fn defaults_are_the_library_defaults() {
         let cli = Cli::try_parse_from(["phong-figures", "render"]).unwrap();
-        let Command::Render(args) = cli.command;
+        let Command::Render(args) = cli.command else {
+            panic!("not render")
+        };
         assert_eq!(args.scene.to_scene(), Scene::default());
     }
 
@@ -165,7 +190,9 @@ mod tests {
             vec!["phong-figures", "render", "--light-dir", "-1,-1,-1"],
             vec!["phong-figures", "render", "--light-dir=-1,-1,-1"],
         ] {
-            let Command::Render(args) = Cli::try_parse_from(argv).unwrap().command;
+            let Command::Render(args) = Cli::try_parse_from(argv).unwrap().command else {
+                panic!("not render")
+            };
             assert_eq!(args.scene.light_dir, Vec3::splat(-1.0));
         }
     }

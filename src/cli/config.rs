@@ -1,0 +1,401 @@
+//! The effective settings of one run: the command line over the scene file over the defaults.
+
+use clap::ArgMatches;
+use clap::ValueEnum;
+use clap::parser::ValueSource;
+use phong_figures::figure::{Layout, NormalKind, Overlays, PanelSize, SweepParam, sweep};
+use phong_figures::{Background, Error, Scene, ShadingMode};
+
+use super::figure_args::{LayoutArgs, OverlayArgs, RunArgs};
+use super::scene_args::{Png, SceneArgs};
+use super::scene_file::{Loaded, OneOrMany, SceneFile, TripleOr, narrow3, widen, widen3};
+
+/// Everything a figure subcommand needs, merged and ready.
+#[derive(Clone, Debug)]
+pub struct Config {
+    /// The scene (first shading mode, first shininess).
+    pub scene: Scene,
+    /// Every shading mode given.
+    pub shadings: Vec<ShadingMode>,
+    /// Every shininess value given.
+    pub shininess: Vec<f32>,
+    /// Whether the shininess came from the command line or the file (not the default).
+    pub shininess_given: bool,
+    /// Overlays on every panel.
+    pub overlays: Overlays,
+    /// `--width-cm`.
+    pub width_cm: Option<f32>,
+    /// `--columns` (0: automatic).
+    pub columns: u32,
+    /// `--caption-pt`.
+    pub caption_pt: f32,
+    /// `--png`.
+    pub png: Png,
+    /// `--sweep PARAM=VALUES`.
+    pub sweep: Option<(SweepParam, Vec<f32>)>,
+    /// The scene file, if one was read.
+    pub file: Option<Loaded>,
+    given: Vec<String>,
+}
+
+/// The flags of one subcommand, as parsed.
+pub struct Flags<'a> {
+    pub scene: &'a SceneArgs,
+    pub overlays: &'a OverlayArgs,
+    pub layout: Option<&'a LayoutArgs>,
+    pub run: &'a RunArgs,
+    pub sweep: Option<&'a str>,
+    pub matches: &'a ArgMatches,
+}
+
+/// Parses `PARAM=VALUES` (`ambient=0..1:5`).
+pub fn parse_sweep(text: &str) -> Result<(SweepParam, Vec<f32>), String> {
+    let (name, values) = text
+        .split_once('=')
+        .ok_or("expected PARAM=VALUES, like shininess=1..1024")?;
+    let names = SweepParam::ALL.map(SweepParam::name).join(", ");
+    let param = SweepParam::from_name(name.trim())
+        .ok_or_else(|| format!("'{name}' cannot be swept; use one of {names}"))?;
+    Ok((param, sweep::parse_values(values)?))
+}
+
+impl Config {
+    /// Merges the flags given on the command line over the scene file over the defaults.
+    pub fn build(flags: Flags) -> Result<Config, Error> {
+        let file = flags.run.scene.as_deref().map(Loaded::read).transpose()?;
+        let keys = file.as_ref().map(|f| f.keys.clone()).unwrap_or_default();
+        let given: Vec<String> = flags
+            .matches
+            .ids()
+            .map(|id| id.as_str().to_string())
+            .filter(|id| flags.matches.value_source(id) == Some(ValueSource::CommandLine))
+            .collect();
+        let on_cli = |id: &str| given.iter().any(|g| g == id);
+        let bad = |key: &str, msg: String| match &file {
+            Some(f) => f.error(key, &msg),
+            None => Error::invalid("scene", key, msg),
+        };
+        let a = flags.scene;
+        let mut scene = a.to_scene();
+        let mut shadings = a.shadings();
+        let mut shininess = a.shininess_values();
+        macro_rules! take {
+            ($id:literal, $key:ident, $apply:expr) => {
+                if !on_cli($id) {
+                    if let Some(v) = keys.$key.clone() {
+                        #[allow(clippy::redundant_closure_call)]
+                        ($apply)(v)?;
+                    }
+                }
+            };
+        }
+        take!(
+            "shading",
+            shading,
+            |v: OneOrMany<String>| -> Result<(), Error> {
+                shadings = v
+                    .to_vec()
+                    .iter()
+                    .map(|name| {
+                        mode_named(name).ok_or_else(|| {
+                            bad(
+                                "shading",
+                                format!("'{name}' is not one of flat, gouraud, phong, analytic"),
+                            )
+                        })
+                    })
+                    .collect::<Result<_, _>>()?;
+                Ok(())
+            }
+        );
+        scene.shading = shadings.first().copied().unwrap_or_default();
+        take!("size", size, |v| -> Result<(), Error> {
+            scene.size = v;
+            Ok(())
+        });
+        take!("vertices", vertices, |v| -> Result<(), Error> {
+            scene.vertices = v;
+            Ok(())
+        });
+        take!("light_dir", light_dir, |v| -> Result<(), Error> {
+            scene.light.direction = narrow3(v);
+            Ok(())
+        });
+        take!("light_colour", light_colour, |v| -> Result<(), Error> {
+            scene.light.colour = narrow3(v);
+            Ok(())
+        });
+        take!("colour", colour, |v| -> Result<(), Error> {
+            scene.material.colour = narrow3(v);
+            Ok(())
+        });
+        take!("ambient", ambient, |v: f64| -> Result<(), Error> {
+            scene.material.ambient = v as f32;
+            Ok(())
+        });
+        take!("diffuse", diffuse, |v: f64| -> Result<(), Error> {
+            scene.material.diffuse = v as f32;
+            Ok(())
+        });
+        take!("specular", specular, |v: f64| -> Result<(), Error> {
+            scene.material.specular = v as f32;
+            Ok(())
+        });
+        take!(
+            "shininess",
+            shininess,
+            |v: OneOrMany<f64>| -> Result<(), Error> {
+                shininess = v.to_vec().into_iter().map(|s| s as f32).collect();
+                Ok(())
+            }
+        );
+        scene.material.shininess = shininess.first().copied().unwrap_or(32.0);
+        take!("viewer", viewer, |v| -> Result<(), Error> {
+            scene.viewer = match v {
+                TripleOr::Triple(t) => Some(narrow3(t)),
+                TripleOr::Word(w) if w == "infinity" => None,
+                TripleOr::Word(w) => {
+                    return Err(bad(
+                        "viewer",
+                        format!("'{w}' is neither [x, y, z] nor \"infinity\""),
+                    ));
+                }
+            };
+            Ok(())
+        });
+        take!("background", background, |v| -> Result<(), Error> {
+            scene.background = match v {
+                TripleOr::Triple(t) => Background::Colour(narrow3(t)),
+                TripleOr::Word(w) if w == "transparent" => Background::Transparent,
+                TripleOr::Word(w) => {
+                    return Err(bad(
+                        "background",
+                        format!("'{w}' is neither [r, g, b] nor \"transparent\""),
+                    ));
+                }
+            };
+            Ok(())
+        });
+        take!("dpi", dpi, |v: f64| -> Result<(), Error> {
+            scene.dpi = v as f32;
+            Ok(())
+        });
+        take!("linear", linear, |v| -> Result<(), Error> {
+            scene.linear = v;
+            Ok(())
+        });
+        let mut png = a.png;
+        take!("png", png, |v: String| -> Result<(), Error> {
+            png = Png::from_str(&v, false)
+                .map_err(|_| bad("png", format!("'{v}' is not one of fast, balanced, best")))?;
+            Ok(())
+        });
+        let o = flags.overlays;
+        let mut overlays = Overlays {
+            wireframe: o.wireframe,
+            normals: o.normals.map(NormalKind::from),
+            light_arrow: o.light_arrow,
+        };
+        take!("wireframe", wireframe, |v| -> Result<(), Error> {
+            overlays.wireframe = v;
+            Ok(())
+        });
+        take!("light_arrow", light_arrow, |v| -> Result<(), Error> {
+            overlays.light_arrow = v;
+            Ok(())
+        });
+        take!("normals", normals, |v: String| -> Result<(), Error> {
+            overlays.normals = match v.as_str() {
+                "none" => None,
+                "face" => Some(NormalKind::Face),
+                "vertex" => Some(NormalKind::Vertex),
+                _ => {
+                    return Err(bad(
+                        "normals",
+                        format!("'{v}' is not one of none, face, vertex"),
+                    ));
+                }
+            };
+            Ok(())
+        });
+        let (mut width_cm, mut columns, mut caption_pt) = flags
+            .layout
+            .map_or((None, 0, 9.0), |l| (l.width_cm, l.columns, l.caption_pt));
+        take!("width_cm", width_cm, |v: f64| -> Result<(), Error> {
+            width_cm = Some(v as f32);
+            Ok(())
+        });
+        take!("columns", columns, |v| -> Result<(), Error> {
+            columns = v;
+            Ok(())
+        });
+        take!("caption_pt", caption_pt, |v: f64| -> Result<(), Error> {
+            caption_pt = v as f32;
+            Ok(())
+        });
+        let mut sweep = flags
+            .sweep
+            .map(parse_sweep)
+            .transpose()
+            .map_err(|m| Error::invalid("sweep", flags.sweep.unwrap_or(""), m))?;
+        take!("sweep", sweep, |v: String| -> Result<(), Error> {
+            sweep = Some(parse_sweep(&v).map_err(|m| bad("sweep", m))?);
+            Ok(())
+        });
+        let shininess_given = on_cli("shininess") || keys.shininess.is_some();
+        let config = Config {
+            scene,
+            shadings,
+            shininess,
+            shininess_given,
+            overlays,
+            width_cm,
+            columns,
+            caption_pt,
+            png,
+            sweep,
+            file,
+            given,
+        };
+        config.blame(config.scene.validate())?;
+        if !(caption_pt.is_finite() && caption_pt > 0.0 && caption_pt <= 200.0) {
+            return config.blame(Err(Error::invalid(
+                "caption-pt",
+                caption_pt,
+                "must be a number in (0, 200]",
+            )));
+        }
+        Ok(config)
+    }
+
+    /// Points an invalid value that came from the scene file at its line in that file.
+    pub fn blame<T>(&self, result: Result<T, Error>) -> Result<T, Error> {
+        match (result, &self.file) {
+            (
+                Err(Error::InvalidParameter {
+                    name,
+                    value,
+                    allowed,
+                }),
+                Some(file),
+            ) if !self.given.iter().any(|g| g.replace('_', "-") == name)
+                && file
+                    .text
+                    .lines()
+                    .any(|l| l.split('=').next().map(str::trim) == Some(name)) =>
+            {
+                Err(file.error(name, &format!("invalid value '{value}': {allowed}")))
+            }
+            (result, _) => result,
+        }
+    }
+
+    /// Refuses a list where the subcommand draws one value.
+    pub fn single(&self, shading: bool, shininess: bool) -> Result<(), Error> {
+        if shading && self.shadings.len() != 1 {
+            let list = self
+                .shadings
+                .iter()
+                .map(|m| m.name())
+                .collect::<Vec<_>>()
+                .join(",");
+            return self.blame(Err(Error::invalid(
+                "shading",
+                list,
+                "this figure draws one mode; `compare` takes a list",
+            )));
+        }
+        if shininess && self.shininess.len() != 1 {
+            let list = self
+                .shininess
+                .iter()
+                .map(|v| v.to_string())
+                .collect::<Vec<_>>()
+                .join(",");
+            return self.blame(Err(Error::invalid(
+                "shininess",
+                list,
+                "this figure draws one value; `sweep` takes a list",
+            )));
+        }
+        Ok(())
+    }
+
+    /// The layout for a figure of `count` panels.
+    pub fn layout(&self, count: usize) -> Layout {
+        let auto = if count <= 5 {
+            count
+        } else {
+            (count as f64).sqrt().ceil() as usize
+        };
+        Layout {
+            size: self
+                .width_cm
+                .map_or(PanelSize::Pixels(self.scene.size), PanelSize::WidthCm),
+            columns: Some(if self.columns == 0 {
+                auto as u32
+            } else {
+                self.columns
+            }),
+            dpi: self.scene.dpi,
+            caption_pt: self.caption_pt,
+        }
+    }
+
+    /// The full effective settings as a scene file.
+    pub fn to_file(&self) -> SceneFile {
+        let s = &self.scene;
+        let m = &s.material;
+        SceneFile {
+            shading: Some(OneOrMany::from_vec(
+                self.shadings.iter().map(|m| m.name().to_string()).collect(),
+            )),
+            size: Some(s.size),
+            vertices: Some(s.vertices),
+            light_dir: Some(widen3(s.light.direction)),
+            light_colour: Some(widen3(s.light.colour)),
+            colour: Some(widen3(m.colour)),
+            ambient: Some(widen(m.ambient)),
+            diffuse: Some(widen(m.diffuse)),
+            specular: Some(widen(m.specular)),
+            shininess: Some(OneOrMany::from_vec(
+                self.shininess.iter().copied().map(widen).collect(),
+            )),
+            viewer: Some(s.viewer.map_or(TripleOr::Word("infinity".into()), |v| {
+                TripleOr::Triple(widen3(v))
+            })),
+            background: Some(match s.background {
+                Background::Colour(c) => TripleOr::Triple(widen3(c)),
+                Background::Transparent => TripleOr::Word("transparent".into()),
+            }),
+            dpi: Some(widen(s.dpi)),
+            linear: Some(s.linear),
+            png: Some(
+                self.png
+                    .to_possible_value()
+                    .expect("no skipped variants")
+                    .get_name()
+                    .to_string(),
+            ),
+            wireframe: Some(self.overlays.wireframe),
+            normals: Some(
+                self.overlays
+                    .normals
+                    .map_or("none", NormalKind::name)
+                    .to_string(),
+            ),
+            light_arrow: Some(self.overlays.light_arrow),
+            width_cm: self.width_cm.map(widen),
+            columns: Some(self.columns),
+            caption_pt: Some(widen(self.caption_pt)),
+            sweep: self.sweep.as_ref().map(|(p, v)| {
+                let values: Vec<String> = v.iter().map(f32::to_string).collect();
+                format!("{}={}", p.name(), values.join(","))
+            }),
+        }
+    }
+}
+
+fn mode_named(name: &str) -> Option<ShadingMode> {
+    ShadingMode::ALL.into_iter().find(|m| m.name() == name)
+}

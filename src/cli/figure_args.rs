@@ -1,0 +1,66 @@
+//! Flags every figure shares beyond the scene: overlays, layout, the scene file, threads.
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+use phong_figures::figure::NormalKind;
+
+/// `--wireframe`, `--normals`, `--light-arrow`: drawn over every panel.
+#[derive(Args, Debug, Clone)]
+pub struct OverlayArgs {
+    /// Draw the triangle edges over each panel.
+    #[arg(long)]
+    pub wireframe: bool,
+    /// Draw normals as arrows: one per face (from its centroid) or one per vertex (averaged).
+    #[arg(long, value_enum)]
+    pub normals: Option<Normals>,
+    /// Draw an arrow along the direction the light travels, ending where the surface faces it.
+    #[arg(long)]
+    pub light_arrow: bool,
+}
+
+/// `--normals`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Normals {
+    /// One arrow per triangle, along its face normal.
+    Face,
+    /// One arrow per vertex, along its averaged normal.
+    Vertex,
+}
+
+impl From<Normals> for NormalKind {
+    fn from(n: Normals) -> Self {
+        match n {
+            Normals::Face => NormalKind::Face,
+            Normals::Vertex => NormalKind::Vertex,
+        }
+    }
+}
+
+/// `--width-cm`, `--columns`, `--caption-pt`: how panels are arranged on the sheet.
+#[derive(Args, Debug, Clone)]
+pub struct LayoutArgs {
+    /// Make the whole figure this wide, in centimetres at --dpi (overrides --size).
+    #[arg(long, allow_hyphen_values = true)]
+    pub width_cm: Option<f32>,
+    /// Panels per row (0: one row of up to 5 panels, else a near-square grid).
+    #[arg(long, default_value_t = 0)]
+    pub columns: u32,
+    /// Caption size in points (shrunk only where a caption would not fit its panel).
+    #[arg(long, default_value_t = 9.0, allow_hyphen_values = true)]
+    pub caption_pt: f32,
+}
+
+/// `--scene`, `--print-scene`, `--threads`: where the values come from and how to run.
+#[derive(Args, Debug, Clone)]
+pub struct RunArgs {
+    /// Read every flag from a TOML file (keys named like the flags); flags given here win.
+    #[arg(long, value_name = "FILE.toml")]
+    pub scene: Option<PathBuf>,
+    /// Print the full effective scene as TOML on stdout and exit without rendering.
+    #[arg(long)]
+    pub print_scene: bool,
+    /// Worker threads for the panels (0: one per core). The output is the same for any count.
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+}

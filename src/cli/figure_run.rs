@@ -1,0 +1,71 @@
+//! What every figure subcommand does once its [`Figure`] is planned: print the scene, or render
+//! it (with a progress bar when stderr is a terminal) and write the PNG atomically.
+
+use std::io::IsTerminal;
+use std::path::Path;
+
+use phong_figures::figure::{Figure, RenderOptions};
+use phong_figures::{Error, output};
+use tiny_skia::Pixmap;
+
+use super::config::Config;
+use super::figure_args::RunArgs;
+
+/// Prints the effective scene as TOML if `--print-scene` was given; returns whether it did.
+pub fn print_scene(config: &Config, run: &RunArgs, subcommand: &str) -> Result<bool, Error> {
+    if !run.print_scene {
+        return Ok(false);
+    }
+    let text = toml::to_string(&config.to_file()).map_err(|e| Error::Encode(e.to_string()))?;
+    println!("# phong-figures {subcommand}: the full effective scene.");
+    println!("# Regenerate with: phong-figures {subcommand} --scene THIS_FILE.toml -o FIGURE.png");
+    print!("{text}");
+    Ok(true)
+}
+
+/// Runs `work` on a pool of `threads` workers (0: one per core).
+pub fn with_threads<T: Send>(threads: usize, work: impl FnOnce() -> T + Send) -> Result<T, Error> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| Error::invalid("threads", threads, e.to_string()))?;
+    Ok(pool.install(work))
+}
+
+/// Renders every panel of `figure`, with a progress bar on stderr only when it is a terminal.
+pub fn render_panels(figure: &Figure, run: &RunArgs) -> Result<Vec<Pixmap>, Error> {
+    let count = figure.panels.len() as u64;
+    let bar = if std::io::stderr().is_terminal() && count > 1 {
+        indicatif::ProgressBar::new(count)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let tick = || bar.inc(1);
+    let options = RenderOptions {
+        serial: false,
+        progress: Some(&tick),
+    };
+    let panels = with_threads(run.threads, || figure.render_panels(&options))?;
+    bar.finish_and_clear();
+    panels
+}
+
+/// Renders the figure and writes it to `path`.
+pub fn write_figure(
+    config: &Config,
+    run: &RunArgs,
+    figure: &Figure,
+    path: &Path,
+) -> Result<(), Error> {
+    output::check_writable(path)?;
+    config.blame(figure.panel_scenes())?;
+    let panels = render_panels(figure, run)?;
+    let sheet = figure.compose(&panels)?;
+    write_png(config, &sheet, path)
+}
+
+/// Encodes a pixmap at the configured dpi and compression and writes it atomically.
+pub fn write_png(config: &Config, pixmap: &Pixmap, path: &Path) -> Result<(), Error> {
+    let png = output::encode_png(pixmap, config.scene.dpi, config.png.into())?;
+    output::write_atomic(path, &png)
+}

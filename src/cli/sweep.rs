@@ -1,0 +1,113 @@
+//! `phong-figures sweep`: one panel per value of the shininess (or another material parameter).
+
+use std::path::PathBuf;
+
+use clap::{ArgMatches, Args};
+use phong_figures::figure::{SweepParam, sweep};
+use phong_figures::{Error, figure, output};
+
+use super::config::{Config, Flags};
+use super::figure_args::{LayoutArgs, OverlayArgs, RunArgs};
+use super::{SceneArgs, figure_run};
+
+/// The shininess values swept when none are given: 1, 2, 4, … 256.
+pub const DEFAULT_SHININESS: &str = "1..256";
+
+/// `phong-figures sweep`.
+#[derive(Args, Debug)]
+pub struct SweepArgs {
+    /// Every scene and lighting parameter; --shininess takes a list (1,8,64) or a doubling
+    /// range (1..1024) [sweep's default: 1..256].
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// Sweep another parameter instead: ambient, diffuse, specular or shininess, with a list or
+    /// range (ambient=0..1:5 is five values from 0 to 1).
+    #[arg(long, value_name = "PARAM=VALUES", allow_hyphen_values = true)]
+    pub sweep: Option<String>,
+    /// Overlays on every panel.
+    #[command(flatten)]
+    pub overlays: OverlayArgs,
+    /// Panel arrangement.
+    #[command(flatten)]
+    pub layout: LayoutArgs,
+    /// Scene file and threads.
+    #[command(flatten)]
+    pub run: RunArgs,
+    /// Also write each panel alone into this directory, as PARAM-VALUE.png (shininess-32.png).
+    #[arg(long, value_name = "DIR")]
+    pub each: Option<PathBuf>,
+    /// The PNG file to write.
+    #[arg(short, long, default_value = "sweep.png")]
+    pub output: PathBuf,
+}
+
+/// Plans, then renders and writes the sweep (and the single panels with `--each`).
+pub fn run(args: &SweepArgs, matches: &ArgMatches) -> Result<(), Error> {
+    let mut config = Config::build(Flags {
+        scene: &args.scene,
+        overlays: &args.overlays,
+        layout: Some(&args.layout),
+        run: &args.run,
+        sweep: args.sweep.as_deref(),
+        matches,
+    })?;
+    config.single(true, false)?;
+    // --shininess on the command line beats a shininess sweep read from the scene file.
+    let cli_shininess =
+        matches.value_source("shininess") == Some(clap::parser::ValueSource::CommandLine);
+    if cli_shininess
+        && args.sweep.is_none()
+        && config
+            .sweep
+            .as_ref()
+            .is_some_and(|s| s.0 == SweepParam::Shininess)
+    {
+        config.sweep = None;
+    }
+    if config.sweep.is_none() {
+        let values = if config.shininess_given {
+            config.shininess.clone()
+        } else {
+            sweep::parse_values(DEFAULT_SHININESS).expect("the default sweep parses")
+        };
+        config.sweep = Some((SweepParam::Shininess, values));
+    }
+    let (param, values) = config.sweep.clone().expect("set above");
+    // The scene itself keeps the first value, so a printed scene is self-consistent.
+    param.set(&mut config.scene, values[0]);
+    if param == SweepParam::Shininess {
+        config.shininess = vec![values[0]];
+    }
+    if figure_run::print_scene(&config, &args.run, "sweep")? {
+        return Ok(());
+    }
+    let plan = figure::sweep(
+        &config.scene,
+        param,
+        &values,
+        config.layout(values.len()),
+        config.overlays,
+    );
+    output::check_writable(&args.output)?;
+    let each: Vec<PathBuf> = match &args.each {
+        Some(dir) => {
+            let paths: Vec<PathBuf> = values
+                .iter()
+                .map(|&v| dir.join(sweep::file_name(param, v)))
+                .collect();
+            if !dir.is_dir() {
+                let reason = "is not an existing directory";
+                return Err(Error::invalid("each", dir.display(), reason));
+            }
+            paths
+        }
+        None => Vec::new(),
+    };
+    config.blame(plan.panel_scenes())?;
+    let panels = figure_run::render_panels(&plan, &args.run)?;
+    let sheet = plan.compose(&panels)?;
+    for (panel, path) in panels.iter().zip(&each) {
+        figure_run::write_png(&config, panel, path)?;
+    }
+    figure_run::write_png(&config, &sheet, &args.output)
+}

@@ -1,0 +1,292 @@
+//! Overlays drawn over a rendered panel: the mesh's edges, its normals, the light's direction.
+//!
+//! These are the lecture's "normals per face vs averaged normals" pictures. Every arrow is a 3D
+//! vector projected by the panel's own camera (orthographic, looking down −z), so a normal that
+//! points at the viewer shows as a short stub and one at the rim as a long arrow, as it should.
+//! Strokes are drawn twice, a dark outline under a light line, so they read on the lit side, on
+//! the dark side and on a white or transparent background alike.
+
+use glam::{Vec2, Vec3};
+use tiny_skia::{
+    Color, FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, Stroke, Transform,
+};
+
+use crate::ShadedMesh;
+use crate::figure::text::{self, Anchor};
+use crate::normals;
+use crate::scene::{Camera, Scene};
+use crate::triangulate::Mesh;
+
+/// Which normals to draw as arrows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum NormalKind {
+    /// One arrow per triangle, from its centroid, along its face normal (flat shading's normals).
+    Face,
+    /// One arrow per vertex, along its averaged normal (Gouraud and Phong shading's normals).
+    Vertex,
+}
+
+impl NormalKind {
+    /// The name used on the command line and in scene files.
+    pub fn name(self) -> &'static str {
+        match self {
+            NormalKind::Face => "face",
+            NormalKind::Vertex => "vertex",
+        }
+    }
+}
+
+/// What to draw over each panel.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Overlays {
+    /// The triangle edges.
+    pub wireframe: bool,
+    /// Normal arrows, per face or per vertex.
+    pub normals: Option<NormalKind>,
+    /// An arrow showing the direction the light travels, ending where the surface faces it.
+    pub light_arrow: bool,
+}
+
+impl Overlays {
+    /// Whether anything is drawn at all.
+    pub fn any(&self) -> bool {
+        self.wireframe || self.normals.is_some() || self.light_arrow
+    }
+}
+
+/// The light stroke over the dark outline.
+const INK: Color = Color::WHITE;
+/// The dark outline under every stroke.
+fn outline() -> Color {
+    Color::from_rgba8(20, 20, 20, 230)
+}
+/// The light arrow's colour: a warm yellow, like the lecture's sun.
+fn light_ink() -> Color {
+    Color::from_rgba8(255, 214, 10, 255)
+}
+
+/// Draws `overlays` over a panel rendered from `scene`. `mesh` is the frame's mesh; the analytic
+/// mode has none, so its overlays show the mesh the other modes would use at `scene.vertices`.
+pub fn draw(pixmap: &mut Pixmap, scene: &Scene, mesh: Option<&ShadedMesh>, overlays: Overlays) {
+    if !overlays.any() {
+        return;
+    }
+    let camera = scene.camera();
+    let rebuilt;
+    let mesh = match mesh {
+        Some(m) => m,
+        None if overlays.wireframe || overlays.normals.is_some() => {
+            let Ok(m) = crate::triangulate::sphere_mesh(scene.vertices) else {
+                return;
+            };
+            let face_normals = normals::face_normals(&m);
+            rebuilt = ShadedMesh {
+                mesh: m,
+                face_normals,
+                vertex_normals: Vec::new(),
+            };
+            &rebuilt
+        }
+        None => &ShadedMesh::default(),
+    };
+    let width = line_width(camera);
+    if overlays.wireframe {
+        wireframe(pixmap, camera, &mesh.mesh, width * 0.6);
+    }
+    if let Some(kind) = overlays.normals {
+        normal_arrows(pixmap, camera, mesh, kind, width);
+    }
+    if overlays.light_arrow {
+        light_arrow(pixmap, camera, scene, width * 1.8);
+    }
+}
+
+/// The light stroke's width in pixels: thin on small panels, never below one pixel.
+fn line_width(camera: Camera) -> f32 {
+    (camera.size as f32 / 256.0).max(1.0)
+}
+
+/// Strokes `path` with the dark outline, then the light line on top.
+fn stroke_twice(pixmap: &mut Pixmap, path: &tiny_skia::Path, width: f32, ink: Color) {
+    let mut paint = Paint {
+        anti_alias: true,
+        ..Paint::default()
+    };
+    let mut stroke = Stroke {
+        width: width + 2.0,
+        line_cap: LineCap::Round,
+        line_join: LineJoin::Round,
+        ..Stroke::default()
+    };
+    paint.set_color(outline());
+    pixmap.stroke_path(path, &paint, &stroke, Transform::identity(), None);
+    stroke.width = width;
+    paint.set_color(ink);
+    pixmap.stroke_path(path, &paint, &stroke, Transform::identity(), None);
+}
+
+fn wireframe(pixmap: &mut Pixmap, camera: Camera, mesh: &Mesh, width: f32) {
+    let mut builder = PathBuilder::new();
+    for tri in &mesh.triangles {
+        for k in 0..3 {
+            let (a, b) = (tri[k], tri[(k + 1) % 3]);
+            // Each interior edge appears in two triangles, once in each direction: draw it once.
+            let on_silhouette = mesh.silhouette.iter().any(|e| e.vertices == [a, b]);
+            if a < b || on_silhouette {
+                let (p, q) = (
+                    camera.project(mesh.positions[a as usize]),
+                    camera.project(mesh.positions[b as usize]),
+                );
+                builder.move_to(p.x, p.y);
+                builder.line_to(q.x, q.y);
+            }
+        }
+    }
+    if let Some(path) = builder.finish() {
+        stroke_twice(pixmap, &path, width, INK);
+    }
+}
+
+fn normal_arrows(
+    pixmap: &mut Pixmap,
+    camera: Camera,
+    mesh: &ShadedMesh,
+    kind: NormalKind,
+    width: f32,
+) {
+    let m = &mesh.mesh;
+    let computed;
+    let vertex_normals = if mesh.vertex_normals.is_empty() {
+        computed = normals::vertex_normals(m, &mesh.face_normals);
+        &computed
+    } else {
+        &mesh.vertex_normals
+    };
+    // Long enough to see, short enough not to reach the neighbouring arrow's base.
+    let length = m.mean_edge_length().min(0.1);
+    let arrows: Vec<(Vec3, Vec3)> = match kind {
+        NormalKind::Face => (0..m.num_triangles())
+            .map(|t| {
+                let [a, b, c] = m.corners(t);
+                ((a + b + c) / 3.0, mesh.face_normals[t])
+            })
+            .collect(),
+        NormalKind::Vertex => m
+            .positions
+            .iter()
+            .copied()
+            .zip(vertex_normals.iter().copied())
+            .collect(),
+    };
+    for (base, normal) in arrows {
+        let (from, to) = (camera.project(base), camera.project(base + length * normal));
+        arrow(pixmap, from, to, width, INK);
+    }
+}
+
+/// The light arrow: along the direction the light travels, ending on the surface point whose
+/// normal faces the light (N = L, the brightest diffuse point), labelled "L" at its tail.
+fn light_arrow(pixmap: &mut Pixmap, camera: Camera, scene: &Scene, width: f32) {
+    let to_light = scene.light.to_light();
+    // Where N = L, if that point is visible; otherwise the rim point nearest to it.
+    let tip = if to_light.z >= 0.0 {
+        to_light
+    } else {
+        to_light.truncate().normalize_or(Vec2::Y).extend(0.0)
+    };
+    // Long enough to read even when the light comes nearly from the viewer; if the tail would
+    // leave the frame (|x|, |y| > 0.98), the whole arrow slides back along the light's path, so
+    // it stays parallel to the light but ends short of the N = L point.
+    let across = to_light.truncate().length();
+    let reach = (0.45 / across.max(1e-3)).clamp(0.6, 3.0);
+    let mut tail = tip + reach * to_light;
+    let mut slide = 0.0f32;
+    for (l, t) in [(to_light.x, tail.x), (to_light.y, tail.y)] {
+        if l.abs() > 1e-6 && t.abs() > 0.98 {
+            slide = slide.max((t.abs() - 0.98) / l.abs());
+        }
+    }
+    let tip = tip - slide * to_light;
+    tail -= slide * to_light;
+    let (from, to) = (camera.project(tail), camera.project(tip));
+    arrow(pixmap, from, to, width, light_ink());
+    let label_px = (camera.size as f32 * 0.07).max(9.0);
+    // The label sits beside the arrow's tail, on the side away from the sphere's centre.
+    let dir = (to - from).normalize_or(Vec2::X);
+    let centre = Vec2::splat(0.5 * camera.size as f32);
+    let side = if dir.perp().dot(from - centre) >= 0.0 {
+        dir.perp()
+    } else {
+        -dir.perp()
+    };
+    let at = from + side * label_px * 0.9 + dir * label_px * 0.4;
+    let at = at.clamp(
+        Vec2::splat(0.6 * label_px),
+        Vec2::splat(camera.size as f32 - 0.6 * label_px),
+    );
+    if let Some(path) = text::text_path("L", label_px, at.x, at.y, Anchor::Centre) {
+        let mut paint = Paint {
+            anti_alias: true,
+            ..Paint::default()
+        };
+        let stroke = Stroke {
+            width: 2.5,
+            line_join: LineJoin::Round,
+            ..Stroke::default()
+        };
+        paint.set_color(outline());
+        pixmap.stroke_path(&path, &paint, &stroke, Transform::identity(), None);
+        paint.set_color(light_ink());
+        pixmap.fill_path(
+            &path,
+            &paint,
+            FillRule::Winding,
+            Transform::identity(),
+            None,
+        );
+    }
+}
+
+/// An arrow from `from` to `to` (pixels): a shaft and a filled head, outlined. Arrows shorter than
+/// their own head show as a dot, the end-on view of a vector pointing at the viewer.
+pub fn arrow(pixmap: &mut Pixmap, from: Vec2, to: Vec2, width: f32, ink: Color) {
+    let delta = to - from;
+    let head = (3.5 * width).max(4.0);
+    let mut builder = PathBuilder::new();
+    if delta.length() < head {
+        builder.push_circle(to.x, to.y, 0.9 * width);
+        if let Some(path) = builder.finish() {
+            stroke_twice(pixmap, &path, 0.5 * width, ink);
+        }
+        return;
+    }
+    let dir = delta / delta.length();
+    let side = dir.perp() * (0.5 * head);
+    let neck = to - dir * head;
+    builder.move_to(from.x, from.y);
+    builder.line_to(neck.x, neck.y);
+    let Some(shaft) = builder.finish() else {
+        return;
+    };
+    let mut builder = PathBuilder::new();
+    let [l, r] = [neck + side, neck - side];
+    builder.move_to(to.x, to.y);
+    builder.line_to(l.x, l.y);
+    builder.line_to(r.x, r.y);
+    builder.close();
+    let Some(tip) = builder.finish() else { return };
+    let mut paint = Paint {
+        anti_alias: true,
+        ..Paint::default()
+    };
+    let head_outline = Stroke {
+        width: 2.0,
+        line_join: LineJoin::Round,
+        ..Stroke::default()
+    };
+    paint.set_color(outline());
+    pixmap.stroke_path(&tip, &paint, &head_outline, Transform::identity(), None);
+    stroke_twice(pixmap, &shaft, width, ink);
+    paint.set_color(ink);
+    pixmap.fill_path(&tip, &paint, FillRule::Winding, Transform::identity(), None);
+}
