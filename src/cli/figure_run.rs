@@ -57,8 +57,8 @@ pub fn write_figure(
     figure: &Figure,
     path: &Path,
 ) -> Result<(), Error> {
-    output::check_writable(path)?;
     config.blame(figure.panel_scenes())?;
+    output::check_writable(path)?;
     let panels = render_panels(figure, run)?;
     let sheet = figure.compose(&panels)?;
     write_png(config, &sheet, path)

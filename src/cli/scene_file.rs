@@ -175,7 +175,7 @@ mod tests {
         let err = parse("size = 64\n\nambient = \"lots\"\n").unwrap_err();
         assert!(err.contains("line 3") && err.contains("'ambient'"), "{err}");
         let ok = parse("shading = [\"flat\", \"phong\"]\nbackground = \"transparent\"\n").unwrap();
-        assert_eq!(ok.keys.shading.unwrap().to_vec(), ["flat", "phong"]);
+        assert_eq!(ok.keys.shading.clone().unwrap().to_vec(), ["flat", "phong"]);
         assert!(ok.error("background", "x").to_string().contains("line 2"));
     }
 

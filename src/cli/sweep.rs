@@ -88,6 +88,7 @@ pub fn run(args: &SweepArgs, matches: &ArgMatches) -> Result<(), Error> {
         config.layout(values.len()),
         config.overlays,
     );
+    config.blame(plan.panel_scenes())?;
     output::check_writable(&args.output)?;
     let each: Vec<PathBuf> = match &args.each {
         Some(dir) => {
@@ -103,7 +104,6 @@ pub fn run(args: &SweepArgs, matches: &ArgMatches) -> Result<(), Error> {
         }
         None => Vec::new(),
     };
-    config.blame(plan.panel_scenes())?;
     let panels = figure_run::render_panels(&plan, &args.run)?;
     let sheet = plan.compose(&panels)?;
     for (panel, path) in panels.iter().zip(&each) {
