@@ -38,6 +38,8 @@ pub struct Panel {
     pub scene: Scene,
     /// The caption under the panel; empty for none.
     pub caption: String,
+    /// This panel's overlays, instead of the figure's.
+    pub overlays: Option<Overlays>,
 }
 
 /// A figure to draw: panels, the signs between them, the layout and the overlays.
@@ -73,6 +75,7 @@ pub fn compare(scene: &Scene, modes: &[ShadingMode], layout: Layout, overlays: O
                 ..scene.clone()
             },
             caption: mode_caption(shading).to_string(),
+            overlays: None,
         })
         .collect();
     Figure {
@@ -112,6 +115,7 @@ pub fn terms(scene: &Scene, layout: Layout, overlays: Overlays) -> Figure {
     .map(|(scene, caption)| Panel {
         scene,
         caption: caption.to_string(),
+        overlays: None,
     })
     .collect();
     Figure {
@@ -138,6 +142,7 @@ pub fn sweep(
             Panel {
                 scene,
                 caption: format!("{} = {}", param.name(), sweep::format_value(v)),
+                overlays: None,
             }
         })
         .collect();

@@ -73,17 +73,22 @@ impl Figure {
     /// Renders every panel (with overlays, without captions), in panel order.
     pub fn render_panels(&self, options: &RenderOptions) -> Result<Vec<Pixmap>, Error> {
         let scenes = self.panel_scenes()?;
-        let one = |scene: &Scene| {
-            let pixmap = render_panel(scene, self.overlays);
+        let jobs: Vec<_> = scenes
+            .iter()
+            .zip(&self.panels)
+            .map(|(scene, p)| (scene, p.overlays.unwrap_or(self.overlays)))
+            .collect();
+        let one = |&(scene, overlays): &(&Scene, overlay::Overlays)| {
+            let pixmap = render_panel(scene, overlays);
             if let Some(tick) = options.progress {
                 tick();
             }
             pixmap
         };
         if options.serial {
-            scenes.iter().map(one).collect()
+            jobs.iter().map(one).collect()
         } else {
-            scenes.par_iter().map(one).collect()
+            jobs.par_iter().map(one).collect()
         }
     }
 
@@ -132,9 +137,14 @@ impl Figure {
         }
         let ink = text_colour(background);
         let caption_px = self.layout.caption_px();
+        // One size for every caption: the point size, or less if the widest would not fit.
+        let size = self
+            .panels
+            .iter()
+            .map(|p| fit(&p.caption, caption_px, 0.94 * grid.panel as f32))
+            .fold(caption_px, f32::min);
         for (k, panel) in self.panels.iter().enumerate() {
             let (x, y) = grid.caption_centre(k as u32);
-            let size = fit(&panel.caption, caption_px, 0.96 * grid.panel as f32);
             text::draw_text(&mut sheet, &panel.caption, size, x, y, Anchor::Centre, ink);
         }
         let sign_px = (2.0 * caption_px).min(1.2 * grid.gap as f32);

@@ -1,0 +1,25 @@
+//! Flat, Gouraud and Phong shading of the same sphere, side by side: `output/flat_vs_phong.png`.
+//!
+//! Same as `phong-figures compare --size 256 --dpi 150 --png best -o output/flat_vs_phong.png`.
+
+use phong_figures::figure::{self, Layout, PanelSize, RenderOptions};
+use phong_figures::{Scene, ShadingMode, output};
+
+fn main() -> Result<(), phong_figures::Error> {
+    let layout = Layout {
+        size: PanelSize::Pixels(256),
+        dpi: 150.0,
+        ..Layout::default()
+    };
+    let modes = [ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong];
+    let scene = Scene {
+        dpi: 150.0,
+        ..Scene::default()
+    };
+    let plan = figure::compare(&scene, &modes, layout, Default::default());
+    let sheet = plan.render(&RenderOptions::default())?;
+    let png = output::encode_png(&sheet, layout.dpi, output::PngCompression::Best)?;
+    output::write_atomic("output/flat_vs_phong.png".as_ref(), &png)?;
+    println!("wrote output/flat_vs_phong.png ({} bytes)", png.len());
+    Ok(())
+}

@@ -1,0 +1,29 @@
+//! The highlight shrinking as the shininess doubles, 4 to 512: `output/shininess_sweep.png`.
+//!
+//! Same as `phong-figures sweep --shininess 4..512 --columns 4 --size 160 --dpi 150
+//! --png best -o output/shininess_sweep.png`.
+
+use phong_figures::figure::{self, Layout, PanelSize, RenderOptions, SweepParam, sweep};
+use phong_figures::{Scene, output};
+
+fn main() -> Result<(), phong_figures::Error> {
+    let layout = Layout {
+        size: PanelSize::Pixels(160),
+        columns: Some(4),
+        dpi: 150.0,
+        ..Layout::default()
+    };
+    let values = sweep::parse_values("4..512").expect("a valid range");
+    let plan = figure::sweep(
+        &Scene::default(),
+        SweepParam::Shininess,
+        &values,
+        layout,
+        Default::default(),
+    );
+    let sheet = plan.render(&RenderOptions::default())?;
+    let png = output::encode_png(&sheet, layout.dpi, output::PngCompression::Best)?;
+    output::write_atomic("output/shininess_sweep.png".as_ref(), &png)?;
+    println!("wrote output/shininess_sweep.png ({} bytes)", png.len());
+    Ok(())
+}
