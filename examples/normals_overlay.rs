@@ -34,7 +34,12 @@ fn main() -> Result<(), phong_figures::Error> {
     };
     let plan = Figure {
         panels: vec![
-            panel(ShadingMode::Flat, NormalKind::Face, true, "Face normals (flat)"),
+            panel(
+                ShadingMode::Flat,
+                NormalKind::Face,
+                true,
+                "Face normals (flat)",
+            ),
             panel(
                 ShadingMode::Phong,
                 NormalKind::Vertex,

@@ -2,7 +2,7 @@
 //!
 //! A [`Figure`] is a plan: a list of [`Panel`]s (a scene and its caption), the text between
 //! panels (the `+` and `=` of the terms figure), a [`Layout`] and the [`Overlays`] drawn on every
-//! panel. [`compare`], [`terms`] and [`sweep`] build the lecture's three kinds of figure;
+//! panel. [`compare`], [`terms`] and [`sweep()`] build the lecture's three kinds of figure;
 //! [`Figure::render`] draws one (panels in parallel, byte-identical to a serial run), and the
 //! command line and the examples both go through here.
 //!

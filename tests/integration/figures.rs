@@ -13,6 +13,11 @@ fn phong_figures() -> Command {
 
 fn run_ok(args: &[&str]) -> Vec<u8> {
     let out = phong_figures().args(args).assert().success();
+    // stderr is not a terminal here, so there is no progress bar and nothing else either.
+    assert!(
+        out.get_output().stderr.is_empty(),
+        "{args:?} wrote to stderr"
+    );
     out.get_output().stdout.clone()
 }
 
