@@ -7,6 +7,7 @@ mod figure_run;
 mod render;
 mod scene_args;
 mod scene_file;
+mod scene_print;
 mod sweep;
 mod terms;
 

@@ -1,0 +1,63 @@
+//! `--print-scene`: the effective [`Config`] written back as a scene file.
+
+use clap::ValueEnum;
+use phong_figures::Background;
+use phong_figures::figure::NormalKind;
+
+use super::config::Config;
+use super::scene_file::{OneOrMany, SceneFile, TripleOr, widen, widen3};
+
+impl Config {
+    /// The full effective settings as a scene file.
+    pub fn to_file(&self) -> SceneFile {
+        let s = &self.scene;
+        let m = &s.material;
+        SceneFile {
+            shading: Some(OneOrMany::from_vec(
+                self.shadings.iter().map(|m| m.name().to_string()).collect(),
+            )),
+            size: Some(s.size),
+            vertices: Some(s.vertices),
+            light_dir: Some(widen3(s.light.direction)),
+            light_colour: Some(widen3(s.light.colour)),
+            colour: Some(widen3(m.colour)),
+            ambient: Some(widen(m.ambient)),
+            diffuse: Some(widen(m.diffuse)),
+            specular: Some(widen(m.specular)),
+            shininess: Some(OneOrMany::from_vec(
+                self.shininess.iter().copied().map(widen).collect(),
+            )),
+            viewer: Some(s.viewer.map_or(TripleOr::Word("infinity".into()), |v| {
+                TripleOr::Triple(widen3(v))
+            })),
+            background: Some(match s.background {
+                Background::Colour(c) => TripleOr::Triple(widen3(c)),
+                Background::Transparent => TripleOr::Word("transparent".into()),
+            }),
+            dpi: Some(widen(s.dpi)),
+            linear: Some(s.linear),
+            png: Some(
+                self.png
+                    .to_possible_value()
+                    .expect("no skipped variants")
+                    .get_name()
+                    .to_string(),
+            ),
+            wireframe: Some(self.overlays.wireframe),
+            normals: Some(
+                self.overlays
+                    .normals
+                    .map_or("none", NormalKind::name)
+                    .to_string(),
+            ),
+            light_arrow: Some(self.overlays.light_arrow),
+            width_cm: self.width_cm.map(widen),
+            columns: Some(self.columns),
+            caption_pt: Some(widen(self.caption_pt)),
+            sweep: self.sweep.as_ref().map(|(p, v)| {
+                let values: Vec<String> = v.iter().map(f32::to_string).collect();
+                format!("{}={}", p.name(), values.join(","))
+            }),
+        }
+    }
+}
