@@ -5,3 +5,4 @@
 //! an approximation; the analytic shading mode uses the surface itself.
 
 pub mod sphere;
+pub mod terrain;
