@@ -1,6 +1,7 @@
 //! From normals to colours: the lecture's lighting ([`phong`]) and how it is applied across a
 //! triangle ([`ShadingMode`](crate::ShadingMode)), plus the final encoding to 8-bit values.
 
+pub mod blinn;
 pub mod phong;
 
 use glam::{Vec2, Vec3};
