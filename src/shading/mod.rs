@@ -2,6 +2,7 @@
 //! triangle ([`ShadingMode`](crate::ShadingMode)), plus the final encoding to 8-bit values.
 
 pub mod blinn;
+pub mod light_syntax;
 pub mod lights;
 pub mod phong;
 
