@@ -5,6 +5,7 @@ pub mod blinn;
 pub mod light_syntax;
 pub mod lights;
 pub mod phong;
+pub mod sun;
 
 use glam::{Vec2, Vec3};
 
