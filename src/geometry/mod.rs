@@ -4,5 +4,6 @@
 //! [`sphere::normal`] gives its true normal. The mesh is built from samples of it and is only ever
 //! an approximation; the analytic shading mode uses the surface itself.
 
+pub mod adaptive;
 pub mod sphere;
 pub mod terrain;
