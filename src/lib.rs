@@ -31,6 +31,7 @@
 #![forbid(unsafe_code)]
 #![deny(rustdoc::broken_intra_doc_links)]
 
+pub mod diagram;
 pub mod error;
 pub mod figure;
 pub mod geometry;
@@ -40,6 +41,7 @@ pub mod output;
 pub mod raster;
 pub mod scene;
 pub mod shading;
+pub mod svg;
 pub mod triangulate;
 
 use std::time::{Duration, Instant};

@@ -1,11 +1,13 @@
 //! The command line: one module per subcommand, plus the scene flags they share.
 
+mod diagram;
 mod render;
 mod scene_args;
 
 use clap::{Parser, Subcommand};
 use phong_figures::Error;
 
+pub use diagram::DiagramArgs;
 pub use render::RenderArgs;
 pub use scene_args::SceneArgs;
 
@@ -24,12 +26,15 @@ pub struct Cli {
 pub enum Command {
     /// One lit sphere in one shading mode.
     Render(RenderArgs),
+    /// A vector diagram of the lighting geometry: diffuse, specular, normals or lights.
+    Diagram(DiagramArgs),
 }
 
 /// Runs one subcommand.
 pub fn run(cli: Cli) -> Result<(), Error> {
     match cli.command {
         Command::Render(args) => render::run(&args),
+        Command::Diagram(args) => diagram::run(&args),
     }
 }
 

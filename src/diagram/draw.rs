@@ -1,0 +1,438 @@
+//! Drawing primitives shared by the diagrams: arrows with heads, true arcs, text, and labels
+//! placed clear of everything already drawn.
+
+use glam::Vec2;
+use tiny_skia::{
+    FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, Rect, StrokeDash, Transform,
+};
+
+use super::{ArrowRecord, Drawing, Item, LabelRecord, Rgba, Shape, Stroke};
+use crate::figure::text::{Anchor, measure, text_path};
+
+/// Dark grey for surfaces, arcs and captions.
+pub const INK: Rgba = [40, 40, 40, 255];
+/// Mid grey for secondary text and hatching.
+pub const GREY: Rgba = [110, 110, 110, 255];
+/// The Okabe–Ito palette (distinguishable with the common colour-vision deficiencies).
+pub const BLUE: Rgba = [0, 114, 178, 255];
+/// Okabe–Ito vermillion.
+pub const VERMILLION: Rgba = [213, 94, 0, 255];
+/// Okabe–Ito bluish green.
+pub const GREEN: Rgba = [0, 158, 115, 255];
+/// Okabe–Ito reddish purple, darkened a little to read as thin lines on white.
+pub const PURPLE: Rgba = [170, 80, 140, 255];
+/// Okabe–Ito yellow, for light sources.
+pub const YELLOW: Rgba = [240, 228, 66, 255];
+
+/// A square panel of a drawing: panel units (0..1 across the panel's height) to pixels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Panel {
+    /// Left edge in pixels.
+    pub x0: f32,
+    /// Panel height in pixels (the unit of the panel's coordinates).
+    pub size: f32,
+    /// Panel width in pixels.
+    pub width: f32,
+}
+
+impl Panel {
+    /// The pixel at panel coordinates (u, v): u across, v down, both in units of the height.
+    pub fn at(&self, u: f32, v: f32) -> Vec2 {
+        Vec2::new(self.x0 + u * self.size, v * self.size)
+    }
+
+    /// A length in panel units, in pixels.
+    pub fn len(&self, units: f32) -> f32 {
+        units * self.size
+    }
+
+    /// The panel's rectangle.
+    pub fn rect(&self) -> Rect {
+        Rect::from_xywh(self.x0, 0.0, self.width, self.size).expect("panel has a positive size")
+    }
+}
+
+/// Draws into one panel of a drawing, remembering what labels must keep clear of.
+pub struct Canvas<'a> {
+    /// The drawing being built.
+    pub drawing: &'a mut Drawing,
+    /// The panel drawn into.
+    pub panel: Panel,
+    /// Segments labels keep clear of, with their half-widths.
+    segments: Vec<(Vec2, Vec2, f32)>,
+    /// Boxes labels keep clear of (other labels, icons).
+    boxes: Vec<Rect>,
+}
+
+impl<'a> Canvas<'a> {
+    /// A canvas on `panel` of `drawing`.
+    pub fn new(drawing: &'a mut Drawing, panel: Panel) -> Self {
+        Canvas {
+            drawing,
+            panel,
+            segments: Vec::new(),
+            boxes: Vec::new(),
+        }
+    }
+
+    /// A solid stroked polyline that labels keep clear of.
+    pub fn line(&mut self, points: &[Vec2], colour: Rgba, width: f32) {
+        for pair in points.windows(2) {
+            self.segments.push((pair[0], pair[1], 0.5 * width));
+        }
+        let stroke = Stroke {
+            colour,
+            width,
+            dash: None,
+        };
+        let points = points.to_vec();
+        let shape = Shape::Polyline {
+            points,
+            closed: false,
+        };
+        self.drawing.push(shape, None, Some(stroke));
+    }
+
+    /// Marks a box labels must keep clear of (an icon, a legend).
+    pub fn keep_clear(&mut self, rect: Rect) {
+        self.boxes.push(rect);
+    }
+
+    /// An arrow from `tail` to `tip` with a filled triangular head whose apex is exactly `tip`.
+    /// The shaft stops inside the head, so the head alone makes the point.
+    pub fn arrow(&mut self, name: &str, tail: Vec2, tip: Vec2, colour: Rgba, width: f32) {
+        let dash = None;
+        self.arrow_styled(name, tail, tip, colour, width, dash);
+    }
+
+    /// [`Canvas::arrow`] with an optional dashed shaft.
+    pub fn arrow_styled(
+        &mut self,
+        name: &str,
+        tail: Vec2,
+        tip: Vec2,
+        colour: Rgba,
+        width: f32,
+        dash: Option<[f32; 2]>,
+    ) {
+        let length = tail.distance(tip);
+        let dir = (tip - tail).normalize_or_zero();
+        let head_len = (4.0 * width + 4.0).min(0.45 * length);
+        let half = 0.5 * head_len;
+        let base = tip - dir * head_len;
+        let side = dir.perp() * half;
+        let shaft_end = tip - dir * (0.6 * head_len);
+        let stroke = Stroke {
+            colour,
+            width,
+            dash,
+        };
+        let shaft = Shape::Polyline {
+            points: vec![tail, shaft_end],
+            closed: false,
+        };
+        self.drawing.push(shaft, None, Some(stroke));
+        let head = Shape::Polyline {
+            points: vec![tip, base + side, base - side],
+            closed: true,
+        };
+        self.drawing.push(head, Some(colour), None);
+        let half_width = half.max(0.5 * width);
+        self.segments.push((tail, tip, half_width));
+        self.drawing.arrows.push(ArrowRecord {
+            name: name.into(),
+            tail,
+            tip,
+            half_width,
+            colour,
+        });
+    }
+
+    /// A circular arc around `centre` from the direction `from` to the direction `to` (the
+    /// shorter way round), as a true arc.
+    pub fn arc(&mut self, centre: Vec2, radius: f32, from: Vec2, to: Vec2, stroke: Stroke) {
+        let start = from.y.atan2(from.x);
+        let sweep = from.perp_dot(to).atan2(from.dot(to));
+        let end = start + sweep;
+        let steps = 16;
+        let point = |k: usize| {
+            let a = start + sweep * k as f32 / steps as f32;
+            centre + radius * Vec2::new(a.cos(), a.sin())
+        };
+        for k in 0..steps {
+            self.segments
+                .push((point(k), point(k + 1), 0.5 * stroke.width));
+        }
+        let arc = Shape::Arc {
+            centre,
+            radius,
+            start,
+            end,
+        };
+        self.drawing.push(arc, None, Some(stroke));
+    }
+
+    /// Text with its layout box's `anchor` at `at`, not avoiding anything (captions, legends).
+    /// Returns the outline's bounds.
+    pub fn text(&mut self, text: &str, size: f32, at: Vec2, anchor: Anchor, colour: Rgba) -> Rect {
+        let outline = text_path(text, size, at.x, at.y, anchor).expect("text is not blank");
+        let bounds = outline.bounds();
+        let shape = Shape::Text {
+            text: text.into(),
+            outline,
+        };
+        self.drawing.push(shape, Some(colour), None);
+        self.boxes.push(bounds);
+        bounds
+    }
+
+    /// A centred caption line at height `v` (panel units), shrunk to fit the panel's width.
+    pub fn caption(&mut self, text: &str, size: f32, v: f32, colour: Rgba) -> Rect {
+        let room = 0.94 * self.panel.width;
+        let size = size.min(size * room / measure(text, size).width.max(1.0));
+        let centre = Vec2::new(self.panel.x0 + 0.5 * self.panel.width, self.panel.len(v));
+        self.text(text, size, centre, Anchor::Centre, colour)
+    }
+
+    /// A label near `near`, ideally in direction `towards` from it, at the first position (out
+    /// along `towards`, then turning either way in 15° steps, then further out) where its box
+    /// keeps `gap` pixels clear of every arrow, line and label so far and stays in the panel.
+    pub fn label(&mut self, text: &str, size: f32, near: Vec2, towards: Vec2, colour: Rgba) {
+        let m = measure(text, size);
+        let ink = m.ink.expect("label is not blank");
+        let half = Vec2::new(0.5 * ink.width(), 0.5 * ink.height());
+        let gap = 0.18 * size;
+        let towards = towards.normalize_or(Vec2::NEG_Y);
+        let mut chosen = None;
+        'search: for ring in 0..6 {
+            for turn in [
+                0, 1, -1, 2, -2, 3, -3, 4, -4, 5, -5, 6, -6, 7, -7, 8, -8, 12,
+            ] {
+                let dir = Vec2::from_angle(turn as f32 * 15f32.to_radians()).rotate(towards);
+                // Distance from `near` to the box's edge along `dir`, plus the gap.
+                let reach =
+                    (half.x * dir.x.abs() + half.y * dir.y.abs()) + gap * (1.5 + ring as f32);
+                let centre = near + dir * reach;
+                let rect = Rect::from_xywh(
+                    centre.x - half.x,
+                    centre.y - half.y,
+                    2.0 * half.x,
+                    2.0 * half.y,
+                );
+                if let Some(rect) = rect.filter(|r| self.is_clear(r, gap)) {
+                    chosen = Some(rect);
+                    break 'search;
+                }
+            }
+        }
+        let rect = chosen.unwrap_or_else(|| {
+            let c = near + towards * (half.length() + gap);
+            Rect::from_xywh(c.x - half.x, c.y - half.y, 2.0 * half.x, 2.0 * half.y).unwrap()
+        });
+        // Place the outline so its ink fills `rect`: the pen origin is offset by the ink box.
+        let (x, y) = (rect.left() - ink.left(), rect.top() - ink.top());
+        let outline =
+            text_path(text, size, x, y, Anchor::BaselineLeft).expect("label is not blank");
+        let bounds = outline.bounds();
+        self.boxes.push(bounds);
+        self.drawing.labels.push(LabelRecord {
+            text: text.into(),
+            bounds,
+        });
+        let shape = Shape::Text {
+            text: text.into(),
+            outline,
+        };
+        self.drawing.push(shape, Some(colour), None);
+    }
+
+    /// Whether `rect`, grown by `gap` (plus a pixel for the baseline's rounding), is inside the
+    /// panel and touches no recorded segment or box.
+    fn is_clear(&self, rect: &Rect, gap: f32) -> bool {
+        let grown = grow(rect, gap + 1.0);
+        let panel = self.panel.rect();
+        let inside = grown.left() >= panel.left()
+            && grown.right() <= panel.right()
+            && grown.top() >= panel.top()
+            && grown.bottom() <= panel.bottom();
+        inside
+            && self.boxes.iter().all(|b| !overlaps(&grown, b))
+            && self
+                .segments
+                .iter()
+                .all(|&(a, b, w)| segment_rect_distance(a, b, &grown) > w)
+    }
+}
+
+/// `rect` grown by `by` on every side.
+pub fn grow(rect: &Rect, by: f32) -> Rect {
+    Rect::from_ltrb(
+        rect.left() - by,
+        rect.top() - by,
+        rect.right() + by,
+        rect.bottom() + by,
+    )
+    .expect("growing keeps a rectangle valid")
+}
+
+/// Whether two rectangles share interior.
+pub fn overlaps(a: &Rect, b: &Rect) -> bool {
+    a.left() < b.right() && b.left() < a.right() && a.top() < b.bottom() && b.top() < a.bottom()
+}
+
+/// The distance from segment ab to the rectangle (0 if they touch or cross).
+pub fn segment_rect_distance(a: Vec2, b: Vec2, rect: &Rect) -> f32 {
+    let (lo, hi) = (
+        Vec2::new(rect.left(), rect.top()),
+        Vec2::new(rect.right(), rect.bottom()),
+    );
+    // Clip the segment to the rectangle (Liang–Barsky): any part inside means distance 0.
+    let d = b - a;
+    let (mut t0, mut t1) = (0.0f32, 1.0f32);
+    let mut inside = true;
+    for (p, q) in [
+        (-d.x, a.x - lo.x),
+        (d.x, hi.x - a.x),
+        (-d.y, a.y - lo.y),
+        (d.y, hi.y - a.y),
+    ] {
+        if p == 0.0 {
+            inside &= q >= 0.0;
+        } else if p < 0.0 {
+            t0 = t0.max(q / p);
+        } else {
+            t1 = t1.min(q / p);
+        }
+    }
+    if inside && t0 <= t1 {
+        return 0.0;
+    }
+    let to_rect = |p: Vec2| (p.clamp(lo, hi) - p).length();
+    let to_segment = |p: Vec2| {
+        let t = ((p - a).dot(d) / d.length_squared().max(f32::MIN_POSITIVE)).clamp(0.0, 1.0);
+        (a + t * d - p).length()
+    };
+    let corners = [lo, hi, Vec2::new(lo.x, hi.y), Vec2::new(hi.x, lo.y)];
+    let from_ends = to_rect(a).min(to_rect(b));
+    corners
+        .into_iter()
+        .map(to_segment)
+        .fold(from_ends, f32::min)
+}
+
+/// A tiny-skia path of an arc, as cubic Béziers of at most 90° each (radial error below
+/// 0.03 % of the radius).
+pub fn arc_path(builder: &mut PathBuilder, centre: Vec2, radius: f32, start: f32, end: f32) {
+    let pieces = ((end - start).abs() / std::f32::consts::FRAC_PI_2)
+        .ceil()
+        .max(1.0) as usize;
+    let step = (end - start) / pieces as f32;
+    let k = 4.0 / 3.0 * (step / 4.0).tan();
+    let at = |a: f32| centre + radius * Vec2::new(a.cos(), a.sin());
+    let tangent = |a: f32| radius * Vec2::new(-a.sin(), a.cos());
+    let p0 = at(start);
+    builder.move_to(p0.x, p0.y);
+    for i in 0..pieces {
+        let (a0, a1) = (start + step * i as f32, start + step * (i + 1) as f32);
+        let (c1, c2, p1) = (at(a0) + k * tangent(a0), at(a1) - k * tangent(a1), at(a1));
+        builder.cubic_to(c1.x, c1.y, c2.x, c2.y, p1.x, p1.y);
+    }
+}
+
+/// The tiny-skia path of a shape (`None` for text and images, drawn otherwise, or degenerate).
+pub fn shape_path(shape: &Shape) -> Option<Path> {
+    let mut builder = PathBuilder::new();
+    match shape {
+        Shape::Polyline { points, closed } => {
+            let (first, rest) = points.split_first()?;
+            builder.move_to(first.x, first.y);
+            for p in rest {
+                builder.line_to(p.x, p.y);
+            }
+            if *closed {
+                builder.close();
+            }
+        }
+        Shape::Arc {
+            centre,
+            radius,
+            start,
+            end,
+        } => arc_path(&mut builder, *centre, *radius, *start, *end),
+        Shape::Circle { centre, radius } => builder.push_circle(centre.x, centre.y, *radius),
+        Shape::Text { outline, .. } => return Some(outline.clone()),
+        Shape::Image { .. } => return None,
+    }
+    builder.finish()
+}
+
+fn paint(colour: Rgba) -> Paint<'static> {
+    let mut paint = Paint::default();
+    let [r, g, b, a] = colour;
+    paint.set_color_rgba8(r, g, b, a);
+    paint.anti_alias = true;
+    paint
+}
+
+/// Fills and strokes one item into `pixmap`.
+pub fn render_item(pixmap: &mut Pixmap, item: &Item) {
+    let identity = Transform::identity();
+    if let Shape::Image {
+        pixmap: image,
+        origin,
+    } = &item.shape
+    {
+        let paint = tiny_skia::PixmapPaint::default();
+        let (x, y) = (origin.x.round() as i32, origin.y.round() as i32);
+        pixmap.draw_pixmap(x, y, image.as_ref(), &paint, identity, None);
+        return;
+    }
+    let Some(path) = shape_path(&item.shape) else {
+        return;
+    };
+    if let Some(fill) = item.fill {
+        pixmap.fill_path(&path, &paint(fill), FillRule::Winding, identity, None);
+    }
+    if let Some(s) = item.stroke {
+        let stroke = tiny_skia::Stroke {
+            width: s.width,
+            line_cap: LineCap::Butt,
+            line_join: LineJoin::Round,
+            dash: s
+                .dash
+                .and_then(|[on, off]| StrokeDash::new(vec![on, off], 0.0)),
+            ..tiny_skia::Stroke::default()
+        };
+        pixmap.stroke_path(&path, &paint(s.colour), &stroke, identity, None);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn segment_rect_distance_cases() {
+        let r = Rect::from_ltrb(0.0, 0.0, 10.0, 10.0).unwrap();
+        let d = |a: (f32, f32), b: (f32, f32)| segment_rect_distance(a.into(), b.into(), &r);
+        assert_eq!(d((-5.0, 5.0), (15.0, 5.0)), 0.0); // crosses
+        assert_eq!(d((2.0, 2.0), (3.0, 3.0)), 0.0); // inside
+        assert!((d((12.0, -5.0), (12.0, 15.0)) - 2.0).abs() < 1e-6); // beside
+        assert!((d((13.0, 14.0), (20.0, 20.0)) - 5.0).abs() < 1e-5); // off the corner
+        // A diagonal passing the corner (10, 0) at distance √2/2·2.
+        assert!((d((10.0, -2.0), (12.0, 0.0)) - 2f32.sqrt()).abs() < 1e-5);
+    }
+
+    #[test]
+    fn arc_path_stays_on_the_circle() {
+        let mut b = PathBuilder::new();
+        arc_path(&mut b, Vec2::new(50.0, 50.0), 40.0, 0.3, 2.9);
+        let path = b.finish().unwrap();
+        for p in path.points() {
+            // End points lie on the circle; control points lie outside it, never inside.
+            assert!(p.distance(tiny_skia::Point::from_xy(50.0, 50.0)) >= 40.0 - 1e-3);
+        }
+        let last = path.points().last().unwrap();
+        assert!((last.x - (50.0 + 40.0 * 2.9f32.cos())).abs() < 1e-3);
+    }
+}
