@@ -48,7 +48,11 @@ fn escape(text: &str) -> String {
 
 /// The opening `<svg>` tag and, for an opaque background, a rectangle filling the view.
 fn header(width: u32, height: u32, dpi: f32, background: Background) -> String {
-    let inches = |px: u32| num(px as f32 / dpi);
+    // Six decimals, so the size a renderer derives from it scales the view by 1 ± 10⁻⁶.
+    let inches = |px: u32| {
+        let text = format!("{:.6}", px as f64 / dpi as f64);
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    };
     let mut out = format!(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" \
          xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"{}in\" height=\"{}in\" \
@@ -203,7 +207,7 @@ pub fn render(scene: &Scene) -> Result<String, Error> {
         "<defs><clipPath id=\"silhouette\"><polygon points=\"{}\"/></clipPath></defs>",
         outline.join(" ")
     );
-    out += "<g clip-path=\"url(#silhouette)\" stroke-width=\"0.5\" stroke-linejoin=\"round\">\n";
+    out += "<g clip-path=\"url(#silhouette)\" stroke-width=\"1\" stroke-linejoin=\"round\">\n";
     for t in 0..mesh.num_triangles() {
         // The colour flat shading gives the triangle: lit at its centroid with its face normal.
         let corners = mesh.corners(t);

@@ -179,10 +179,19 @@ pub fn angle_arc(c: &mut Canvas, f: &Frame, from: Vec3, to: Vec3, radius: f32, n
         width: p.len(0.006),
         dash: None,
     };
-    let r = p.len(radius);
+    // A narrow angle gets a larger arc, so the label fits inside the wedge beyond it.
+    let size = p.len(0.07);
+    let ink = crate::figure::text::measure(name, size)
+        .ink
+        .expect("name is not blank");
+    let room = 0.5 * ink.width().max(ink.height()) + 0.4 * size + p.len(0.011);
+    let half_angle = 0.5 * a.angle_to(b).abs();
+    let r = (room / half_angle.sin() - ink.height())
+        .min(p.len(0.6 * f.unit))
+        .max(p.len(radius));
     c.arc(centre, r, a, b, stroke);
     let bisector = (a + b).normalize_or(a.perp());
-    c.label(name, p.len(0.07), centre + r * bisector, bisector, INK);
+    c.label(name, size, centre + r * bisector, bisector, INK);
 }
 
 fn draw_panel(c: &mut Canvas, f: &Frame, g: &DiffuseGeometry) {
@@ -192,7 +201,8 @@ fn draw_panel(c: &mut Canvas, f: &Frame, g: &DiffuseGeometry) {
     let (n_tip, l_tip) = (f.project(g.normal), f.project(g.to_light));
     let width = p.len(0.011);
     let l_dir = (l_tip - point).normalize();
-    sun(c, l_tip + l_dir * p.len(0.055), p.len(0.026));
+    let r = p.len(0.026);
+    sun(c, l_tip + l_dir * 2.6 * r, r);
     // N a little wider than L, so both show where they coincide (θ = 0).
     c.arrow("N", point, n_tip, BLUE, 1.5 * width);
     c.arrow("L", point, l_tip, VERMILLION, width);

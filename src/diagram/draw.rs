@@ -197,6 +197,7 @@ impl<'a> Canvas<'a> {
     /// A label near `near`, ideally in direction `towards` from it, at the first position (out
     /// along `towards`, then turning either way in 15° steps, then further out) where its box
     /// keeps `gap` pixels clear of every arrow, line and label so far and stays in the panel.
+    /// Tests check the result; if nowhere is clear the label goes to the first position tried.
     pub fn label(&mut self, text: &str, size: f32, near: Vec2, towards: Vec2, colour: Rgba) {
         let m = measure(text, size);
         let ink = m.ink.expect("label is not blank");
@@ -204,10 +205,9 @@ impl<'a> Canvas<'a> {
         let gap = 0.18 * size;
         let towards = towards.normalize_or(Vec2::NEG_Y);
         let mut chosen = None;
-        'search: for ring in 0..6 {
-            for turn in [
-                0, 1, -1, 2, -2, 3, -3, 4, -4, 5, -5, 6, -6, 7, -7, 8, -8, 12,
-            ] {
+        let turns = (1..12).flat_map(|k| [k, -k]);
+        'search: for ring in 0..10 {
+            for turn in std::iter::once(0).chain(turns.clone()).chain([12]) {
                 let dir = Vec2::from_angle(turn as f32 * 15f32.to_radians()).rotate(towards);
                 // Distance from `near` to the box's edge along `dir`, plus the gap.
                 let reach =

@@ -174,7 +174,8 @@ fn draw_panel(c: &mut Canvas, f: &Frame, g: &SpecularGeometry) {
     let tips = [g.normal, g.to_light, g.reflection, g.to_viewer].map(|v| f.project(v));
     let [n_tip, l_tip, r_tip, v_tip] = tips;
     let dir = |tip: Vec2| (tip - point).normalize();
-    sun(c, l_tip + dir(l_tip) * p.len(0.055), p.len(0.026));
+    let r = p.len(0.026);
+    sun(c, l_tip + dir(l_tip) * 2.6 * r, r);
     eye(
         c,
         v_tip + dir(v_tip) * p.len(0.05),

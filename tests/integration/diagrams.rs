@@ -1,0 +1,378 @@
+//! Diagrams: the drawn geometry is the computed geometry, labels stay off the arrows, and the
+//! SVG renders (with resvg) like the PNG.
+
+use assert_cmd::Command;
+use glam::{Vec2, Vec3};
+use phong_figures::diagram::draw::{BLUE, VERMILLION, segment_rect_distance};
+use phong_figures::diagram::{self, Drawing, Options, Shape};
+use phong_figures::scene::Background;
+use phong_figures::shading::phong::{diffuse_factor, reflect, specular_factor};
+use phong_figures::tiny_skia::{Pixmap, Transform};
+use phong_figures::{Scene, ShadingMode};
+
+fn options(size: u32) -> Options {
+    Options {
+        size,
+        ..Options::default()
+    }
+}
+
+fn arrow<'a>(d: &'a Drawing, name: &str) -> &'a diagram::ArrowRecord {
+    d.arrows
+        .iter()
+        .find(|a| a.name == name)
+        .expect("arrow drawn")
+}
+
+fn texts(d: &Drawing) -> Vec<String> {
+    let text = |s: &Shape| match s {
+        Shape::Text { text, .. } => Some(text.clone()),
+        _ => None,
+    };
+    d.items.iter().filter_map(|i| text(&i.shape)).collect()
+}
+
+/// Whether pixel `q` is within 40 of `colour` in every channel and nearly opaque.
+fn is_colour(p: &Pixmap, q: Vec2, colour: [u8; 4]) -> bool {
+    let c = p.pixel(q.x as u32, q.y as u32).unwrap().demultiply();
+    let rgb = [c.red(), c.green(), c.blue()];
+    c.alpha() > 200 && rgb.iter().zip(colour).all(|(&a, b)| a.abs_diff(b) < 40)
+}
+
+/// How far along the ray from `tail` in direction `dir` the ink reaches (within `max`): the
+/// last pixel that is not the white background (by more than 24 in some channel).
+fn ink_reach(p: &Pixmap, tail: Vec2, dir: Vec2, max: f32) -> f32 {
+    let mut reach = 0.0;
+    let mut t = 0.0;
+    while t <= max {
+        let q = tail + t * dir;
+        let c = p.pixel(q.x as u32, q.y as u32).unwrap().demultiply();
+        if [c.red(), c.green(), c.blue()].iter().any(|&v| v < 231) {
+            reach = t;
+        }
+        t += 0.25;
+    }
+    reach
+}
+
+#[test]
+fn arrow_tips_are_the_projected_vectors() {
+    let size = 256;
+    // Not 90°: there L runs along the surface line, whose ink continues past the tip.
+    for theta in [0.0f32, 30.0, 45.0, 60.0, 120.0] {
+        let d = diagram::diffuse::figure(&[theta], &options(size)).unwrap();
+        let pixmap = d.to_pixmap().unwrap();
+        let t = theta.to_radians();
+        // L = (−sin θ, cos θ) in the diagram plane (y up), i.e. (−sin θ, −cos θ) on screen.
+        for (name, colour, v) in [
+            ("N", BLUE, Vec2::new(0.0, -1.0)),
+            ("L", VERMILLION, Vec2::new(-t.sin(), -t.cos())),
+        ] {
+            let a = arrow(&d, name);
+            let drawn = a.tip - a.tail;
+            // Unit vectors are drawn 0.4 panels long, 0.3 when the figure also reaches below.
+            let unit = if theta > 90.0 { 0.3 } else { 0.4 } * size as f32;
+            assert!(
+                (drawn - unit * v).length() < 1e-3,
+                "{name} at {theta}°: {drawn}"
+            );
+            // The shaft is the arrow's colour (at θ = 0 N lies under L)...
+            let hidden = name == "N" && theta == 0.0;
+            let mid = a.tail + 0.75 * unit * v; // beyond the θ arc, before the head
+            let c = pixmap.pixel(mid.x as u32, mid.y as u32).unwrap();
+            assert!(
+                hidden || is_colour(&pixmap, mid, colour),
+                "{name} at {theta}°: {c:?}"
+            );
+            // ...and the ink ends at the tip, the head's apex (sampled at pixel corners: 1 px).
+            let reach = ink_reach(&pixmap, a.tail, v, unit + 3.0);
+            assert!(
+                (reach - unit).abs() <= 1.0,
+                "{name} at {theta}°: ink to {reach}, tip {unit}"
+            );
+        }
+    }
+    // Specular: R is the shading code's reflect(−L, N), drawn at the same scale.
+    let d = diagram::specular::figure(45.0, 20.0, &[32.0], &options(size)).unwrap();
+    let l = Vec3::new(-(45f32.to_radians().sin()), 45f32.to_radians().cos(), 0.0);
+    let r = reflect(-l, Vec3::Y);
+    let a = arrow(&d, "R");
+    let expected = 0.4 * size as f32 * Vec2::new(r.x, -r.y);
+    assert!((a.tip - a.tail - expected).length() < 1e-3);
+}
+
+#[test]
+fn printed_factors_are_the_shading_codes_values() {
+    for theta in [0.0f32, 10.0, 45.0, 60.0, 90.0, 135.0] {
+        let d = diagram::diffuse::figure(&[theta], &options(160)).unwrap();
+        let t = theta.to_radians();
+        let l = Vec3::new(-t.sin(), t.cos(), 0.0);
+        let f = diffuse_factor(Vec3::Y, l);
+        let line = format!("diffuse = max(N·L, 0) = {}", diagram::format_factor(f));
+        assert!(
+            texts(&d).contains(&line),
+            "{theta}°: {:?} lacks {line}",
+            texts(&d)
+        );
+    }
+    assert!(
+        texts(&diagram::diffuse::figure(&[45.0], &options(160)).unwrap())
+            .contains(&"θ = 45°, N·L = 0.71".to_string())
+    );
+    for shininess in [1.0f32, 8.0, 32.0, 128.0] {
+        let d = diagram::specular::figure(30.0, 10.0, &[shininess], &options(160)).unwrap();
+        let (l, v) = (
+            Vec3::new(-0.5, 0.75f32.sqrt(), 0.0),
+            Vec3::new(10f32.to_radians().sin(), 10f32.to_radians().cos(), 0.0),
+        );
+        let f = specular_factor(Vec3::Y, l, v, shininess);
+        let value = format!("= {}", diagram::format_factor(f));
+        let found = texts(&d)
+            .iter()
+            .any(|s| s.starts_with("specular") && s.ends_with(&value));
+        assert!(
+            found,
+            "shininess {shininess}: {:?} lacks {value}",
+            texts(&d)
+        );
+    }
+}
+
+/// Every diagram the CLI can draw, over a spread of parameters.
+fn all_diagrams(size: u32) -> Vec<Drawing> {
+    let o = options(size);
+    let mut all = vec![
+        diagram::normals::figure(&o).unwrap(),
+        diagram::lights::figure(&o).unwrap(),
+        diagram::diffuse::figure(&[0.0, 45.0, 90.0], &o).unwrap(),
+    ];
+    let angles: Vec<f32> = (0..=12).map(|k| 15.0 * k as f32).collect();
+    for chunk in angles.chunks(4) {
+        all.push(diagram::diffuse::figure(chunk, &o).unwrap());
+    }
+    for (light, view) in [
+        (45.0, 20.0),
+        (10.0, 0.0),
+        (60.0, -30.0),
+        (30.0, 60.0),
+        (0.0, 0.0),
+    ] {
+        all.push(diagram::specular::figure(light, view, &[2.0, 32.0], &o).unwrap());
+    }
+    all
+}
+
+#[test]
+fn labels_do_not_overlap_arrows_or_each_other() {
+    for size in [160, 400] {
+        for d in all_diagrams(size) {
+            for (i, label) in d.labels.iter().enumerate() {
+                let b = label.bounds;
+                assert!(
+                    b.left() >= 0.0 && b.top() >= 0.0,
+                    "{} off the image",
+                    label.text
+                );
+                assert!(b.right() <= d.width as f32 && b.bottom() <= d.height as f32);
+                for a in &d.arrows {
+                    let gap = segment_rect_distance(a.tail, a.tip, &b) - a.half_width;
+                    assert!(
+                        gap > 0.5,
+                        "label {} touches arrow {} (gap {gap})",
+                        label.text,
+                        a.name
+                    );
+                }
+                for other in &d.labels[i + 1..] {
+                    let o = other.bounds;
+                    let apart = b.right() < o.left()
+                        || o.right() < b.left()
+                        || b.bottom() < o.top()
+                        || o.bottom() < b.top();
+                    assert!(apart, "labels {} and {} overlap", label.text, other.text);
+                }
+            }
+        }
+    }
+}
+
+/// Renders SVG text with resvg into a pixmap of the given size.
+fn resvg_render(svg: &str, width: u32, height: u32) -> Pixmap {
+    let tree = resvg::usvg::Tree::from_str(svg, &resvg::usvg::Options::default()).unwrap();
+    let mut pixmap = Pixmap::new(width, height).unwrap();
+    let (sx, sy) = (
+        width as f32 / tree.size().width(),
+        height as f32 / tree.size().height(),
+    );
+    resvg::render(&tree, Transform::from_scale(sx, sy), &mut pixmap.as_mut());
+    pixmap
+}
+
+/// The largest per-channel difference, and the fraction of pixels differing by more than 16.
+fn difference(a: &Pixmap, b: &Pixmap) -> (u8, f64) {
+    let pairs = a.data().chunks_exact(4).zip(b.data().chunks_exact(4));
+    let per_pixel: Vec<u8> = pairs
+        .map(|(p, q)| p.iter().zip(q).map(|(x, y)| x.abs_diff(*y)).max().unwrap())
+        .collect();
+    let over = per_pixel.iter().filter(|&&d| d > 16).count();
+    (
+        *per_pixel.iter().max().unwrap(),
+        over as f64 / per_pixel.len() as f64,
+    )
+}
+
+/// The largest difference of any channel's mean over `n`×`n` blocks.
+fn block_difference(a: &Pixmap, b: &Pixmap, n: u32) -> f32 {
+    let mean = |p: &Pixmap, bx: u32, by: u32, c: usize| {
+        let mut sum = 0.0;
+        for y in by * n..(by + 1) * n {
+            for x in bx * n..(bx + 1) * n {
+                sum += p.data()[4 * (y * p.width() + x) as usize + c] as f32;
+            }
+        }
+        sum / (n * n) as f32
+    };
+    let mut worst = 0.0f32;
+    for by in 0..a.height() / n {
+        for bx in 0..a.width() / n {
+            for c in 0..4 {
+                worst = worst.max((mean(a, bx, by, c) - mean(b, bx, by, c)).abs());
+            }
+        }
+    }
+    worst
+}
+
+#[test]
+fn svg_diagrams_render_like_the_png() {
+    for mut d in all_diagrams(160).into_iter().take(4) {
+        for background in [Background::default(), Background::Transparent] {
+            d.background = background;
+            let png = d.to_pixmap().unwrap();
+            let svg = phong_figures::svg::drawing(&d).unwrap();
+            let back = resvg_render(&svg, d.width, d.height);
+            let (max, over) = difference(&png, &back);
+            let blocks = block_difference(&png, &back, 4);
+            eprintln!(
+                "{}×{}: max {max}, {:.3}% over 16, 4×4 blocks max {blocks:.1}",
+                d.width,
+                d.height,
+                100.0 * over
+            );
+            // Same shapes, same rasteriser (tiny-skia): only arc-to-curve conversion and
+            // three-decimal coordinates differ.
+            assert!(
+                over < 0.002 && blocks < 12.0,
+                "max {max}, {:.4}% over 16",
+                100.0 * over
+            );
+        }
+    }
+}
+
+#[test]
+fn svg_renders_match_the_png_renders() {
+    for shading in [ShadingMode::Flat, ShadingMode::Phong] {
+        let scene = Scene {
+            size: 128,
+            vertices: 60,
+            shading,
+            ..Scene::default()
+        };
+        let png = phong_figures::render(&scene).unwrap();
+        let svg = phong_figures::svg::render(&scene).unwrap();
+        if shading == ShadingMode::Flat {
+            assert!(!svg.contains("<image"), "flat is written as polygons");
+            assert_eq!(
+                svg.matches("<polygon").count(),
+                phong_figures::triangulate::sphere_mesh(60)
+                    .unwrap()
+                    .num_triangles()
+                    + 1
+            );
+        }
+        let back = resvg_render(&svg, 128, 128);
+        let (max, over) = difference(&png, &back);
+        let blocks = block_difference(&png, &back, 8);
+        eprintln!(
+            "{shading:?}: max {max}, {:.3}% over 16, 8×8 blocks max {blocks:.1}",
+            100.0 * over
+        );
+        // Flat: along shared edges the SVG's anti-aliased polygons (with their 1 px seam strokes)
+        // give a pixel its neighbour's colour where the PNG's non-AA fill gave its own; averaged
+        // over 8×8 blocks the two agree closely. The silhouette is anti-aliased in both.
+        assert!(
+            over < 0.04,
+            "{shading:?}: max {max}, {:.3}% over 16",
+            100.0 * over
+        );
+        assert!(
+            blocks < 10.0,
+            "{shading:?}: 8×8 block means differ by {blocks}"
+        );
+        if shading == ShadingMode::Phong {
+            assert!(max <= 1, "the embedded raster is the PNG: max {max}");
+        }
+    }
+}
+
+fn phong_figures() -> Command {
+    Command::cargo_bin("phong-figures").unwrap()
+}
+
+#[test]
+fn diagram_command_writes_png_or_svg_with_the_dpi() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("d.png");
+    let args = ["diagram", "diffuse", "--angles", "0,45,90", "--size", "128"];
+    phong_figures()
+        .args(args)
+        .args(["--dpi", "150", "--background", "transparent", "-o"])
+        .arg(&png)
+        .assert()
+        .success();
+    let image = image::open(&png).unwrap().to_rgba8();
+    assert_eq!(image.dimensions(), (3 * 128, 128));
+    assert_eq!(image.get_pixel(1, 1).0[3], 0, "transparent background");
+    let reader = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&png).unwrap()))
+        .read_info()
+        .unwrap();
+    assert_eq!(reader.info().pixel_dims.unwrap().xppu, 5906);
+    let svg = dir.path().join("d.SVG");
+    phong_figures()
+        .args(args)
+        .args(["--dpi", "128", "-o"])
+        .arg(&svg)
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.contains("width=\"3in\" height=\"1in\"")
+            && text.contains("aria-label=\"θ = 45°, N·L = 0.71\"")
+    );
+}
+
+#[test]
+fn bad_diagram_input_is_refused_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("d.png");
+    for (args, flag) in [
+        (vec!["diffuse", "--angles", "0,200"], "--angles"),
+        (vec!["diffuse", "--size", "10"], "--size"),
+        (vec!["specular", "--shininess", "8,-1"], "--shininess"),
+        (vec!["specular", "--view-angle", "nan"], "--view-angle"),
+        (vec!["lights", "--dpi", "0"], "--dpi"),
+    ] {
+        let assert = phong_figures()
+            .arg("diagram")
+            .args(&args)
+            .arg("-o")
+            .arg(&out)
+            .assert()
+            .code(2);
+        let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+        assert_eq!(stderr.lines().count(), 1, "{stderr}");
+        assert!(stderr.contains(flag), "{args:?}: {stderr}");
+        assert!(!out.exists());
+    }
+}
