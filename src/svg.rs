@@ -208,11 +208,11 @@ pub fn render(scene: &Scene) -> Result<String, Error> {
         outline.join(" ")
     );
     out += "<g clip-path=\"url(#silhouette)\" stroke-width=\"1\" stroke-linejoin=\"round\">\n";
-    for t in 0..mesh.num_triangles() {
+    for (t, face_normal) in faces.iter().enumerate() {
         // The colour flat shading gives the triangle: lit at its centroid with its face normal.
         let corners = mesh.corners(t);
         let centroid = (corners[0] + corners[1] + corners[2]) / 3.0;
-        let colour = hex(shader.encode(shader.shade(centroid, faces[t])));
+        let colour = hex(shader.encode(shader.shade(centroid, *face_normal)));
         let points: Vec<String> = corners
             .iter()
             .map(|&c| {
