@@ -20,6 +20,7 @@ pub mod diffuse;
 pub mod draw;
 pub mod lights;
 pub mod normals;
+pub mod render;
 pub mod specular;
 
 use glam::Vec2;
@@ -258,7 +259,7 @@ impl Drawing {
             pixmap.fill(tiny_skia::Color::from_rgba8(r, g, b, 255));
         }
         for item in &self.items {
-            draw::render_item(&mut pixmap, item);
+            render::render_item(&mut pixmap, item);
         }
         Ok(pixmap)
     }
