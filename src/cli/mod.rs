@@ -2,6 +2,7 @@
 
 mod compare;
 mod config;
+mod diagram;
 mod figure_args;
 mod figure_run;
 mod render;
@@ -14,6 +15,7 @@ mod terms;
 use clap::{ArgMatches, Parser, Subcommand};
 use phong_figures::Error;
 
+pub use diagram::DiagramArgs;
 pub use render::RenderArgs;
 pub use scene_args::SceneArgs;
 
@@ -38,6 +40,8 @@ pub enum Command {
     Terms(terms::TermsArgs),
     /// One panel per shininess value (or per value of another material parameter).
     Sweep(sweep::SweepArgs),
+    /// A vector diagram of the lighting geometry: diffuse, specular, normals or lights.
+    Diagram(DiagramArgs),
 }
 
 /// Runs one subcommand; `matches` are the parsed arguments `cli` came from (they tell which
@@ -49,6 +53,7 @@ pub fn run(cli: Cli, matches: &ArgMatches) -> Result<(), Error> {
         Command::Compare(args) => compare::run(&args, sub),
         Command::Terms(args) => terms::run(&args, sub),
         Command::Sweep(args) => sweep::run(&args, sub),
+        Command::Diagram(args) => diagram::run(&args),
     }
 }
 

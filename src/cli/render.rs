@@ -22,7 +22,8 @@ pub struct RenderArgs {
     /// Scene file.
     #[command(flatten)]
     pub run: RunArgs,
-    /// The PNG file to write (written atomically: a failed run leaves any old file intact).
+    /// The file to write: PNG, or SVG if it ends in .svg (written atomically: a failed run
+    /// leaves any old file intact).
     #[arg(short, long, default_value = "figure.png")]
     pub output: PathBuf,
 }
@@ -42,6 +43,10 @@ pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
         return Ok(());
     }
     output::check_writable(&args.output)?;
+    if super::diagram::is_svg(&args.output) {
+        let svg = phong_figures::svg::render(&config.scene)?;
+        return output::write_atomic(&args.output, svg.as_bytes());
+    }
     let pixmap = render_panel(&config.scene, config.overlays)?;
     figure_run::write_png(&config, &pixmap, &args.output)
 }

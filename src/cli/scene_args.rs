@@ -159,7 +159,7 @@ pub fn parse_triple(text: &str) -> Result<Vec3, String> {
     }
 }
 
-fn parse_background(text: &str) -> Result<Background, String> {
+pub fn parse_background(text: &str) -> Result<Background, String> {
     if text.eq_ignore_ascii_case("transparent") {
         Ok(Background::Transparent)
     } else {

@@ -2,5 +2,6 @@
 
 mod accuracy;
 mod cli;
+mod diagrams;
 mod figures;
 mod raster;
