@@ -98,7 +98,9 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Error> {
     // Temporary files are private (0600); a figure gets the permissions of the file it replaces,
     // or the usual 0644 when it is new.
     if let Some(permissions) = target_permissions(path) {
-        file.as_file().set_permissions(permissions).map_err(io_error)?;
+        file.as_file()
+            .set_permissions(permissions)
+            .map_err(io_error)?;
     }
     file.as_file().sync_all().map_err(io_error)?;
     file.persist(path).map_err(|e| io_error(e.error))?;
