@@ -181,6 +181,122 @@ mod tests {
         }
     }
 
+    /// The specular factor of unit f32 inputs, computed independently in f64: R by reflection,
+    /// then max(V·R, 0)^n by `powf`, after renormalising the inputs in f64 (the f32 inputs are
+    /// unit only to within rounding, and at n = 10⁷ a length error of 6·10⁻⁸ in V·R alone would
+    /// move the factor by e^0.6).
+    fn specular_f64(n: Vec3, l: Vec3, v: Vec3, shininess: f64) -> f64 {
+        let (n, l, v) = (
+            n.as_dvec3().normalize(),
+            l.as_dvec3().normalize(),
+            v.as_dvec3().normalize(),
+        );
+        if n.dot(l) <= 0.0 {
+            return 0.0;
+        }
+        let r = -l + 2.0 * n.dot(l) * n;
+        v.dot(r).max(0.0).powf(shininess)
+    }
+
+    /// (N, L, V) with V at angle `off` from the mirror direction of L, built in f64 and rounded
+    /// to f32 once, as a renderer's inputs are.
+    fn off_mirror(incidence: f64, off: f64, tilt: f64) -> (Vec3, Vec3, Vec3) {
+        use glam::DVec3;
+        let n = DVec3::new(0.3, -0.2, 0.9).normalize();
+        let (u, w) = n.any_orthonormal_pair();
+        let l = n * incidence.cos() + u * incidence.sin();
+        let mirror = -l + 2.0 * n.dot(l) * n;
+        let axis = (w * tilt.cos() + mirror.cross(w).normalize() * tilt.sin()).normalize();
+        let axis = (axis - mirror * mirror.dot(axis)).normalize();
+        let v = mirror * off.cos() + axis * off.sin();
+        (n.as_vec3(), l.as_vec3(), v.as_vec3())
+    }
+
+    /// The worst absolute error of `factor` against [`specular_f64`] over viewers whose exact
+    /// factor spans [e^−12, 1], at many incidence angles.
+    fn worst_error(shininess: f64, factor: impl Fn(Vec3, Vec3, Vec3, f32) -> f32) -> f64 {
+        (0..4000)
+            .map(|k| {
+                let incidence = 0.05 + 1.45 * (k as f64 / 4000.0);
+                let exponent = 12.0 * ((k * 7919 % 4000) as f64 / 4000.0);
+                let off = (2.0 * exponent / shininess).sqrt().min(1.5);
+                let (n, l, v) = off_mirror(incidence, off, k as f64);
+                (factor(n, l, v, shininess as f32) as f64 - specular_f64(n, l, v, shininess)).abs()
+            })
+            .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn specular_lobe_is_accurate_in_f32_up_to_shininess_1e7() {
+        // Within a quarter of an 8-bit level (0.25/255 ≈ 10⁻³) of the f64 reference everywhere.
+        // Measured worst errors: 3.5·10⁻⁶ at n = 10³, 3.4·10⁻⁵ at 10⁵, 3.4·10⁻⁴ at 10⁷.
+        for shininess in [0.5, 1.0, 32.0, 1e3, 1e5, 1e6, 1e7] {
+            let worst = worst_error(shininess, specular_factor);
+            assert!(worst < 1e-3, "shininess {shininess}: error {worst:e}");
+        }
+    }
+
+    #[test]
+    fn naive_powf_fails_where_the_stable_form_does_not() {
+        // The oracle can tell: `powf(V·R, n)` in f32 is off by more than an 8-bit level at
+        // n = 10⁵ and is garbage (V·R rounds to 1 or just above) at 10⁷.
+        let naive = |n: Vec3, l: Vec3, v: Vec3, s: f32| {
+            if n.dot(l) <= 0.0 {
+                return 0.0;
+            }
+            v.dot(reflect(-l, n)).max(0.0).powf(s)
+        };
+        assert!(worst_error(1e5, naive) > 4e-3);
+        assert!(worst_error(1e7, naive) > 0.1);
+    }
+
+    #[test]
+    fn half_width_of_the_lobe_matches_the_prediction() {
+        // V·R = cos δ, so the factor is 1/2 at δ½ = acos(2^(−1/n)) ≈ √(2 ln 2 / n). Find δ½ of
+        // the f32 lobe by bisection and compare it with the f64 prediction.
+        for shininess in [1e3f64, 1e5, 1e7] {
+            let predicted = 2f64.powf(-1.0 / shininess).acos();
+            assert!((predicted / (2.0 * 2f64.ln() / shininess).sqrt() - 1.0).abs() < 1e-3);
+            let at = |off: f64| {
+                let (n, l, v) = off_mirror(0.7, off, 0.3);
+                specular_factor(n, l, v, shininess as f32) as f64
+            };
+            let (mut lo, mut hi) = (0.0, 4.0 * predicted);
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if at(mid) > 0.5 { lo = mid } else { hi = mid }
+            }
+            let measured = 0.5 * (lo + hi);
+            assert!(
+                (measured / predicted - 1.0).abs() < 2e-3,
+                "shininess {shininess}: δ½ {measured:e} vs predicted {predicted:e}"
+            );
+            assert!(at(0.0) > 0.999, "shininess {shininess}: peak {}", at(0.0));
+        }
+    }
+
+    #[test]
+    fn specular_is_finite_for_degenerate_geometry() {
+        // Light tangent to the surface, light along the normal, viewer opposite the mirror ray,
+        // viewer tangent: each gives a finite factor in [0, 1].
+        let n = Vec3::Z;
+        let cases = [
+            (Vec3::X, Vec3::Z),
+            (Vec3::Z, Vec3::Z),
+            (Vec3::Z, -Vec3::Z),
+            (at_angle(30.0), Vec3::Y),
+            (at_angle(89.999), at_angle(-89.999)),
+        ];
+        for (l, v) in cases {
+            for shininess in [0.0, 0.5, 1.0, 1e7] {
+                let f = specular_factor(n, l, v, shininess);
+                assert!((0.0..=1.0).contains(&f), "{l} {v} {shininess}: {f}");
+            }
+        }
+        // Tangent light: N·L = 0 is unlit, so no highlight even on the mirror ray.
+        assert_eq!(specular_factor(n, Vec3::X, -Vec3::X, 1.0), 0.0);
+    }
+
     #[test]
     fn frag_colour_sums_the_terms_times_the_object_colour() {
         let lighting = Lighting {
