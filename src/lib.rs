@@ -40,6 +40,7 @@ pub mod output;
 pub mod raster;
 pub mod scene;
 pub mod shading;
+pub mod transform;
 pub mod triangulate;
 
 use std::time::{Duration, Instant};
