@@ -7,6 +7,7 @@
 use glam::{Vec2, Vec3};
 
 use crate::Error;
+use crate::shading::ToneMap;
 
 /// How a surface's colour is computed across each triangle (the lecture's "flat" vs "Phong
 /// shading", plus Gouraud and an exact reference).
@@ -137,6 +138,9 @@ pub struct Scene {
     /// Compute in linear light (colours are read as sRGB, decoded, lit, and encoded back), instead
     /// of the lecture's shader arithmetic on the stored values.
     pub linear: bool,
+    /// How shaded values above 1 are brought into range (clamped by default, as the lecture's
+    /// shader does).
+    pub tone: ToneMap,
 }
 
 impl Default for Scene {
@@ -151,6 +155,7 @@ impl Default for Scene {
             background: Background::default(),
             dpi: 300.0,
             linear: false,
+            tone: ToneMap::Clamp,
         }
     }
 }

@@ -3,6 +3,7 @@
 use clap::{Args, ValueEnum};
 use glam::Vec3;
 use phong_figures::output::PngCompression;
+use phong_figures::shading::ToneMap;
 use phong_figures::{Background, DirectionalLight, Material, Scene, ShadingMode};
 
 /// The scene and lighting flags shared by every figure.
@@ -50,6 +51,10 @@ pub struct SceneArgs {
     /// Light in linear space: read colours as sRGB, decode, light, encode back to sRGB.
     #[arg(long)]
     pub linear: bool,
+    /// Values above 1: clamp (the lecture's shader) or reinhard (compressed so the brightest
+    /// possible value is white and nothing clips).
+    #[arg(long, value_enum, default_value_t = Tone::Clamp)]
+    pub tone: Tone,
     /// PNG compression: fast (drafts), balanced, best (smallest files).
     #[arg(long, value_enum, default_value_t = Png::Balanced)]
     pub png: Png,
@@ -66,6 +71,24 @@ pub enum Shading {
     Phong,
     /// The exact sphere normal per pixel (the reference).
     Analytic,
+}
+
+/// `--tone`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Tone {
+    /// clamp(c, 0, 1), as the lecture's shader writes it.
+    Clamp,
+    /// Reinhard with the frame's largest possible value as white.
+    Reinhard,
+}
+
+impl From<Tone> for ToneMap {
+    fn from(tone: Tone) -> Self {
+        match tone {
+            Tone::Clamp => ToneMap::Clamp,
+            Tone::Reinhard => ToneMap::Reinhard,
+        }
+    }
 }
 
 /// `--png`.
@@ -122,6 +145,7 @@ impl SceneArgs {
             background: self.background,
             dpi: self.dpi,
             linear: self.linear,
+            tone: self.tone.into(),
         }
     }
 }

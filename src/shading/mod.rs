@@ -2,10 +2,12 @@
 //! triangle ([`ShadingMode`](crate::ShadingMode)), plus the final encoding to 8-bit values.
 
 pub mod phong;
+pub mod tone;
 
 use glam::{Vec2, Vec3};
 
 pub use phong::{Lighting, PhongTerms};
+pub use tone::ToneMap;
 
 use crate::scene::Scene;
 
@@ -19,6 +21,10 @@ pub struct Shader {
     pub viewer: Option<Vec3>,
     /// Whether the arithmetic happens in linear light (and the result is sRGB-encoded).
     pub linear: bool,
+    /// How values above 1 are brought into range.
+    pub tone: ToneMap,
+    /// The largest value the frame can produce, for [`ToneMap::Reinhard`].
+    pub white: f32,
 }
 
 impl Shader {
@@ -32,11 +38,12 @@ impl Shader {
             }
         };
         let m = &scene.material;
+        let (light_colour, object_colour) = (decode(scene.light.colour), decode(m.colour));
         Shader {
             lighting: Lighting {
                 to_light: scene.light.to_light(),
-                light_colour: decode(scene.light.colour),
-                object_colour: decode(m.colour),
+                light_colour,
+                object_colour,
                 ambient_strength: m.ambient,
                 diffuse_strength: m.diffuse,
                 specular_strength: m.specular,
@@ -44,6 +51,12 @@ impl Shader {
             },
             viewer: scene.viewer,
             linear: scene.linear,
+            tone: scene.tone,
+            white: tone::white_point(
+                object_colour,
+                light_colour,
+                m.ambient + m.diffuse + m.specular,
+            ),
         }
     }
 
@@ -60,10 +73,10 @@ impl Shader {
         self.lighting.frag_colour(normal, self.to_viewer(position))
     }
 
-    /// The 8-bit output of a shaded value: clamped to [0, 1] and written as round(255·c), after
-    /// sRGB encoding in linear mode.
+    /// The 8-bit output of a shaded value: brought into [0, 1] by the tone map (by default
+    /// clamped) and written as round(255·c), after sRGB encoding in linear mode.
     pub fn encode(&self, colour: Vec3) -> [u8; 3] {
-        let c = colour.clamp(Vec3::ZERO, Vec3::ONE);
+        let c = self.tone.apply(colour, self.white);
         let c = if self.linear {
             c.map(linear_to_srgb)
         } else {
