@@ -2,4 +2,6 @@
 
 mod accuracy;
 mod cli;
+mod highlight;
 mod raster;
+mod reference;
