@@ -177,16 +177,7 @@ impl Scene {
     /// Checks every parameter before any work is done, so bad input fails fast with a message that
     /// names the flag, the value and what is allowed.
     pub fn validate(&self) -> Result<(), Error> {
-        let max = max_size();
-        if self.size == 0 || self.size > max {
-            return Err(Error::invalid(
-                "size",
-                self.size,
-                format!(
-                    "must be between 1 and {max} pixels (the largest image that fits in the available memory at {BYTES_PER_PIXEL} bytes per pixel)"
-                ),
-            ));
-        }
+        validate_size(self.size, max_size())?;
         if self.vertices < MIN_VERTICES || self.vertices > MAX_VERTICES {
             return Err(Error::invalid(
                 "vertices",
@@ -251,6 +242,20 @@ impl Scene {
         }
         Ok(())
     }
+}
+
+/// The `--size` check against a given maximum (normally [`max_size`]): 1 to `max` pixels.
+pub fn validate_size(size: u32, max: u32) -> Result<(), Error> {
+    if size == 0 || size > max {
+        return Err(Error::invalid(
+            "size",
+            size,
+            format!(
+                "must be between 1 and {max} pixels (the largest image that fits in the available memory at {BYTES_PER_PIXEL} bytes per pixel)"
+            ),
+        ));
+    }
+    Ok(())
 }
 
 fn triple(v: Vec3) -> String {

@@ -7,7 +7,7 @@
 
 use std::collections::HashMap;
 
-use glam::{DVec2, Vec3};
+use glam::{DVec2, I64Vec2, Vec3};
 use spade::{DelaunayTriangulation, Point2, Triangulation};
 
 use crate::Error;
@@ -127,13 +127,7 @@ pub fn sphere_mesh(vertices: u32) -> Result<Mesh, Error> {
 /// input. A triangle that still rounds to zero projected area in f32 after lifting is dropped:
 /// it covers no pixel centre at any image size allowed.
 pub fn triangulate(points: &[DVec2], lift: impl Fn(DVec2) -> Vec3) -> Result<Mesh, Error> {
-    let mut seen = std::collections::HashSet::with_capacity(points.len());
-    let input: Vec<Point2<f64>> = points
-        .iter()
-        .filter(|p| p.is_finite())
-        .filter(|p| seen.insert((**p / MERGE_DISTANCE).round().as_i64vec2().to_array()))
-        .map(|p| Point2::new(p.x, p.y))
-        .collect();
+    let input = merge_near_duplicates(points);
     let delaunay = DelaunayTriangulation::<Point2<f64>>::bulk_load_stable(input).map_err(|e| {
         Error::invalid(
             "vertices",
@@ -170,6 +164,29 @@ pub fn triangulate(points: &[DVec2], lift: impl Fn(DVec2) -> Vec3) -> Result<Mes
         triangles,
         silhouette,
     })
+}
+
+/// The finite points, keeping the first of any that lie within [`MERGE_DISTANCE`] of each other.
+/// Kept points are binned in cells of that size, so a near-duplicate is found in its own cell or
+/// one of the eight around it (a point just across a cell boundary included).
+fn merge_near_duplicates(points: &[DVec2]) -> Vec<Point2<f64>> {
+    let cell = |p: DVec2| (p / MERGE_DISTANCE).floor().as_i64vec2();
+    let mut kept: HashMap<I64Vec2, Vec<DVec2>> = HashMap::with_capacity(points.len());
+    let mut merged = Vec::with_capacity(points.len());
+    for &p in points.iter().filter(|p| p.is_finite()) {
+        let c = cell(p);
+        let near = (-1..=1).any(|dx| {
+            (-1..=1).any(|dy| {
+                kept.get(&(c + I64Vec2::new(dx, dy)))
+                    .is_some_and(|cell| cell.iter().any(|q| q.distance(p) < MERGE_DISTANCE))
+            })
+        });
+        if !near {
+            kept.entry(c).or_default().push(p);
+            merged.push(Point2::new(p.x, p.y));
+        }
+    }
+    merged
 }
 
 /// The edges that belong to exactly one triangle, in a deterministic order.

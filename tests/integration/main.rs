@@ -2,6 +2,7 @@
 
 mod accuracy;
 mod cli;
+mod edges;
 mod highlight;
 mod raster;
 mod reference;
