@@ -5,8 +5,8 @@ use glam::{DVec2, Vec3};
 use phong_figures::geometry::sphere;
 use phong_figures::normals::{face_normals, vertex_normals};
 use phong_figures::scene::max_size;
-use phong_figures::triangulate::{Mesh, triangulate};
-use phong_figures::{Background, Error, Scene, ShadingMode, render};
+use phong_figures::triangulate::triangulate;
+use phong_figures::{Error, Scene, ShadingMode, render};
 
 use crate::reference::{pixel_xy, worst_difference};
 

@@ -3,6 +3,7 @@
 mod accuracy;
 mod cli;
 mod edges;
+mod grazing;
 mod highlight;
 mod raster;
 mod reference;
