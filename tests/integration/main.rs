@@ -5,5 +5,6 @@ mod cli;
 mod edges;
 mod grazing;
 mod highlight;
+mod properties;
 mod raster;
 mod reference;
