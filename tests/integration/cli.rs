@@ -99,6 +99,34 @@ fn bad_input_is_refused_with_one_line_naming_the_flag() {
     refused(&["--viewer", "0,0,0.5"], "--viewer");
     refused(&["--shading", "toon"], "--shading");
     refused(&["--dpi", "0"], "--dpi");
+    // The extremes: a viewer on the surface, at the centre, one past the largest size.
+    refused(&["--viewer", "0,0,1"], "--viewer");
+    refused(&["--viewer", "0.6,0.8,0"], "--viewer");
+    refused(&["--viewer", "0,0,0"], "--viewer");
+    refused(&["--size", "32769"], "--size");
+    refused(&["--tone", "filmic"], "--tone");
+}
+
+#[test]
+fn tone_reinhard_is_accepted_and_clamp_is_the_default() {
+    let dir = tempfile::tempdir().unwrap();
+    let [a, b, c] = ["default.png", "clamp.png", "reinhard.png"].map(|n| dir.path().join(n));
+    for (out, extra) in [
+        (&a, vec![]),
+        (&b, vec!["--tone", "clamp"]),
+        (&c, vec!["--tone", "reinhard"]),
+    ] {
+        phong_figures()
+            .args(["render", "--size", "48", "--colour", "1,1,1"])
+            .args(extra)
+            .arg("-o")
+            .arg(out)
+            .assert()
+            .success();
+    }
+    let read = |p: &std::path::Path| std::fs::read(p).unwrap();
+    assert_eq!(read(&a), read(&b));
+    assert_ne!(read(&a), read(&c));
 }
 
 #[test]
