@@ -1,7 +1,11 @@
 //! From normals to colours: the lecture's lighting ([`phong`]) and how it is applied across a
 //! triangle ([`ShadingMode`](crate::ShadingMode)), plus the final encoding to 8-bit values.
 
+pub mod blinn;
+pub mod light_syntax;
+pub mod lights;
 pub mod phong;
+pub mod sun;
 pub mod tone;
 
 use glam::{Vec2, Vec3};

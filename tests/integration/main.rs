@@ -3,6 +3,7 @@
 mod accuracy;
 mod cli;
 mod edges;
+mod figures;
 mod grazing;
 mod highlight;
 mod properties;
