@@ -42,6 +42,7 @@ pub mod raster;
 pub mod scene;
 pub mod shading;
 pub mod svg;
+pub mod transform;
 pub mod triangulate;
 
 use std::time::{Duration, Instant};

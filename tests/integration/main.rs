@@ -3,5 +3,10 @@
 mod accuracy;
 mod cli;
 mod diagrams;
+mod edges;
 mod figures;
+mod grazing;
+mod highlight;
+mod properties;
 mod raster;
+mod reference;
