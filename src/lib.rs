@@ -157,14 +157,14 @@ pub fn draw_mesh(
     let camera = scene.camera();
     match scene.shading {
         ShadingMode::Flat => {
-            let colours: Vec<[u8; 3]> = (0..mesh.num_triangles())
+            let colours: Vec<glam::Vec3> = (0..mesh.num_triangles())
                 .map(|t| {
                     let [a, b, c] = mesh.corners(t);
                     let centroid = (a + b + c) / 3.0;
-                    shader.encode(shader.shade(centroid, face_normals[t]))
+                    shader.shade(centroid, face_normals[t])
                 })
                 .collect();
-            raster::draw_flat(pixmap, camera, mesh, &colours);
+            raster::draw_flat(pixmap, camera, mesh, &colours, shader);
         }
         ShadingMode::Gouraud => {
             let colours: Vec<glam::Vec3> = mesh

@@ -11,19 +11,27 @@
 //! (flat) or with the edge's attributes carried radially outward (Gouraud, Phong). Skirts lie between rays
 //! from the centre, so they tile the fringe without overlapping each other.
 
+pub mod modes;
 pub mod per_pixel;
 
 use glam::{Vec2, Vec3};
-use tiny_skia::{FillRule, Mask, Paint, PathBuilder, Pixmap, Transform};
+use rayon::prelude::*;
+use tiny_skia::{FillRule, Mask, PathBuilder, Pixmap, Transform};
 
 use crate::Error;
 use crate::scene::{Background, Camera};
 use crate::shading::{Shader, analytic_sphere_normal};
 use crate::triangulate::Mesh;
-use per_pixel::{Planes, Target, fill_triangle};
+pub use modes::{FlatProgram, GouraudProgram, PhongProgram, PixelProgram};
+use per_pixel::{Target, covered_pixels, fill_triangle};
 
 /// How far the skirts reach beyond the silhouette, in pixels: more than the anti-aliasing fringe.
 pub const SKIRT_PIXELS: f32 = 1.5;
+
+/// Rows per band of the parallel passes. Bands, not threads, divide the work, and every pixel's
+/// colour depends only on its own position and triangle, so the image is the same byte for byte
+/// on any number of threads.
+pub const BAND_ROWS: u32 = 16;
 
 /// A new, fully transparent image of the camera's size.
 pub fn new_pixmap(camera: Camera) -> Result<Pixmap, Error> {
@@ -31,74 +39,115 @@ pub fn new_pixmap(camera: Camera) -> Result<Pixmap, Error> {
         .ok_or_else(|| Error::invalid("size", camera.size, "the image could not be allocated"))
 }
 
-fn target(pixmap: &mut Pixmap) -> Target<'_> {
-    let (width, height) = (pixmap.width(), pixmap.height());
-    Target {
-        data: pixmap.data_mut(),
-        width,
-        height,
-    }
-}
-
-/// The triangles' corners in screen pixels.
-fn screen_corners(camera: Camera, mesh: &Mesh, t: usize) -> [Vec2; 3] {
-    mesh.corners(t).map(|p| camera.project(p))
-}
-
-/// The skirt beyond each silhouette edge, as two screen triangles, with the mesh triangle it
-/// continues and, for each of the skirt triangle's corners, the mesh vertex whose attributes it
-/// carries: the outer corners copy their edge vertex, so attributes run radially outward unchanged
-/// (extrapolating a sliver's gradient would overshoot).
-fn skirts(camera: Camera, mesh: &Mesh) -> impl Iterator<Item = ([Vec2; 3], usize, [u32; 3])> + '_ {
-    let reach = 1.0 + SKIRT_PIXELS / camera.scale();
-    mesh.silhouette.iter().flat_map(move |edge| {
-        let [va, vb] = edge.vertices;
-        let [a, b] = edge.vertices.map(|v| mesh.positions[v as usize]);
-        let (a_out, b_out) = (a * reach, b * reach);
-        let [a, b, a_out, b_out] = [a, b, a_out, b_out].map(|p| camera.project(p));
-        let t = edge.triangle as usize;
-        [
-            ([a, b, b_out], t, [va, vb, vb]),
-            ([a, b_out, a_out], t, [va, vb, va]),
-        ]
-    })
+/// One screen triangle the per-pixel pass fills: a mesh triangle, or half a skirt beyond a
+/// silhouette edge.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Region {
+    /// Corners in screen pixels.
+    pub corners: [Vec2; 3],
+    /// The mesh triangle whose colour or attributes it shows.
+    pub triangle: usize,
+    /// For each corner, the mesh vertex whose attributes it carries.
+    pub carriers: [u32; 3],
 }
 
 /// Every region the per-pixel pass fills: each triangle with its own corners, then the skirts.
-/// Yields the screen triangle and the mesh vertex whose attributes each corner carries.
-fn regions(camera: Camera, mesh: &Mesh) -> impl Iterator<Item = ([Vec2; 3], usize, [u32; 3])> + '_ {
-    (0..mesh.num_triangles())
-        .map(move |t| (screen_corners(camera, mesh, t), t, mesh.triangles[t]))
-        .chain(skirts(camera, mesh))
+///
+/// A skirt continues its triangle across a silhouette edge as two screen triangles; their outer
+/// corners copy their edge vertex, so attributes run radially outward unchanged (extrapolating a
+/// sliver's gradient would overshoot).
+pub fn regions(camera: Camera, mesh: &Mesh) -> Vec<Region> {
+    let triangles = (0..mesh.num_triangles()).map(|t| Region {
+        corners: mesh.corners(t).map(|p| camera.project(p)),
+        triangle: t,
+        carriers: mesh.triangles[t],
+    });
+    let reach = 1.0 + SKIRT_PIXELS / camera.scale();
+    let skirts = mesh.silhouette.iter().flat_map(|edge| {
+        let [va, vb] = edge.vertices;
+        let [a, b] = edge.vertices.map(|v| mesh.positions[v as usize]);
+        let [a, b, a_out, b_out] = [a, b, a * reach, b * reach].map(|p| camera.project(p));
+        let triangle = edge.triangle as usize;
+        [
+            ([a, b, b_out], [va, vb, vb]),
+            ([a, b_out, a_out], [va, vb, va]),
+        ]
+        .map(|(corners, carriers)| Region {
+            corners,
+            triangle,
+            carriers,
+        })
+    });
+    triangles.chain(skirts).collect()
 }
 
-/// Flat shading: one tiny-skia path fill per triangle, in that triangle's colour.
-pub fn draw_flat(pixmap: &mut Pixmap, camera: Camera, mesh: &Mesh, colours: &[[u8; 3]]) {
-    let mut paint = Paint {
-        anti_alias: false,
-        ..Paint::default()
-    };
-    let mut builder = PathBuilder::new();
-    for (corners, t, _) in regions(camera, mesh) {
-        builder.move_to(corners[0].x, corners[0].y);
-        builder.line_to(corners[1].x, corners[1].y);
-        builder.line_to(corners[2].x, corners[2].y);
-        builder.close();
-        let Some(path) = builder.finish() else {
-            builder = PathBuilder::new();
-            continue;
-        };
-        let [r, g, b] = colours[t];
-        paint.set_color_rgba8(r, g, b, 255);
-        pixmap.fill_path(
-            &path,
-            &paint,
-            FillRule::Winding,
-            Transform::identity(),
-            None,
-        );
-        builder = path.clear();
+/// For each band of [`BAND_ROWS`] rows, the regions that reach into it, in region order.
+fn bin_by_band(regions: &[Region], height: u32) -> Vec<Vec<u32>> {
+    let bands = height.div_ceil(BAND_ROWS) as usize;
+    let mut bins = vec![Vec::new(); bands];
+    for (index, region) in regions.iter().enumerate() {
+        let ys = region.corners.map(|c| c.y);
+        let top = ys.iter().copied().fold(f32::INFINITY, f32::min).floor().max(0.0) as usize;
+        let bottom = ys.iter().copied().fold(f32::NEG_INFINITY, f32::max).ceil().max(0.0) as usize;
+        let (first, last) = (top / BAND_ROWS as usize, bottom / BAND_ROWS as usize);
+        for bin in &mut bins[first.min(bands)..(last + 1).min(bands)] {
+            bin.push(index as u32);
+        }
     }
+    bins
+}
+
+/// Runs `draw` on every band of the pixmap, in parallel on the current rayon pool.
+fn for_each_band(pixmap: &mut Pixmap, draw: impl Fn(usize, &mut Target<'_>) + Sync) {
+    let (width, height) = (pixmap.width(), pixmap.height());
+    let band_bytes = 4 * (width * BAND_ROWS) as usize;
+    pixmap
+        .data_mut()
+        .par_chunks_mut(band_bytes)
+        .enumerate()
+        .for_each(|(band, data)| {
+            let first = band as u32 * BAND_ROWS;
+            let mut target = Target {
+                data,
+                width,
+                rows: first..(first + BAND_ROWS).min(height),
+            };
+            draw(band, &mut target);
+        });
+}
+
+/// Fills every region with the 8-bit colours a mode's [`PixelProgram`] gives, band by band in
+/// parallel.
+pub fn draw<P: PixelProgram>(pixmap: &mut Pixmap, regions: &[Region], program: &P) {
+    let bins = bin_by_band(regions, pixmap.height());
+    for_each_band(pixmap, |band, target| {
+        for &index in &bins[band] {
+            let region = &regions[index as usize];
+            if let Some(setup) = program.setup(region) {
+                fill_triangle(target, region.corners, |i, j| program.pixel(&setup, i, j));
+            }
+        }
+    });
+}
+
+/// The colours a [`PixelProgram`] gives before clamping and quantisation, one per pixel, row-major
+/// (NaN where no region covers the pixel): for measuring errors in float.
+pub fn shade_float<P: PixelProgram>(camera: Camera, regions: &[Region], program: &P) -> Vec<Vec3> {
+    let size = camera.size;
+    let mut out = vec![Vec3::NAN; (size * size) as usize];
+    for region in regions {
+        if let Some(setup) = program.setup(region) {
+            covered_pixels(region.corners, size, 0..size, |i, j| {
+                out[(j * size + i) as usize] = program.colour(&setup, i, j);
+            });
+        }
+    }
+    out
+}
+
+/// Flat shading: one colour per triangle (unclamped, as [`Shader::shade`] gives it).
+pub fn draw_flat(pixmap: &mut Pixmap, camera: Camera, mesh: &Mesh, colours: &[Vec3], shader: &Shader) {
+    draw(pixmap, &regions(camera, mesh), &FlatProgram::new(colours, shader));
 }
 
 /// Gouraud shading: colours computed at the vertices (before clamping) and interpolated across
@@ -110,18 +159,11 @@ pub fn draw_gouraud(
     vertex_colours: &[Vec3],
     shader: &Shader,
 ) {
-    let mut target = target(pixmap);
-    let rows = 0..camera.size;
-    for (region, _, carriers) in regions(camera, mesh) {
-        let values = carriers.map(|v| vertex_colours[v as usize].to_array());
-        let Some(planes) = Planes::new(region, values) else {
-            continue;
-        };
-        fill_triangle(&mut target, region, rows.clone(), |i, j| {
-            let p = Vec2::new(i as f32 + 0.5, j as f32 + 0.5);
-            shader.encode(Vec3::from_array(planes.at(p)))
-        });
-    }
+    let program = GouraudProgram {
+        vertex_colours,
+        shader,
+    };
+    draw(pixmap, &regions(camera, mesh), &program);
 }
 
 /// Phong shading: the averaged vertex normals (and the depth) interpolated across each triangle,
@@ -133,40 +175,39 @@ pub fn draw_phong(
     vertex_normals: &[Vec3],
     shader: &Shader,
 ) {
-    let mut target = target(pixmap);
-    let rows = 0..camera.size;
-    for (region, _, carriers) in regions(camera, mesh) {
-        let values = carriers.map(|v| {
-            let n = vertex_normals[v as usize];
-            [n.x, n.y, n.z, mesh.positions[v as usize].z]
-        });
-        let Some(planes) = Planes::new(region, values) else {
-            continue;
-        };
-        fill_triangle(&mut target, region, rows.clone(), |i, j| {
-            let [nx, ny, nz, z] = planes.at(Vec2::new(i as f32 + 0.5, j as f32 + 0.5));
-            let normal = Vec3::new(nx, ny, nz).normalize_or(Vec3::Z);
-            let position = camera.pixel_centre(i, j).extend(z);
-            shader.encode(shader.shade(position, normal))
-        });
-    }
+    let program = PhongProgram {
+        camera,
+        mesh,
+        vertex_normals,
+        shader,
+    };
+    draw(pixmap, &regions(camera, mesh), &program);
+}
+
+/// The analytic reference's colour at pixel (i, j) before clamping: the exact sphere normal.
+pub fn analytic_colour(camera: Camera, shader: &Shader, i: u32, j: u32) -> Vec3 {
+    let normal = analytic_sphere_normal(camera.pixel_centre(i, j));
+    let position = normal; // on the unit sphere, the point is its own normal
+    shader.shade(position, normal)
 }
 
 /// The analytic reference: the exact sphere normal at every pixel the disc's mask touches.
 pub fn draw_analytic(pixmap: &mut Pixmap, camera: Camera, mask: &Mask, shader: &Shader) {
-    let width = pixmap.width();
     let coverage = mask.data();
-    for (index, pixel) in pixmap.data_mut().chunks_exact_mut(4).enumerate() {
-        if coverage[index] == 0 {
-            continue;
+    let width = camera.size as usize;
+    for_each_band(pixmap, |_, target| {
+        let first = target.rows.start as usize * width;
+        let band_coverage = &coverage[first..first + target.data.len() / 4];
+        for (index, pixel) in target.data.chunks_exact_mut(4).enumerate() {
+            if band_coverage[index] == 0 {
+                continue;
+            }
+            let index = first + index;
+            let (i, j) = ((index % width) as u32, (index / width) as u32);
+            let [r, g, b] = shader.encode(analytic_colour(camera, shader, i, j));
+            pixel.copy_from_slice(&[r, g, b, 255]);
         }
-        let (i, j) = (index as u32 % width, index as u32 / width);
-        let xy = camera.pixel_centre(i, j);
-        let normal = analytic_sphere_normal(xy);
-        let position = normal; // on the unit sphere, the point is its own normal
-        let [r, g, b] = shader.encode(shader.shade(position, normal));
-        pixel.copy_from_slice(&[r, g, b, 255]);
-    }
+    });
 }
 
 /// Anti-aliased coverage of the mesh's outline, the polygon of its silhouette edges.
@@ -210,33 +251,30 @@ fn mask_of(camera: Camera, builder: PathBuilder) -> Result<Mask, Error> {
 /// Puts the opaque shaded colours over the background through the silhouette's coverage, in
 /// place: out = background·(1 − coverage) + colour·coverage (premultiplied for transparency).
 pub fn composite(pixmap: &mut Pixmap, mask: &Mask, background: Background) {
-    let coverage = mask.data();
     let bg = match background {
-        Background::Colour(c) => Some(
-            (255.0 * c.clamp(Vec3::ZERO, Vec3::ONE))
-                .round()
-                .to_array()
-                .map(|v| v as u32),
-        ),
-        Background::Transparent => None,
+        Background::Colour(c) => (255.0 * c.clamp(Vec3::ZERO, Vec3::ONE))
+            .round()
+            .to_array()
+            .map(|v| v as u32),
+        Background::Transparent => [0; 3],
     };
-    for (pixel, &m) in pixmap.data_mut().chunks_exact_mut(4).zip(coverage) {
-        let m = m as u32;
-        let mix = |c: u8, b: u32| ((c as u32 * m + b * (255 - m) + 127) / 255) as u8;
-        match bg {
-            Some([r, g, b]) => {
-                let out = [mix(pixel[0], r), mix(pixel[1], g), mix(pixel[2], b), 255];
+    let opaque = matches!(background, Background::Colour(_));
+    let row_bytes = 4 * pixmap.width() as usize;
+    pixmap
+        .data_mut()
+        .par_chunks_mut(row_bytes)
+        .zip(mask.data().par_chunks(row_bytes / 4))
+        .for_each(|(row, coverage)| {
+            for (pixel, &m) in row.chunks_exact_mut(4).zip(coverage) {
+                if m == 255 {
+                    pixel[3] = 255; // fully inside: the shaded colour stands
+                    continue;
+                }
+                let m = m as u32;
+                let mix = |c: u8, b: u32| ((c as u32 * m + b * (255 - m) + 127) / 255) as u8;
+                let alpha = if opaque { 255 } else { m as u8 };
+                let out = [mix(pixel[0], bg[0]), mix(pixel[1], bg[1]), mix(pixel[2], bg[2]), alpha];
                 pixel.copy_from_slice(&out);
             }
-            None => {
-                let out = [
-                    mix(pixel[0], 0),
-                    mix(pixel[1], 0),
-                    mix(pixel[2], 0),
-                    m as u8,
-                ];
-                pixel.copy_from_slice(&out);
-            }
-        }
-    }
+        });
 }

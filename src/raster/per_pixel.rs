@@ -57,24 +57,41 @@ impl<const K: usize> Planes<K> {
     }
 }
 
-/// An RGBA8 image being drawn into, row-major with `width` pixels per row.
+/// A band of rows of an RGBA8 image being drawn into: `data` holds rows `rows.start..rows.end`,
+/// `width` pixels each. Bands let threads draw disjoint parts of one image.
 pub struct Target<'a> {
-    /// RGBA bytes, 4 per pixel.
+    /// RGBA bytes, 4 per pixel, of the band's rows only.
     pub data: &'a mut [u8],
     /// Pixels per row.
     pub width: u32,
-    /// Rows.
-    pub height: u32,
+    /// Which rows of the whole image `data` holds.
+    pub rows: Range<u32>,
 }
 
-/// Calls `shade` for every pixel whose centre lies inside the triangle `region` (screen pixels,
-/// any winding), within `rows`, and writes the opaque colour it returns. `shade` gets the pixel's
-/// column and row.
+/// Calls `shade` for every pixel of the band whose centre lies inside the triangle `region`
+/// (screen pixels, any winding), and writes the opaque colour it returns. `shade` gets the
+/// pixel's column and row in the whole image.
 pub fn fill_triangle(
     target: &mut Target<'_>,
     region: [Vec2; 3],
-    rows: Range<u32>,
     mut shade: impl FnMut(u32, u32) -> [u8; 3],
+) {
+    let (width, first_row) = (target.width, target.rows.start);
+    let data = &mut *target.data;
+    covered_pixels(region, width, target.rows.clone(), |i, j| {
+        let [r, g, b] = shade(i, j);
+        let at = 4 * ((j - first_row) * width + i) as usize;
+        data[at..at + 4].copy_from_slice(&[r, g, b, 255]);
+    });
+}
+
+/// Visits, row by row and left to right, every pixel (i, j) with i < `width` and j in `rows`
+/// whose centre lies inside the triangle `region` (any winding), by the top-left rule.
+pub fn covered_pixels(
+    region: [Vec2; 3],
+    width: u32,
+    rows: Range<u32>,
+    mut visit: impl FnMut(u32, u32),
 ) {
     let snap = |p: Vec2| {
         [
@@ -93,21 +110,20 @@ pub fn fill_triangle(
     if area < 0 {
         v.swap(1, 2);
     }
-    // Pixel bounding box, clipped to the image and the requested rows.
+    // Pixel bounding box, clipped to the image width and the requested rows.
     let lo = |k: usize| v.iter().map(|p| p[k]).min().unwrap_or(0);
     let hi = |k: usize| v.iter().map(|p| p[k]).max().unwrap_or(0);
     let s = SUBPIXEL as i64;
     let i0 = (lo(0).div_euclid(s)).max(0) as u32;
-    let i1 = ((hi(0).div_euclid(s)) + 1).min(target.width as i64).max(0) as u32;
+    let i1 = ((hi(0).div_euclid(s)) + 1).min(width as i64).max(0) as u32;
     let j0 = (lo(1).div_euclid(s)).max(rows.start as i64) as u32;
-    let j1 = ((hi(1).div_euclid(s)) + 1)
-        .min(rows.end.min(target.height) as i64)
-        .max(0) as u32;
+    let j1 = ((hi(1).div_euclid(s)) + 1).min(rows.end as i64).max(0) as u32;
     if i0 >= i1 || j0 >= j1 {
         return;
     }
     // Edge k runs from v[k] to v[k+1]; inside is E ≥ 0. On an edge (E = 0) a pixel is kept only
-    // for top or left edges, so neighbours sharing the edge never both take it.
+    // for top or left edges, so neighbours sharing the edge never both take it. E is affine in
+    // the pixel position, so it is stepped by constant increments instead of recomputed.
     let edges: [([i64; 2], [i64; 2]); 3] = [(v[0], v[1]), (v[1], v[2]), (v[2], v[0])];
     let bias = edges.map(|(a, b)| {
         let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
@@ -115,20 +131,22 @@ pub fn fill_triangle(
         if top_left { 0 } else { -1 }
     });
     let step_x = edges.map(|(a, b)| -(b[1] - a[1]) * s);
+    let step_y = edges.map(|(a, b)| (b[0] - a[0]) * s);
     let half = s / 2;
+    let corner = [i0 as i64 * s + half, j0 as i64 * s + half];
+    let mut row_start = [0, 1, 2].map(|k| edge(edges[k].0, edges[k].1, corner) + bias[k]);
     for j in j0..j1 {
-        let p = [i0 as i64 * s + half, j as i64 * s + half];
-        let mut e = [0, 1, 2].map(|k| edge(edges[k].0, edges[k].1, p) + bias[k]);
-        let row = (j * target.width) as usize;
+        let mut e = row_start;
         for i in i0..i1 {
             if e[0] >= 0 && e[1] >= 0 && e[2] >= 0 {
-                let [r, g, b] = shade(i, j);
-                let at = 4 * (row + i as usize);
-                target.data[at..at + 4].copy_from_slice(&[r, g, b, 255]);
+                visit(i, j);
             }
             for k in 0..3 {
                 e[k] += step_x[k];
             }
+        }
+        for k in 0..3 {
+            row_start[k] += step_y[k];
         }
     }
 }
@@ -171,9 +189,9 @@ mod tests {
             let mut target = Target {
                 data: &mut data,
                 width: w,
-                height: h,
+                rows: 0..h,
             };
-            fill_triangle(&mut target, tri, 0..h, |i, j| {
+            fill_triangle(&mut target, tri, |i, j| {
                 counts[(j * w + i) as usize] += 1;
                 [0, 0, 0]
             });
@@ -192,18 +210,20 @@ mod tests {
 
     #[test]
     fn rows_restrict_the_pass() {
-        let mut data = vec![0u8; 4 * 8 * 8];
+        // A band holding rows 2..4 only: the pass stays inside it and writes at band offsets.
+        let mut data = vec![0u8; 4 * 8 * 2];
         let mut visited = vec![];
         let mut target = Target {
             data: &mut data,
             width: 8,
-            height: 8,
+            rows: 2..4,
         };
         let tri = [Vec2::ZERO, Vec2::new(8.0, 0.0), Vec2::new(0.0, 8.0)];
-        fill_triangle(&mut target, tri, 2..4, |_, j| {
+        fill_triangle(&mut target, tri, |_, j| {
             visited.push(j);
             [1, 2, 3]
         });
         assert!(!visited.is_empty() && visited.iter().all(|j| (2..4).contains(j)));
+        assert_eq!(&data[..4], &[1, 2, 3, 255]);
     }
 }

@@ -19,7 +19,17 @@ pub struct Shader {
     pub viewer: Option<Vec3>,
     /// Whether the arithmetic happens in linear light (and the result is sRGB-encoded).
     pub linear: bool,
+    /// `lighting` without its specular term, for points the highlight cannot reach.
+    matte: Lighting,
+    /// The highlight can show only where 1 − V·R is below this (see [`Shader::highlight_may_show`]).
+    highlight_cutoff: f32,
 }
+
+/// The largest specular contribution, in 8-bit output levels, the shader may leave out.
+///
+/// Leaving out less than a quarter level changes an output value only where the full value lies
+/// within a quarter level of a rounding boundary, and then by one level.
+pub const NEGLIGIBLE_SPECULAR_LEVELS: f64 = 0.25;
 
 impl Shader {
     /// The shader for a scene. In linear mode the scene's sRGB colours are decoded first.
@@ -32,19 +42,37 @@ impl Shader {
             }
         };
         let m = &scene.material;
+        let lighting = Lighting {
+            to_light: scene.light.to_light(),
+            light_colour: decode(scene.light.colour),
+            object_colour: decode(m.colour),
+            ambient_strength: m.ambient,
+            diffuse_strength: m.diffuse,
+            specular_strength: m.specular,
+            shininess: m.shininess,
+        };
         Shader {
-            lighting: Lighting {
-                to_light: scene.light.to_light(),
-                light_colour: decode(scene.light.colour),
-                object_colour: decode(m.colour),
-                ambient_strength: m.ambient,
-                diffuse_strength: m.diffuse,
-                specular_strength: m.specular,
-                shininess: m.shininess,
-            },
+            lighting,
             viewer: scene.viewer,
             linear: scene.linear,
+            matte: Lighting {
+                specular_strength: 0.0,
+                ..lighting
+            },
+            highlight_cutoff: highlight_cutoff(&lighting, scene.linear),
         }
+    }
+
+    /// Whether the specular term can add a visible amount at a point: N·L > 0 and
+    /// x = 1 − V·R (as |V − R|²/2) is small enough that (1 − x)^shininess could exceed the
+    /// [`NEGLIGIBLE_SPECULAR_LEVELS`]. A cheap test that spares the power where it cannot matter.
+    pub fn highlight_may_show(&self, normal: Vec3, to_viewer: Vec3) -> bool {
+        let to_light = self.lighting.to_light;
+        if normal.dot(to_light) <= 0.0 {
+            return false;
+        }
+        let reflection = phong::reflect(-to_light, normal);
+        0.5 * (to_viewer - reflection).length_squared() < self.highlight_cutoff
     }
 
     /// V: the unit vector from `position` towards the viewer.
@@ -57,7 +85,13 @@ impl Shader {
 
     /// fragColour at a surface point with unit normal `normal`, before clamping.
     pub fn shade(&self, position: Vec3, normal: Vec3) -> Vec3 {
-        self.lighting.frag_colour(normal, self.to_viewer(position))
+        let to_viewer = self.to_viewer(position);
+        let lighting = if self.highlight_may_show(normal, to_viewer) {
+            &self.lighting
+        } else {
+            &self.matte
+        };
+        lighting.frag_colour(normal, to_viewer)
     }
 
     /// The 8-bit output of a shaded value: clamped to [0, 1] and written as round(255·c), after
@@ -71,6 +105,24 @@ impl Shader {
         };
         let q = (255.0 * c).round();
         [q.x as u8, q.y as u8, q.z as u8]
+    }
+}
+
+/// The cutoff on x = 1 − V·R beyond which the specular term adds less than
+/// [`NEGLIGIBLE_SPECULAR_LEVELS`] to every channel: (1 − x)^s · peak < ε ⟺ x > 1 − (ε/peak)^(1/s),
+/// with peak the term's largest value in output levels (times sRGB's steepest slope, 12.92, in
+/// linear mode, a safe bound).
+fn highlight_cutoff(lighting: &Lighting, linear: bool) -> f32 {
+    let channel = (lighting.light_colour * lighting.object_colour).max_element() as f64;
+    let slope = if linear { 12.92 } else { 1.0 };
+    let peak = 255.0 * lighting.specular_strength as f64 * channel * slope;
+    let shininess = lighting.shininess as f64;
+    if peak <= NEGLIGIBLE_SPECULAR_LEVELS {
+        -1.0 // never visible
+    } else if shininess == 0.0 {
+        f32::INFINITY // (1 − x)⁰ = 1 wherever lit
+    } else {
+        (1.0 - (NEGLIGIBLE_SPECULAR_LEVELS / peak).powf(1.0 / shininess)) as f32
     }
 }
 
@@ -117,6 +169,28 @@ mod tests {
         assert!((srgb_to_linear(1.0) - 1.0).abs() < 1e-6);
         // Mid-grey 0.5 in sRGB is about 21.4 % linear light.
         assert!((srgb_to_linear(0.5) - 0.214).abs() < 1e-3);
+    }
+
+    #[test]
+    fn skipping_the_highlight_changes_no_pixel_by_more_than_one_level() {
+        // Over many normals: the shortcut and the full formula differ by at most the negligible
+        // amount in float, so by at most one level after rounding.
+        for shininess in [1.0, 8.0, 32.0, 256.0] {
+            let mut scene = Scene::default();
+            scene.material.shininess = shininess;
+            let shader = Shader::new(&scene);
+            let mut skipped = 0;
+            for k in 0..4000 {
+                let (a, b) = (k as f32 * 0.618_034, k as f32 / 4000.0);
+                let normal = Vec3::new(a.cos() * b.sqrt(), a.sin() * b.sqrt(), (1.0 - b).sqrt());
+                let full = shader.lighting.frag_colour(normal, Vec3::Z);
+                let fast = shader.shade(normal, normal);
+                let gap = 255.0 * (full - fast).abs().max_element();
+                assert!(gap < NEGLIGIBLE_SPECULAR_LEVELS as f32 + 1e-4, "{shininess}: {gap}");
+                skipped += usize::from(!shader.highlight_may_show(normal, Vec3::Z));
+            }
+            assert!(skipped > 0, "shininess {shininess}: nothing was skipped");
+        }
     }
 
     #[test]

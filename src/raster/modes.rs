@@ -1,0 +1,116 @@
+//! What each mesh-based mode computes per region and per pixel, apart from which pixels a region
+//! covers ([`per_pixel`](super::per_pixel)) and how the work is split ([`draw`](super::draw)).
+
+use glam::{Vec2, Vec3};
+
+use super::Region;
+use super::per_pixel::Planes;
+use crate::scene::Camera;
+use crate::shading::Shader;
+use crate::triangulate::Mesh;
+
+/// One shading mode as the per-pixel pass runs it: a setup once per region, then a colour per
+/// covered pixel.
+pub trait PixelProgram: Sync {
+    /// What a region computes once: its colour, or its attribute planes.
+    type Setup;
+    /// The region's setup, or `None` if it covers nothing (degenerate).
+    fn setup(&self, region: &Region) -> Option<Self::Setup>;
+    /// The colour at pixel (i, j), before clamping and quantisation.
+    fn colour(&self, setup: &Self::Setup, i: u32, j: u32) -> Vec3;
+    /// The 8-bit colour written at pixel (i, j).
+    fn pixel(&self, setup: &Self::Setup, i: u32, j: u32) -> [u8; 3];
+}
+
+/// The pixel centre in screen coordinates, where the planes are evaluated.
+fn centre(i: u32, j: u32) -> Vec2 {
+    Vec2::new(i as f32 + 0.5, j as f32 + 0.5)
+}
+
+/// Flat shading: every pixel of a triangle (and its skirt) gets the triangle's colour, encoded
+/// once per triangle.
+pub struct FlatProgram<'a> {
+    colours: &'a [Vec3],
+    encoded: Vec<[u8; 3]>,
+}
+
+impl<'a> FlatProgram<'a> {
+    /// The program for one unclamped colour per triangle.
+    pub fn new(colours: &'a [Vec3], shader: &Shader) -> Self {
+        let encoded = colours.iter().map(|&c| shader.encode(c)).collect();
+        FlatProgram { colours, encoded }
+    }
+}
+
+impl PixelProgram for FlatProgram<'_> {
+    type Setup = usize;
+    fn setup(&self, region: &Region) -> Option<usize> {
+        Some(region.triangle)
+    }
+    fn colour(&self, &triangle: &usize, _: u32, _: u32) -> Vec3 {
+        self.colours[triangle]
+    }
+    fn pixel(&self, &triangle: &usize, _: u32, _: u32) -> [u8; 3] {
+        self.encoded[triangle]
+    }
+}
+
+/// Gouraud shading: the vertices' colours (before clamping) interpolated across each triangle.
+pub struct GouraudProgram<'a> {
+    /// One lit colour per mesh vertex, unclamped.
+    pub vertex_colours: &'a [Vec3],
+    /// Clamps and encodes the interpolated colour.
+    pub shader: &'a Shader,
+}
+
+impl PixelProgram for GouraudProgram<'_> {
+    type Setup = Planes<3>;
+    fn setup(&self, region: &Region) -> Option<Planes<3>> {
+        let values = region
+            .carriers
+            .map(|v| self.vertex_colours[v as usize].to_array());
+        Planes::new(region.corners, values)
+    }
+    fn colour(&self, planes: &Planes<3>, i: u32, j: u32) -> Vec3 {
+        Vec3::from_array(planes.at(centre(i, j)))
+    }
+    fn pixel(&self, planes: &Planes<3>, i: u32, j: u32) -> [u8; 3] {
+        self.shader.encode(self.colour(planes, i, j))
+    }
+}
+
+/// Phong shading: the vertex normals (and depth) interpolated, renormalised and lit per pixel.
+pub struct PhongProgram<'a> {
+    /// The framing, for the surface point seen at a pixel.
+    pub camera: Camera,
+    /// The mesh, for its vertices' depths.
+    pub mesh: &'a Mesh,
+    /// One averaged unit normal per mesh vertex.
+    pub vertex_normals: &'a [Vec3],
+    /// The lighting.
+    pub shader: &'a Shader,
+}
+
+impl PixelProgram for PhongProgram<'_> {
+    type Setup = Planes<4>;
+    fn setup(&self, region: &Region) -> Option<Planes<4>> {
+        let values = region.carriers.map(|v| {
+            let n = self.vertex_normals[v as usize];
+            [n.x, n.y, n.z, self.mesh.positions[v as usize].z]
+        });
+        Planes::new(region.corners, values)
+    }
+    fn colour(&self, planes: &Planes<4>, i: u32, j: u32) -> Vec3 {
+        let [nx, ny, nz, z] = planes.at(centre(i, j));
+        let normal = Vec3::new(nx, ny, nz).normalize_or(Vec3::Z);
+        // The surface point matters only to a viewer at a finite distance.
+        let position = match self.shader.viewer {
+            None => Vec3::ZERO,
+            Some(_) => self.camera.pixel_centre(i, j).extend(z),
+        };
+        self.shader.shade(position, normal)
+    }
+    fn pixel(&self, planes: &Planes<4>, i: u32, j: u32) -> [u8; 3] {
+        self.shader.encode(self.colour(planes, i, j))
+    }
+}
