@@ -15,14 +15,18 @@ pub trait PixelProgram: Sync {
     /// What a region computes once: its colour, or its attribute planes.
     type Setup;
     /// The region's setup, or `None` if it covers nothing (degenerate).
+    #[inline]
     fn setup(&self, region: &Region) -> Option<Self::Setup>;
     /// The colour at pixel (i, j), before clamping and quantisation.
+    #[inline]
     fn colour(&self, setup: &Self::Setup, i: u32, j: u32) -> Vec3;
     /// The 8-bit colour written at pixel (i, j).
+    #[inline]
     fn pixel(&self, setup: &Self::Setup, i: u32, j: u32) -> [u8; 3];
 }
 
 /// The pixel centre in screen coordinates, where the planes are evaluated.
+#[inline]
 fn centre(i: u32, j: u32) -> Vec2 {
     Vec2::new(i as f32 + 0.5, j as f32 + 0.5)
 }
@@ -44,12 +48,15 @@ impl<'a> FlatProgram<'a> {
 
 impl PixelProgram for FlatProgram<'_> {
     type Setup = usize;
+    #[inline]
     fn setup(&self, region: &Region) -> Option<usize> {
         Some(region.triangle)
     }
+    #[inline]
     fn colour(&self, &triangle: &usize, _: u32, _: u32) -> Vec3 {
         self.colours[triangle]
     }
+    #[inline]
     fn pixel(&self, &triangle: &usize, _: u32, _: u32) -> [u8; 3] {
         self.encoded[triangle]
     }
@@ -65,15 +72,18 @@ pub struct GouraudProgram<'a> {
 
 impl PixelProgram for GouraudProgram<'_> {
     type Setup = Planes<3>;
+    #[inline]
     fn setup(&self, region: &Region) -> Option<Planes<3>> {
         let values = region
             .carriers
             .map(|v| self.vertex_colours[v as usize].to_array());
         Planes::new(region.corners, values)
     }
+    #[inline]
     fn colour(&self, planes: &Planes<3>, i: u32, j: u32) -> Vec3 {
         Vec3::from_array(planes.at(centre(i, j)))
     }
+    #[inline]
     fn pixel(&self, planes: &Planes<3>, i: u32, j: u32) -> [u8; 3] {
         self.shader.encode(self.colour(planes, i, j))
     }
@@ -93,6 +103,7 @@ pub struct PhongProgram<'a> {
 
 impl PixelProgram for PhongProgram<'_> {
     type Setup = Planes<4>;
+    #[inline]
     fn setup(&self, region: &Region) -> Option<Planes<4>> {
         let values = region.carriers.map(|v| {
             let n = self.vertex_normals[v as usize];
@@ -100,6 +111,7 @@ impl PixelProgram for PhongProgram<'_> {
         });
         Planes::new(region.corners, values)
     }
+    #[inline]
     fn colour(&self, planes: &Planes<4>, i: u32, j: u32) -> Vec3 {
         let [nx, ny, nz, z] = planes.at(centre(i, j));
         let normal = Vec3::new(nx, ny, nz).normalize_or(Vec3::Z);
@@ -110,6 +122,7 @@ impl PixelProgram for PhongProgram<'_> {
         };
         self.shader.shade(position, normal)
     }
+    #[inline]
     fn pixel(&self, planes: &Planes<4>, i: u32, j: u32) -> [u8; 3] {
         self.shader.encode(self.colour(planes, i, j))
     }

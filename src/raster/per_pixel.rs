@@ -52,6 +52,7 @@ impl<const K: usize> Planes<K> {
     }
 
     /// The attributes at a point, in pixels.
+    #[inline]
     pub fn at(&self, p: Vec2) -> [f32; K] {
         std::array::from_fn(|k| self.at_origin[k] + self.dx[k] * p.x + self.dy[k] * p.y)
     }

@@ -19,10 +19,19 @@ pub struct Shader {
     pub viewer: Option<Vec3>,
     /// Whether the arithmetic happens in linear light (and the result is sRGB-encoded).
     pub linear: bool,
-    /// `lighting` without its specular term, for points the highlight cannot reach.
-    matte: Lighting,
+    /// Per-frame constants of the lecture's terms (see [`FrameTerms`]).
+    frame: FrameTerms,
     /// The highlight can show only where 1 − V·R is below this (see [`Shader::highlight_may_show`]).
     highlight_cutoff: f32,
+}
+
+/// The parts of the Phong terms that are the same at every pixel of a frame, computed once:
+/// ambient = lightColour·ambientStrength, and the colours the diffuse and specular factors scale.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct FrameTerms {
+    ambient: Vec3,
+    diffuse_colour: Vec3,
+    specular_colour: Vec3,
 }
 
 /// The largest specular contribution, in 8-bit output levels, the shader may leave out.
@@ -55,9 +64,10 @@ impl Shader {
             lighting,
             viewer: scene.viewer,
             linear: scene.linear,
-            matte: Lighting {
-                specular_strength: 0.0,
-                ..lighting
+            frame: FrameTerms {
+                ambient: lighting.light_colour * lighting.ambient_strength,
+                diffuse_colour: lighting.light_colour * lighting.diffuse_strength,
+                specular_colour: lighting.light_colour * lighting.specular_strength,
             },
             highlight_cutoff: highlight_cutoff(&lighting, scene.linear),
         }
@@ -66,6 +76,7 @@ impl Shader {
     /// Whether the specular term can add a visible amount at a point: N·L > 0 and
     /// x = 1 − V·R (as |V − R|²/2) is small enough that (1 − x)^shininess could exceed the
     /// [`NEGLIGIBLE_SPECULAR_LEVELS`]. A cheap test that spares the power where it cannot matter.
+    #[inline]
     pub fn highlight_may_show(&self, normal: Vec3, to_viewer: Vec3) -> bool {
         let to_light = self.lighting.to_light;
         if normal.dot(to_light) <= 0.0 {
@@ -76,6 +87,7 @@ impl Shader {
     }
 
     /// V: the unit vector from `position` towards the viewer.
+    #[inline]
     pub fn to_viewer(&self, position: Vec3) -> Vec3 {
         match self.viewer {
             None => Vec3::Z,
@@ -83,19 +95,26 @@ impl Shader {
         }
     }
 
-    /// fragColour at a surface point with unit normal `normal`, before clamping.
+    /// fragColour at a surface point with unit normal `normal`, before clamping: the same sum as
+    /// [`Lighting::frag_colour`], with the per-frame constants hoisted and the specular power
+    /// skipped where [`Shader::highlight_may_show`] says it cannot show.
+    #[inline]
     pub fn shade(&self, position: Vec3, normal: Vec3) -> Vec3 {
         let to_viewer = self.to_viewer(position);
-        let lighting = if self.highlight_may_show(normal, to_viewer) {
-            &self.lighting
+        let (l, terms) = (self.lighting.to_light, &self.frame);
+        let diffuse = phong::diffuse_factor(normal, l) * terms.diffuse_colour;
+        let specular = if self.highlight_may_show(normal, to_viewer) {
+            let shininess = self.lighting.shininess;
+            phong::specular_factor(normal, l, to_viewer, shininess) * terms.specular_colour
         } else {
-            &self.matte
+            Vec3::ZERO
         };
-        lighting.frag_colour(normal, to_viewer)
+        self.lighting.object_colour * (terms.ambient + diffuse + specular)
     }
 
     /// The 8-bit output of a shaded value: clamped to [0, 1] and written as round(255·c), after
     /// sRGB encoding in linear mode.
+    #[inline]
     pub fn encode(&self, colour: Vec3) -> [u8; 3] {
         let c = colour.clamp(Vec3::ZERO, Vec3::ONE);
         let c = if self.linear {
@@ -103,8 +122,7 @@ impl Shader {
         } else {
             c
         };
-        let q = (255.0 * c).round();
-        [q.x as u8, q.y as u8, q.z as u8]
+        (255.0 * c).to_array().map(round_to_level)
     }
 }
 
@@ -124,6 +142,15 @@ fn highlight_cutoff(lighting: &Lighting, linear: bool) -> f32 {
     } else {
         (1.0 - (NEGLIGIBLE_SPECULAR_LEVELS / peak).powf(1.0 / shininess)) as f32
     }
+}
+
+/// round(v) for v in [0, 255], exactly as `f32::round` (halves away from zero), without its
+/// library call: v + 0.5 truncated, less one where adding 0.5 itself rounded up.
+#[inline]
+fn round_to_level(v: f32) -> u8 {
+    let q = (v + 0.5) as u32;
+    let q = if q as f32 - v > 0.5 { q - 1 } else { q };
+    q as u8
 }
 
 /// The sRGB transfer function's inverse: a stored value in [0, 1] to linear light.
@@ -186,10 +213,26 @@ mod tests {
                 let full = shader.lighting.frag_colour(normal, Vec3::Z);
                 let fast = shader.shade(normal, normal);
                 let gap = 255.0 * (full - fast).abs().max_element();
-                assert!(gap < NEGLIGIBLE_SPECULAR_LEVELS as f32 + 1e-4, "{shininess}: {gap}");
-                skipped += usize::from(!shader.highlight_may_show(normal, Vec3::Z));
+                let shows = shader.highlight_may_show(normal, Vec3::Z);
+                // Where the highlight is computed, the sum is the lecture's, to rounding.
+                let allowed = if shows { 1e-3 } else { NEGLIGIBLE_SPECULAR_LEVELS as f32 + 1e-4 };
+                assert!(gap < allowed, "{shininess}: {gap}");
+                skipped += usize::from(!shows);
             }
             assert!(skipped > 0, "shininess {shininess}: nothing was skipped");
+        }
+    }
+
+    #[test]
+    fn rounding_to_levels_matches_f32_round() {
+        let mut v = 0.0f32;
+        while v <= 255.0 {
+            assert_eq!(round_to_level(v), v.round() as u8, "{v}");
+            // Every value near each half-step, and a sweep between.
+            v = if (v.fract() - 0.5).abs() < 1e-3 { v.next_up() } else { v + 0.000_37 };
+        }
+        for v in [0.5f32.next_down(), 0.5, 127.5f32.next_down(), 127.5, 254.5, 255.0] {
+            assert_eq!(round_to_level(v), v.round() as u8, "{v}");
         }
     }
 
