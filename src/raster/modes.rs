@@ -15,13 +15,10 @@ pub trait PixelProgram: Sync {
     /// What a region computes once: its colour, or its attribute planes.
     type Setup;
     /// The region's setup, or `None` if it covers nothing (degenerate).
-    #[inline]
     fn setup(&self, region: &Region) -> Option<Self::Setup>;
     /// The colour at pixel (i, j), before clamping and quantisation.
-    #[inline]
     fn colour(&self, setup: &Self::Setup, i: u32, j: u32) -> Vec3;
     /// The 8-bit colour written at pixel (i, j).
-    #[inline]
     fn pixel(&self, setup: &Self::Setup, i: u32, j: u32) -> [u8; 3];
 }
 

@@ -145,11 +145,11 @@ fn highlight_cutoff(lighting: &Lighting, linear: bool) -> f32 {
 }
 
 /// round(v) for v in [0, 255], exactly as `f32::round` (halves away from zero), without its
-/// library call: v + 0.5 truncated, less one where adding 0.5 itself rounded up.
+/// library call: v + 0.5 truncated, less one where adding 0.5 itself rounded up (q − 0.5 is exact).
 #[inline]
 fn round_to_level(v: f32) -> u8 {
     let q = (v + 0.5) as u32;
-    let q = if q as f32 - v > 0.5 { q - 1 } else { q };
+    let q = if v < q as f32 - 0.5 { q - 1 } else { q };
     q as u8
 }
 
