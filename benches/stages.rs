@@ -57,18 +57,30 @@ fn raster_stages(c: &mut Criterion) {
         .collect();
     let mut group = c.benchmark_group("pass");
     for size in [512, 1024] {
-        let camera = Scene { size, ..Scene::default() }.camera();
+        let camera = Scene {
+            size,
+            ..Scene::default()
+        }
+        .camera();
         let mut pixmap = raster::new_pixmap(camera).unwrap();
         let mask = raster::disc_mask(camera).unwrap();
         let pool = one_thread();
         group.bench_function(BenchmarkId::new("flat", size), |b| {
-            b.iter(|| pool.install(|| raster::draw_flat(&mut pixmap, camera, &mesh, &flat, &shader)))
+            b.iter(|| {
+                pool.install(|| raster::draw_flat(&mut pixmap, camera, &mesh, &flat, &shader))
+            })
         });
         group.bench_function(BenchmarkId::new("gouraud", size), |b| {
-            b.iter(|| pool.install(|| raster::draw_gouraud(&mut pixmap, camera, &mesh, &gouraud, &shader)))
+            b.iter(|| {
+                pool.install(|| raster::draw_gouraud(&mut pixmap, camera, &mesh, &gouraud, &shader))
+            })
         });
         group.bench_function(BenchmarkId::new("phong", size), |b| {
-            b.iter(|| pool.install(|| raster::draw_phong(&mut pixmap, camera, &mesh, &vertex_normals, &shader)))
+            b.iter(|| {
+                pool.install(|| {
+                    raster::draw_phong(&mut pixmap, camera, &mesh, &vertex_normals, &shader)
+                })
+            })
         });
         group.bench_function(BenchmarkId::new("analytic", size), |b| {
             b.iter(|| pool.install(|| raster::draw_analytic(&mut pixmap, camera, &mask, &shader)))
@@ -89,16 +101,28 @@ fn raster_stages(c: &mut Criterion) {
 }
 
 fn encode_and_render(c: &mut Criterion) {
-    let scene = Scene { size: 1024, vertices: 6400, ..Scene::default() };
+    let scene = Scene {
+        size: 1024,
+        vertices: 6400,
+        ..Scene::default()
+    };
     let pixmap = render(&scene).unwrap();
     let mut group = c.benchmark_group("encode/1024");
-    for (name, level) in [("fast", PngCompression::Fast), ("balanced", PngCompression::Balanced)] {
-        group.bench_function(name, |b| b.iter(|| encode_png(&pixmap, 300.0, level).unwrap()));
+    for (name, level) in [
+        ("fast", PngCompression::Fast),
+        ("balanced", PngCompression::Balanced),
+    ] {
+        group.bench_function(name, |b| {
+            b.iter(|| encode_png(&pixmap, 300.0, level).unwrap())
+        });
     }
     group.finish();
     let mut group = c.benchmark_group("render/1024/6400");
     for shading in ShadingMode::ALL {
-        let scene = Scene { shading, ..scene.clone() };
+        let scene = Scene {
+            shading,
+            ..scene.clone()
+        };
         let pool = one_thread();
         group.bench_function(shading.name(), |b| {
             b.iter(|| pool.install(|| render(black_box(&scene)).unwrap()))

@@ -44,7 +44,10 @@ fn main() {
                     std::hint::black_box(png.expect("encoding succeeds"));
                     triangles = frame.mesh.map_or(0, |m| m.mesh.num_triangles());
                     let t = frame.times;
-                    for (v, d) in stages.iter_mut().zip([t.triangulate, t.normals, t.shade, encode]) {
+                    for (v, d) in stages
+                        .iter_mut()
+                        .zip([t.triangulate, t.normals, t.shade, encode])
+                    {
                         v.push(d);
                     }
                 }
@@ -52,10 +55,21 @@ fn main() {
                     v.remove(0); // the cold run
                     median(v)
                 });
-                let verts = if shading.uses_mesh() { vertices.to_string() } else { "-".into() };
+                let verts = if shading.uses_mesh() {
+                    vertices.to_string()
+                } else {
+                    "-".into()
+                };
                 println!(
                     "{:<9} {:>5} {:>6} {:>10} {:>8.2} {:>8.2} {:>8.2} {:>8.2}",
-                    shading.name(), size, verts, triangles, m, n, s, e
+                    shading.name(),
+                    size,
+                    verts,
+                    triangles,
+                    m,
+                    n,
+                    s,
+                    e
                 );
             }
         }

@@ -40,6 +40,7 @@ pub mod output;
 pub mod raster;
 pub mod scene;
 pub mod shading;
+pub mod tradeoff;
 pub mod triangulate;
 
 use std::time::{Duration, Instant};
@@ -157,22 +158,11 @@ pub fn draw_mesh(
     let camera = scene.camera();
     match scene.shading {
         ShadingMode::Flat => {
-            let colours: Vec<glam::Vec3> = (0..mesh.num_triangles())
-                .map(|t| {
-                    let [a, b, c] = mesh.corners(t);
-                    let centroid = (a + b + c) / 3.0;
-                    shader.shade(centroid, face_normals[t])
-                })
-                .collect();
+            let colours = raster::flat_colours(mesh, face_normals, shader);
             raster::draw_flat(pixmap, camera, mesh, &colours, shader);
         }
         ShadingMode::Gouraud => {
-            let colours: Vec<glam::Vec3> = mesh
-                .positions
-                .iter()
-                .zip(vertex_normals)
-                .map(|(p, n)| shader.shade(*p, *n))
-                .collect();
+            let colours = raster::gouraud_colours(mesh, vertex_normals, shader);
             raster::draw_gouraud(pixmap, camera, mesh, &colours, shader);
         }
         ShadingMode::Phong => raster::draw_phong(pixmap, camera, mesh, vertex_normals, shader),

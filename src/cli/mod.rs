@@ -2,12 +2,14 @@
 
 mod render;
 mod scene_args;
+mod tradeoff;
 
 use clap::{Parser, Subcommand};
 use phong_figures::Error;
 
 pub use render::RenderArgs;
 pub use scene_args::SceneArgs;
+pub use tradeoff::TradeoffArgs;
 
 /// Teaching figures of the Phong lighting model: a sphere shaded flat, Gouraud, Phong or
 /// analytically, rendered on the CPU to PNG.
@@ -17,6 +19,9 @@ pub struct Cli {
     /// What to draw.
     #[command(subcommand)]
     pub command: Command,
+    /// Threads to render with [default: all cores]; the output is the same on any number.
+    #[arg(long, global = true, value_name = "N")]
+    pub threads: Option<usize>,
 }
 
 /// The figures the tool makes.
@@ -24,13 +29,27 @@ pub struct Cli {
 pub enum Command {
     /// One lit sphere in one shading mode.
     Render(RenderArgs),
+    /// Speed against accuracy: flat, Gouraud and Phong over a ladder of mesh sizes, timed and
+    /// measured against the analytic reference; a table, CSV and a chart.
+    Tradeoff(TradeoffArgs),
 }
 
 /// Runs one subcommand.
 pub fn run(cli: Cli) -> Result<(), Error> {
-    match cli.command {
-        Command::Render(args) => render::run(&args),
+    let mut pool = rayon::ThreadPoolBuilder::new();
+    if let Some(threads) = cli.threads {
+        if threads == 0 {
+            return Err(Error::invalid("threads", 0, "must be at least 1"));
+        }
+        pool = pool.num_threads(threads);
     }
+    let pool = pool
+        .build()
+        .map_err(|e| Error::invalid("threads", cli.threads.unwrap_or(0), e.to_string()))?;
+    pool.install(|| match &cli.command {
+        Command::Render(args) => render::run(args),
+        Command::Tradeoff(args) => tradeoff::run(args),
+    })
 }
 
 #[cfg(test)]

@@ -155,7 +155,9 @@ mod tests {
     #[test]
     fn defaults_are_the_library_defaults() {
         let cli = Cli::try_parse_from(["phong-figures", "render"]).unwrap();
-        let Command::Render(args) = cli.command;
+        let Command::Render(args) = cli.command else {
+            panic!("expected render")
+        };
         assert_eq!(args.scene.to_scene(), Scene::default());
     }
 
@@ -165,7 +167,9 @@ mod tests {
             vec!["phong-figures", "render", "--light-dir", "-1,-1,-1"],
             vec!["phong-figures", "render", "--light-dir=-1,-1,-1"],
         ] {
-            let Command::Render(args) = Cli::try_parse_from(argv).unwrap().command;
+            let Command::Render(args) = Cli::try_parse_from(argv).unwrap().command else {
+                panic!("expected render")
+            };
             assert_eq!(args.scene.light_dir, Vec3::splat(-1.0));
         }
     }

@@ -22,7 +22,9 @@ use crate::Error;
 use crate::scene::{Background, Camera};
 use crate::shading::{Shader, analytic_sphere_normal};
 use crate::triangulate::Mesh;
-pub use modes::{FlatProgram, GouraudProgram, PhongProgram, PixelProgram};
+pub use modes::{
+    FlatProgram, GouraudProgram, PhongProgram, PixelProgram, flat_colours, gouraud_colours,
+};
 use per_pixel::{Target, covered_pixels, fill_triangle};
 
 /// How far the skirts reach beyond the silhouette, in pixels: more than the anti-aliasing fringe.
@@ -87,8 +89,18 @@ fn bin_by_band(regions: &[Region], height: u32) -> Vec<Vec<u32>> {
     let mut bins = vec![Vec::new(); bands];
     for (index, region) in regions.iter().enumerate() {
         let ys = region.corners.map(|c| c.y);
-        let top = ys.iter().copied().fold(f32::INFINITY, f32::min).floor().max(0.0) as usize;
-        let bottom = ys.iter().copied().fold(f32::NEG_INFINITY, f32::max).ceil().max(0.0) as usize;
+        let top = ys
+            .iter()
+            .copied()
+            .fold(f32::INFINITY, f32::min)
+            .floor()
+            .max(0.0) as usize;
+        let bottom = ys
+            .iter()
+            .copied()
+            .fold(f32::NEG_INFINITY, f32::max)
+            .ceil()
+            .max(0.0) as usize;
         let (first, last) = (top / BAND_ROWS as usize, bottom / BAND_ROWS as usize);
         for bin in &mut bins[first.min(bands)..(last + 1).min(bands)] {
             bin.push(index as u32);
@@ -146,8 +158,18 @@ pub fn shade_float<P: PixelProgram>(camera: Camera, regions: &[Region], program:
 }
 
 /// Flat shading: one colour per triangle (unclamped, as [`Shader::shade`] gives it).
-pub fn draw_flat(pixmap: &mut Pixmap, camera: Camera, mesh: &Mesh, colours: &[Vec3], shader: &Shader) {
-    draw(pixmap, &regions(camera, mesh), &FlatProgram::new(colours, shader));
+pub fn draw_flat(
+    pixmap: &mut Pixmap,
+    camera: Camera,
+    mesh: &Mesh,
+    colours: &[Vec3],
+    shader: &Shader,
+) {
+    draw(
+        pixmap,
+        &regions(camera, mesh),
+        &FlatProgram::new(colours, shader),
+    );
 }
 
 /// Gouraud shading: colours computed at the vertices (before clamping) and interpolated across
@@ -273,7 +295,12 @@ pub fn composite(pixmap: &mut Pixmap, mask: &Mask, background: Background) {
                 let m = m as u32;
                 let mix = |c: u8, b: u32| ((c as u32 * m + b * (255 - m) + 127) / 255) as u8;
                 let alpha = if opaque { 255 } else { m as u8 };
-                let out = [mix(pixel[0], bg[0]), mix(pixel[1], bg[1]), mix(pixel[2], bg[2]), alpha];
+                let out = [
+                    mix(pixel[0], bg[0]),
+                    mix(pixel[1], bg[1]),
+                    mix(pixel[2], bg[2]),
+                    alpha,
+                ];
                 pixel.copy_from_slice(&out);
             }
         });

@@ -35,6 +35,25 @@ pub struct FlatProgram<'a> {
     encoded: Vec<[u8; 3]>,
 }
 
+/// Flat shading's colour per triangle: lit at its centroid with its face normal.
+pub fn flat_colours(mesh: &Mesh, face_normals: &[Vec3], shader: &Shader) -> Vec<Vec3> {
+    (0..mesh.num_triangles())
+        .map(|t| {
+            let [a, b, c] = mesh.corners(t);
+            shader.shade((a + b + c) / 3.0, face_normals[t])
+        })
+        .collect()
+}
+
+/// Gouraud shading's colour per vertex: lit there with its averaged normal.
+pub fn gouraud_colours(mesh: &Mesh, vertex_normals: &[Vec3], shader: &Shader) -> Vec<Vec3> {
+    mesh.positions
+        .iter()
+        .zip(vertex_normals)
+        .map(|(p, n)| shader.shade(*p, *n))
+        .collect()
+}
+
 impl<'a> FlatProgram<'a> {
     /// The program for one unclamped colour per triangle.
     pub fn new(colours: &'a [Vec3], shader: &Shader) -> Self {

@@ -215,7 +215,11 @@ mod tests {
                 let gap = 255.0 * (full - fast).abs().max_element();
                 let shows = shader.highlight_may_show(normal, Vec3::Z);
                 // Where the highlight is computed, the sum is the lecture's, to rounding.
-                let allowed = if shows { 1e-3 } else { NEGLIGIBLE_SPECULAR_LEVELS as f32 + 1e-4 };
+                let allowed = if shows {
+                    1e-3
+                } else {
+                    NEGLIGIBLE_SPECULAR_LEVELS as f32 + 1e-4
+                };
                 assert!(gap < allowed, "{shininess}: {gap}");
                 skipped += usize::from(!shows);
             }
@@ -229,9 +233,20 @@ mod tests {
         while v <= 255.0 {
             assert_eq!(round_to_level(v), v.round() as u8, "{v}");
             // Every value near each half-step, and a sweep between.
-            v = if (v.fract() - 0.5).abs() < 1e-3 { v.next_up() } else { v + 0.000_37 };
+            v = if (v.fract() - 0.5).abs() < 1e-3 {
+                v.next_up()
+            } else {
+                v + 0.000_37
+            };
         }
-        for v in [0.5f32.next_down(), 0.5, 127.5f32.next_down(), 127.5, 254.5, 255.0] {
+        for v in [
+            0.5f32.next_down(),
+            0.5,
+            127.5f32.next_down(),
+            127.5,
+            254.5,
+            255.0,
+        ] {
             assert_eq!(round_to_level(v), v.round() as u8, "{v}");
         }
     }

@@ -3,3 +3,4 @@
 mod accuracy;
 mod cli;
 mod raster;
+mod tradeoff;

@@ -1,0 +1,113 @@
+//! `phong-figures tradeoff`: each mode over a ladder of mesh sizes, timed and measured.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use phong_figures::scene::{MAX_VERTICES, MIN_VERTICES};
+use phong_figures::tradeoff::{self, MODES, Measurement};
+use phong_figures::{Error, output};
+
+use super::SceneArgs;
+
+/// `phong-figures tradeoff`.
+#[derive(Args, Debug)]
+#[command(mut_arg("vertices", |a| a.long("single-vertices").hide(true)))]
+#[command(mut_arg("shading", |a| a.hide(true)))]
+pub struct TradeoffArgs {
+    /// Every scene and lighting parameter (`--shading` is ignored: all of flat, gouraud and
+    /// phong are measured against analytic).
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// The mesh sizes to measure, as approximate vertex counts.
+    #[arg(
+        long = "vertices",
+        id = "ladder",
+        value_name = "N,N,…",
+        value_delimiter = ',',
+        default_value = "25,100,400,1600,6400,25600"
+    )]
+    pub ladder: Vec<u32>,
+    /// Warm renders per mode and mesh size; times are their medians.
+    #[arg(long, default_value_t = 9)]
+    pub repeats: usize,
+    /// Write the measurements as CSV, one row per mode × mesh size after a header row:
+    /// mode, vertices, triangles, edge_length (mean, sphere radius 1), ms_triangulate,
+    /// ms_normals, ms_shade, ms_encode, ms_total (milliseconds, medians), rmse, max_error,
+    /// rmse_highlight (8-bit levels over the interior r ≤ 0.9, and over its pixels where the
+    /// analytic specular term > 0.1; empty if none), rmse_float (levels, before rounding).
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Write a log–log chart of error against time per frame (PNG).
+    #[arg(long, value_name = "FILE.png")]
+    pub plot: Option<PathBuf>,
+}
+
+/// Validates everything, measures, prints the table and the convergence orders, writes files.
+pub fn run(args: &TradeoffArgs) -> Result<(), Error> {
+    let scene = args.scene.to_scene();
+    scene.validate()?;
+    let allowed = MIN_VERTICES..=MAX_VERTICES;
+    if let Some(&bad) = args.ladder.iter().find(|v| !allowed.contains(v)) {
+        let rule = format!("each mesh size must be between {MIN_VERTICES} and {MAX_VERTICES}");
+        return Err(Error::invalid("vertices", bad, rule));
+    }
+    if args.repeats == 0 {
+        return Err(Error::invalid("repeats", 0, "must be at least 1"));
+    }
+    for path in args.csv.iter().chain(&args.plot) {
+        output::check_writable(path)?;
+    }
+    let rows = tradeoff::measure(
+        &scene,
+        &MODES,
+        &args.ladder,
+        args.repeats,
+        args.scene.png.into(),
+    )?;
+    print!("{}", table(&rows));
+    if let Some(path) = &args.csv {
+        output::write_atomic(path, tradeoff::to_csv(&rows).as_bytes())?;
+    }
+    if let Some(path) = &args.plot {
+        let title = format!(
+            "Speed vs accuracy, {} px sphere (lower left is better)",
+            scene.size
+        );
+        let chart = tradeoff::chart::draw(&rows, &title)?;
+        output::write_atomic(
+            path,
+            &output::encode_png(&chart, 144.0, output::PngCompression::Best)?,
+        )?;
+    }
+    Ok(())
+}
+
+/// The short stdout table, then each mode's fitted convergence order.
+fn table(rows: &[Measurement]) -> String {
+    let mut out = format!(
+        "{:<8} {:>6} {:>6} {:>7} {:>9} {:>8} {:>6} {:>10}\n",
+        "mode", "verts", "tris", "h", "ms total", "rmse", "max", "rmse hl"
+    );
+    for r in rows {
+        out += &format!(
+            "{:<8} {:>6} {:>6} {:>7.4} {:>9.2} {:>8.3} {:>6} {:>10.3}\n",
+            r.mode.name(),
+            r.vertices,
+            r.triangles,
+            r.edge_length,
+            r.times.total,
+            r.rmse,
+            r.max_error,
+            r.rmse_highlight
+        );
+    }
+    out += "convergence order p (error ∝ hᵖ, fitted to the RMSE before rounding):";
+    for mode in MODES {
+        let mine: Vec<Measurement> = rows.iter().filter(|r| r.mode == mode).copied().collect();
+        match tradeoff::convergence_order(&mine, |r| r.rmse_float) {
+            Some(p) => out += &format!(" {} {p:.2}", mode.name()),
+            None => out += &format!(" {} –", mode.name()),
+        }
+    }
+    out + "\n"
+}

@@ -1,0 +1,314 @@
+//! The trade-off chart: error against time per frame, log–log, one line per mode, each point
+//! labelled with its mesh's vertex count.
+
+use tiny_skia::{Color, FillRule, LineCap, Paint, PathBuilder, Pixmap, Rect, Stroke, Transform};
+
+use super::Measurement;
+use crate::Error;
+use crate::ShadingMode;
+use crate::figure::text::{Anchor, draw_text, text_path};
+
+/// Chart size in pixels: a 16:10 slide panel.
+pub const WIDTH: u32 = 1000;
+/// Chart height in pixels.
+pub const HEIGHT: u32 = 625;
+
+const LEFT: f32 = 120.0;
+const RIGHT: f32 = 40.0;
+const TOP: f32 = 70.0;
+const BOTTOM: f32 = 95.0;
+const TICK_TEXT: f32 = 22.0;
+const LABEL_TEXT: f32 = 24.0;
+
+/// A mode's colour (Okabe–Ito, safe for colour-blind readers) and marker.
+fn style(mode: ShadingMode) -> (Color, Marker) {
+    match mode {
+        ShadingMode::Flat => (Color::from_rgba8(0, 114, 178, 255), Marker::Square),
+        ShadingMode::Gouraud => (Color::from_rgba8(213, 94, 0, 255), Marker::Triangle),
+        _ => (Color::from_rgba8(0, 158, 115, 255), Marker::Circle),
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Marker {
+    Square,
+    Triangle,
+    Circle,
+}
+
+/// A log₁₀ axis from `lo` to `hi` (data units) onto pixels `from`..`to`.
+#[derive(Clone, Copy)]
+struct LogAxis {
+    lo: f64,
+    hi: f64,
+    from: f32,
+    to: f32,
+}
+
+impl LogAxis {
+    /// An axis spanning the values with some room, widened to whole 1-2-5 steps.
+    fn fit(values: impl Iterator<Item = f64>, from: f32, to: f32) -> Self {
+        let (mut lo, mut hi) = (f64::INFINITY, 0f64);
+        for v in values.filter(|v| *v > 0.0 && v.is_finite()) {
+            (lo, hi) = (lo.min(v), hi.max(v));
+        }
+        if !lo.is_finite() {
+            (lo, hi) = (0.1, 10.0);
+        }
+        let step_below = |v: f64| {
+            ticks(v / 10.0, v)
+                .into_iter()
+                .rev()
+                .find(|t| *t <= v)
+                .unwrap_or(v)
+        };
+        let step_above = |v: f64| {
+            ticks(v, v * 10.0)
+                .into_iter()
+                .find(|t| *t >= v)
+                .unwrap_or(v)
+        };
+        LogAxis {
+            lo: step_below(lo / 1.15),
+            hi: step_above(hi * 1.15),
+            from,
+            to,
+        }
+    }
+    fn at(&self, v: f64) -> f32 {
+        let t = (v.ln() - self.lo.ln()) / (self.hi.ln() - self.lo.ln());
+        self.from + (self.to - self.from) * t as f32
+    }
+}
+
+/// The 1-2-5 values from `lo` to `hi`.
+fn ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let mut out = Vec::new();
+    let mut decade = 10f64.powi(lo.log10().floor() as i32 - 1);
+    while decade <= hi * 10.0 {
+        for m in [1.0, 2.0, 5.0] {
+            let v = m * decade;
+            if v >= lo * (1.0 - 1e-9) && v <= hi * (1.0 + 1e-9) {
+                out.push(v);
+            }
+        }
+        decade *= 10.0;
+    }
+    out
+}
+
+fn tick_label(v: f64) -> String {
+    if v >= 1.0 {
+        format!("{v:.0}")
+    } else {
+        format!("{v}").trim_end_matches('0').to_string()
+    }
+}
+
+fn paint(colour: Color) -> Paint<'static> {
+    let mut paint = Paint::default();
+    paint.set_color(colour);
+    paint.anti_alias = true;
+    paint
+}
+
+fn line(pixmap: &mut Pixmap, points: &[(f32, f32)], colour: Color, width: f32) {
+    let mut builder = PathBuilder::new();
+    for (k, &(x, y)) in points.iter().enumerate() {
+        if k == 0 {
+            builder.move_to(x, y)
+        } else {
+            builder.line_to(x, y)
+        }
+    }
+    if let Some(path) = builder.finish() {
+        let stroke = Stroke {
+            width,
+            line_cap: LineCap::Round,
+            ..Stroke::default()
+        };
+        pixmap.stroke_path(&path, &paint(colour), &stroke, Transform::identity(), None);
+    }
+}
+
+fn marker(pixmap: &mut Pixmap, (x, y): (f32, f32), kind: Marker, colour: Color) {
+    let r = 8.0;
+    let mut b = PathBuilder::new();
+    match kind {
+        Marker::Square => b.push_rect(
+            Rect::from_xywh(x - r * 0.85, y - r * 0.85, 1.7 * r, 1.7 * r)
+                .expect("a positive square"),
+        ),
+        Marker::Circle => b.push_circle(x, y, r),
+        Marker::Triangle => {
+            b.move_to(x, y - 1.15 * r);
+            b.line_to(x + r, y + 0.65 * r);
+            b.line_to(x - r, y + 0.65 * r);
+            b.close();
+        }
+    }
+    if let Some(path) = b.finish() {
+        pixmap.fill_path(
+            &path,
+            &paint(colour),
+            FillRule::Winding,
+            Transform::identity(),
+            None,
+        );
+        let stroke = Stroke {
+            width: 1.5,
+            ..Stroke::default()
+        };
+        pixmap.stroke_path(
+            &path,
+            &paint(Color::WHITE),
+            &stroke,
+            Transform::identity(),
+            None,
+        );
+    }
+}
+
+/// Draws the chart of `rows` (8-bit RMSE over the interior against the median total time).
+pub fn draw(rows: &[Measurement], title: &str) -> Result<Pixmap, Error> {
+    let mut pixmap =
+        Pixmap::new(WIDTH, HEIGHT).ok_or_else(|| Error::Encode("chart pixmap".into()))?;
+    pixmap.fill(Color::WHITE);
+    let (w, h) = (WIDTH as f32, HEIGHT as f32);
+    let x_axis = LogAxis::fit(rows.iter().map(|r| r.times.total), LEFT, w - RIGHT);
+    let y_axis = LogAxis::fit(rows.iter().map(|r| r.rmse), h - BOTTOM, TOP);
+    let (ink, grid) = (
+        Color::from_rgba8(40, 40, 40, 255),
+        Color::from_rgba8(225, 225, 225, 255),
+    );
+    for v in ticks(x_axis.lo, x_axis.hi) {
+        let x = x_axis.at(v);
+        line(&mut pixmap, &[(x, TOP), (x, h - BOTTOM)], grid, 1.0);
+        line(
+            &mut pixmap,
+            &[(x, h - BOTTOM), (x, h - BOTTOM + 7.0)],
+            ink,
+            1.5,
+        );
+        draw_text(
+            &mut pixmap,
+            &tick_label(v),
+            TICK_TEXT,
+            x,
+            h - BOTTOM + 10.0,
+            Anchor::TopCentre,
+            ink,
+        );
+    }
+    for v in ticks(y_axis.lo, y_axis.hi) {
+        let y = y_axis.at(v);
+        line(&mut pixmap, &[(LEFT, y), (w - RIGHT, y)], grid, 1.0);
+        line(&mut pixmap, &[(LEFT - 7.0, y), (LEFT, y)], ink, 1.5);
+        draw_text(
+            &mut pixmap,
+            &tick_label(v),
+            TICK_TEXT,
+            LEFT - 12.0,
+            y,
+            Anchor::CentreRight,
+            ink,
+        );
+    }
+    line(
+        &mut pixmap,
+        &[(LEFT, TOP), (LEFT, h - BOTTOM), (w - RIGHT, h - BOTTOM)],
+        ink,
+        1.5,
+    );
+    let x_label = "time per frame, ms (median: mesh + normals + shading + PNG)";
+    draw_text(
+        &mut pixmap,
+        x_label,
+        LABEL_TEXT,
+        (LEFT + w - RIGHT) / 2.0,
+        h - 22.0,
+        Anchor::BaselineCentre,
+        ink,
+    );
+    let y_label = "RMSE vs analytic, 8-bit levels";
+    if let Some(path) = text_path(y_label, LABEL_TEXT, 0.0, 0.0, Anchor::TopCentre) {
+        let at = Transform::from_rotate(-90.0).post_translate(14.0, (TOP + h - BOTTOM) / 2.0);
+        if let Some(path) = path.transform(at) {
+            pixmap.fill_path(
+                &path,
+                &paint(ink),
+                FillRule::Winding,
+                Transform::identity(),
+                None,
+            );
+        }
+    }
+    draw_text(
+        &mut pixmap,
+        title,
+        28.0,
+        w / 2.0,
+        18.0,
+        Anchor::TopCentre,
+        ink,
+    );
+
+    let (lx, ly) = (w - RIGHT - 250.0, TOP + 12.0);
+    let legend =
+        Rect::from_xywh(lx - 12.0, ly - 8.0, 250.0, 34.0 * 4.0 + 4.0).expect("a positive box");
+    pixmap.fill_rect(legend, &paint(Color::WHITE), Transform::identity(), None);
+    for (index, mode) in super::MODES.iter().enumerate() {
+        let (colour, kind) = style(*mode);
+        let points: Vec<(&Measurement, (f32, f32))> = rows
+            .iter()
+            .filter(|r| r.mode == *mode && r.rmse > 0.0)
+            .map(|r| (r, (x_axis.at(r.times.total), y_axis.at(r.rmse))))
+            .collect();
+        let xy: Vec<(f32, f32)> = points.iter().map(|p| p.1).collect();
+        line(&mut pixmap, &xy, colour, 3.0);
+        for (r, p) in &points {
+            marker(&mut pixmap, *p, kind, colour);
+            let label = r.vertices.to_string();
+            // Flat above right, Gouraud to the left, Phong to the right: the smooth modes'
+            // lines run close together.
+            let (dx, dy, anchor) = match mode {
+                ShadingMode::Flat => (10.0, -9.0, Anchor::BaselineLeft),
+                ShadingMode::Gouraud => (-13.0, 0.0, Anchor::CentreRight),
+                _ => (13.0, 0.0, Anchor::CentreLeft),
+            };
+            draw_text(
+                &mut pixmap,
+                &label,
+                19.0,
+                p.0 + dx,
+                p.1 + dy,
+                anchor,
+                colour,
+            );
+        }
+        // Legend, top right, one row per mode.
+        let y = ly + 12.0 + 34.0 * index as f32;
+        line(&mut pixmap, &[(lx, y), (lx + 44.0, y)], colour, 3.0);
+        marker(&mut pixmap, (lx + 22.0, y), kind, colour);
+        draw_text(
+            &mut pixmap,
+            mode.name(),
+            LABEL_TEXT,
+            lx + 56.0,
+            y,
+            Anchor::CentreLeft,
+            ink,
+        );
+    }
+    let note = "labels: mesh vertices";
+    draw_text(
+        &mut pixmap,
+        note,
+        19.0,
+        lx,
+        ly + 12.0 + 34.0 * 3.0,
+        Anchor::CentreLeft,
+        ink,
+    );
+    Ok(pixmap)
+}

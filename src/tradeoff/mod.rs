@@ -1,0 +1,331 @@
+//! The speed–accuracy trade: each mesh-based mode over a ladder of mesh sizes, timed stage by
+//! stage and measured against the analytic reference.
+//!
+//! Errors are in 8-bit levels over the disc's interior ([`measure::in_interior`]), and over the
+//! highlight alone: the interior pixels where the analytic render's specular term exceeds
+//! [`HIGHLIGHT_THRESHOLD`]. The 8-bit errors carry a quantisation floor (both images are rounded,
+//! about 0.1–0.2 levels RMSE once the true error is small), which would flatten the fitted slope
+//! at fine meshes; so the convergence order is fitted to [`Measurement::rmse_float`], the same
+//! comparison made on the colours before rounding.
+
+pub mod chart;
+
+use std::time::{Duration, Instant};
+
+use glam::Vec3;
+
+use crate::measure::{self, error_stats};
+use crate::output::{PngCompression, encode_png};
+use crate::raster::{self, FlatProgram, GouraudProgram, PhongProgram};
+use crate::shading::{Shader, analytic_sphere_normal, linear_to_srgb};
+use crate::{Error, Frame, Scene, ShadingMode, render_frame};
+
+/// The modes a trade-off compares (analytic is the reference).
+pub const MODES: [ShadingMode; 3] = [ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong];
+
+/// The default ladder of `--vertices`: each step halves the edge length.
+pub const DEFAULT_LADDER: [u32; 6] = [25, 100, 400, 1600, 6400, 25600];
+
+/// The analytic specular term (its largest channel) above which a pixel is in the highlight.
+pub const HIGHLIGHT_THRESHOLD: f32 = 0.1;
+
+/// One mode at one mesh size.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Measurement {
+    /// The shading mode.
+    pub mode: ShadingMode,
+    /// The `--vertices` asked for.
+    pub requested: u32,
+    /// Vertices in the mesh.
+    pub vertices: usize,
+    /// Triangles in the mesh.
+    pub triangles: usize,
+    /// Mean edge length h (world units; the sphere's radius is 1).
+    pub edge_length: f32,
+    /// Median stage times of the warm renders, and the median total.
+    pub times: Timings,
+    /// RMSE over the interior, 8-bit levels.
+    pub rmse: f64,
+    /// Largest error over the interior, 8-bit levels.
+    pub max_error: u8,
+    /// RMSE over the highlight region; NaN where the scene has no highlight.
+    pub rmse_highlight: f64,
+    /// RMSE over the interior of the colours before rounding, in levels: no quantisation floor.
+    pub rmse_float: f64,
+}
+
+/// Milliseconds per stage.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Timings {
+    /// Sampling and triangulation.
+    pub triangulate: f64,
+    /// Face and vertex normals.
+    pub normals: f64,
+    /// Lighting, rasterising and compositing.
+    pub shade: f64,
+    /// PNG encoding.
+    pub encode: f64,
+    /// The median of the per-render totals.
+    pub total: f64,
+}
+
+/// One timed frame, exactly as the trade-off times it: [`render_frame`], then PNG encoding.
+/// The `tradeoff` benchmark runs this too, so the chart's times and the benchmark's agree.
+pub fn timed_frame(scene: &Scene, png: PngCompression) -> Result<(Frame, Duration), Error> {
+    let frame = render_frame(scene)?;
+    let start = Instant::now();
+    let bytes = encode_png(&frame.pixmap, scene.dpi, png)?;
+    std::hint::black_box(bytes);
+    Ok((frame, start.elapsed()))
+}
+
+/// Renders `scene` in `mode` with `vertices`: one cold render, then `repeats` warm ones whose
+/// per-stage medians are returned, with the last frame.
+fn time_renders(
+    scene: &Scene,
+    png: PngCompression,
+    repeats: usize,
+) -> Result<(Frame, Timings), Error> {
+    let (mut frame, _) = timed_frame(scene, png)?;
+    let mut samples: [Vec<f64>; 5] = Default::default();
+    for _ in 0..repeats.max(1) {
+        let (next, encode) = timed_frame(scene, png)?;
+        let t = next.times;
+        let stages = [t.triangulate, t.normals, t.shade, encode].map(|d| d.as_secs_f64() * 1e3);
+        for (sample, value) in samples
+            .iter_mut()
+            .zip(stages.iter().chain([&stages.iter().sum()]))
+        {
+            sample.push(*value);
+        }
+        frame = next;
+    }
+    let [triangulate, normals, shade, encode, total] = samples.map(median);
+    Ok((
+        frame,
+        Timings {
+            triangulate,
+            normals,
+            shade,
+            encode,
+            total,
+        },
+    ))
+}
+
+fn median(mut values: Vec<f64>) -> f64 {
+    values.sort_by(f64::total_cmp);
+    values[values.len() / 2]
+}
+
+/// The analytic reference in float (clamped, encoded to sRGB in linear mode, not rounded), and
+/// which pixels of the interior lie in its highlight.
+struct Reference {
+    image: tiny_skia::Pixmap,
+    colours: Vec<Vec3>,
+    highlight: Vec<bool>,
+}
+
+fn reference(scene: &Scene) -> Result<Reference, Error> {
+    let scene = Scene {
+        shading: ShadingMode::Analytic,
+        ..scene.clone()
+    };
+    let (camera, shader) = (scene.camera(), Shader::new(&scene));
+    let size = camera.size;
+    let (mut colours, mut highlight) = (Vec::new(), Vec::new());
+    for j in 0..size {
+        for i in 0..size {
+            colours.push(output_value(
+                &shader,
+                raster::analytic_colour(camera, &shader, i, j),
+            ));
+            let normal = analytic_sphere_normal(camera.pixel_centre(i, j));
+            let specular = shader
+                .lighting
+                .terms(normal, shader.to_viewer(normal))
+                .specular;
+            highlight.push(specular.max_element() > HIGHLIGHT_THRESHOLD);
+        }
+    }
+    Ok(Reference {
+        image: crate::render(&scene)?,
+        colours,
+        highlight,
+    })
+}
+
+/// A colour as it is written, before rounding: clamped, and sRGB-encoded in linear mode.
+fn output_value(shader: &Shader, colour: Vec3) -> Vec3 {
+    let c = colour.clamp(Vec3::ZERO, Vec3::ONE);
+    if shader.linear {
+        c.map(linear_to_srgb)
+    } else {
+        c
+    }
+}
+
+/// The frame's colours before rounding, one per pixel, from the same programs the render ran.
+fn float_colours(scene: &Scene, frame: &Frame) -> Vec<Vec3> {
+    let (camera, shader) = (scene.camera(), Shader::new(scene));
+    let shaded = frame
+        .mesh
+        .as_ref()
+        .expect("invariant broken: mesh modes keep their mesh");
+    let (mesh, normals) = (&shaded.mesh, &shaded.vertex_normals);
+    let regions = raster::regions(camera, mesh);
+    let colours = match scene.shading {
+        ShadingMode::Flat => {
+            let colours = raster::flat_colours(mesh, &shaded.face_normals, &shader);
+            raster::shade_float(camera, &regions, &FlatProgram::new(&colours, &shader))
+        }
+        ShadingMode::Gouraud => {
+            let vertex_colours = raster::gouraud_colours(mesh, normals, &shader);
+            let program = GouraudProgram {
+                vertex_colours: &vertex_colours,
+                shader: &shader,
+            };
+            raster::shade_float(camera, &regions, &program)
+        }
+        _ => {
+            let program = PhongProgram {
+                camera,
+                mesh,
+                vertex_normals: normals,
+                shader: &shader,
+            };
+            raster::shade_float(camera, &regions, &program)
+        }
+    };
+    colours
+        .into_iter()
+        .map(|c| output_value(&shader, c))
+        .collect()
+}
+
+/// RMSE in levels between two float images over the pixels `keep` selects (uncovered pixels,
+/// NaN, are skipped).
+fn float_rmse(a: &[Vec3], b: &[Vec3], keep: impl Fn(usize) -> bool) -> f64 {
+    let (mut sum, mut count) = (0f64, 0usize);
+    for (index, (x, y)) in a.iter().zip(b).enumerate() {
+        if keep(index) && x.is_finite() {
+            sum += (255.0 * (*x - *y)).length_squared() as f64;
+            count += 3;
+        }
+    }
+    if count == 0 {
+        f64::NAN
+    } else {
+        (sum / count as f64).sqrt()
+    }
+}
+
+/// Measures every mode in `modes` at every mesh size of `ladder`, `repeats` warm renders each.
+pub fn measure(
+    scene: &Scene,
+    modes: &[ShadingMode],
+    ladder: &[u32],
+    repeats: usize,
+    png: PngCompression,
+) -> Result<Vec<Measurement>, Error> {
+    scene.validate()?;
+    let camera = scene.camera();
+    let reference = reference(scene)?;
+    let size = camera.size as usize;
+    let interior =
+        |index: usize| measure::in_interior(camera, (index % size) as u32, (index / size) as u32);
+    let mut rows = Vec::new();
+    for &mode in modes {
+        for &requested in ladder {
+            let scene = Scene {
+                shading: mode,
+                vertices: requested,
+                ..scene.clone()
+            };
+            let (frame, times) = time_renders(&scene, png, repeats)?;
+            let inside = |i: u32, j: u32| interior(j as usize * size + i as usize);
+            let all = error_stats(&frame.pixmap, &reference.image, inside);
+            let highlight = error_stats(&frame.pixmap, &reference.image, |i, j| {
+                inside(i, j) && reference.highlight[j as usize * size + i as usize]
+            });
+            let colours = float_colours(&scene, &frame);
+            let mesh = &frame
+                .mesh
+                .as_ref()
+                .expect("invariant broken: mesh modes keep their mesh")
+                .mesh;
+            rows.push(Measurement {
+                mode,
+                requested,
+                vertices: mesh.num_vertices(),
+                triangles: mesh.num_triangles(),
+                edge_length: mesh.mean_edge_length(),
+                times,
+                rmse: all.rmse,
+                max_error: all.max,
+                rmse_highlight: if highlight.pixels == 0 {
+                    f64::NAN
+                } else {
+                    highlight.rmse
+                },
+                rmse_float: float_rmse(&colours, &reference.colours, interior),
+            });
+        }
+    }
+    Ok(rows)
+}
+
+/// The observed convergence order p in error ∝ hᵖ: the least-squares slope of ln(error) against
+/// ln(h) over a mode's rows, with `error` picking the error measure. `None` with fewer than two
+/// usable points.
+pub fn convergence_order(rows: &[Measurement], error: impl Fn(&Measurement) -> f64) -> Option<f64> {
+    let points: Vec<(f64, f64)> = rows
+        .iter()
+        .filter(|r| error(r) > 0.0 && error(r).is_finite())
+        .map(|r| ((r.edge_length as f64).ln(), error(r).ln()))
+        .collect();
+    if points.len() < 2 {
+        return None;
+    }
+    let n = points.len() as f64;
+    let (mx, my) = points
+        .iter()
+        .fold((0.0, 0.0), |(a, b), (x, y)| (a + x / n, b + y / n));
+    let sxy: f64 = points.iter().map(|(x, y)| (x - mx) * (y - my)).sum();
+    let sxx: f64 = points.iter().map(|(x, _)| (x - mx).powi(2)).sum();
+    (sxx > 0.0).then(|| sxy / sxx)
+}
+
+/// The CSV columns, in order, as `--help` documents them.
+pub const CSV_HEADER: &str = "mode,vertices,triangles,edge_length,ms_triangulate,ms_normals,ms_shade,ms_encode,ms_total,rmse,max_error,rmse_highlight,rmse_float";
+
+/// The measurements as CSV: a header row, then one row per mode × mesh size. Times in
+/// milliseconds, errors in 8-bit levels; an empty `rmse_highlight` means the scene has none.
+pub fn to_csv(rows: &[Measurement]) -> String {
+    let mut out = format!("{CSV_HEADER}\n");
+    for r in rows {
+        let t = r.times;
+        let highlight = if r.rmse_highlight.is_nan() {
+            String::new()
+        } else {
+            format!("{:.4}", r.rmse_highlight)
+        };
+        out += &format!(
+            "{},{},{},{:.5},{:.3},{:.3},{:.3},{:.3},{:.3},{:.4},{},{},{:.4}\n",
+            r.mode.name(),
+            r.vertices,
+            r.triangles,
+            r.edge_length,
+            t.triangulate,
+            t.normals,
+            t.shade,
+            t.encode,
+            t.total,
+            r.rmse,
+            r.max_error,
+            highlight,
+            r.rmse_float
+        );
+    }
+    out
+}

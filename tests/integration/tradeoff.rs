@@ -1,0 +1,94 @@
+//! The trade-off measurements: convergence orders, monotone errors, thread-count independence.
+
+use phong_figures::tradeoff::{self, MODES, Measurement, convergence_order};
+use phong_figures::{Scene, ShadingMode, render};
+
+fn ladder() -> Vec<Measurement> {
+    // Small: 256 px, 4 mesh sizes, one warm render each (the times are not checked here).
+    let scene = Scene {
+        size: 256,
+        ..Scene::default()
+    };
+    tradeoff::measure(&scene, &MODES, &[25, 100, 400, 1600], 1, Default::default()).unwrap()
+}
+
+fn of(rows: &[Measurement], mode: ShadingMode) -> Vec<Measurement> {
+    rows.iter().filter(|r| r.mode == mode).copied().collect()
+}
+
+#[test]
+fn convergence_orders_are_one_for_flat_and_two_for_phong() {
+    // Fitted to the RMSE before rounding over 25–1600 vertices at 256 px. Measured here: flat
+    // 0.99, phong about 1.9 (falling towards 1.5 at finer meshes, as the averaged vertex normals'
+    // own error shrinks only about linearly in h). Tolerance: ±0.15 for flat, ±0.35 for phong.
+    let rows = ladder();
+    let flat = convergence_order(&of(&rows, ShadingMode::Flat), |r| r.rmse_float).unwrap();
+    let phong = convergence_order(&of(&rows, ShadingMode::Phong), |r| r.rmse_float).unwrap();
+    assert!((flat - 1.0).abs() < 0.15, "flat p = {flat}");
+    assert!((phong - 2.0).abs() < 0.35, "phong p = {phong}");
+}
+
+#[test]
+fn every_error_falls_along_the_ladder() {
+    let rows = ladder();
+    for mode in MODES {
+        let mine = of(&rows, mode);
+        for pair in mine.windows(2) {
+            let (coarse, fine) = (pair[0], pair[1]);
+            assert!(fine.edge_length < coarse.edge_length);
+            assert!(
+                fine.rmse < coarse.rmse,
+                "{mode:?} rmse {coarse:?} → {fine:?}"
+            );
+            assert!(fine.rmse_float < coarse.rmse_float, "{mode:?} float");
+            assert!(
+                fine.rmse_highlight < coarse.rmse_highlight,
+                "{mode:?} highlight"
+            );
+            assert!(fine.max_error <= coarse.max_error, "{mode:?} max");
+        }
+        // The highlight is where coarse shading fails first.
+        assert!(mine[0].rmse_highlight > mine[0].rmse, "{mode:?}");
+    }
+}
+
+#[test]
+fn a_scene_without_specular_has_no_highlight_region() {
+    let mut scene = Scene {
+        size: 64,
+        ..Scene::default()
+    };
+    scene.material.specular = 0.0;
+    let rows =
+        tradeoff::measure(&scene, &[ShadingMode::Phong], &[100], 1, Default::default()).unwrap();
+    assert!(rows[0].rmse_highlight.is_nan() && rows[0].rmse.is_finite());
+    let csv = tradeoff::to_csv(&rows);
+    assert!(csv.starts_with(tradeoff::CSV_HEADER));
+    assert_eq!(csv.lines().nth(1).unwrap().split(',').nth(11), Some(""));
+}
+
+#[test]
+fn renders_are_byte_identical_on_any_number_of_threads() {
+    for shading in ShadingMode::ALL {
+        let scene = Scene {
+            size: 200,
+            vertices: 300,
+            shading,
+            ..Scene::default()
+        };
+        let on = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| render(&scene).unwrap()).data().to_vec()
+        };
+        let one = on(1);
+        for threads in [2, 3, 7] {
+            assert!(
+                on(threads) == one,
+                "{shading:?} differs on {threads} threads"
+            );
+        }
+    }
+}
