@@ -207,6 +207,7 @@ pub fn draw_phong(
 }
 
 /// The analytic reference's colour at pixel (i, j) before clamping: the exact sphere normal.
+#[inline(always)]
 pub fn analytic_colour(camera: Camera, shader: &Shader, i: u32, j: u32) -> Vec3 {
     let normal = analytic_sphere_normal(camera.pixel_centre(i, j));
     let position = normal; // on the unit sphere, the point is its own normal

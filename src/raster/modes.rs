@@ -68,7 +68,7 @@ impl PixelProgram for FlatProgram<'_> {
     fn setup(&self, region: &Region) -> Option<usize> {
         Some(region.triangle)
     }
-    #[inline]
+    #[inline(always)] // returning a Vec3 through memory would stall on store forwarding
     fn colour(&self, &triangle: &usize, _: u32, _: u32) -> Vec3 {
         self.colours[triangle]
     }
@@ -95,7 +95,7 @@ impl PixelProgram for GouraudProgram<'_> {
             .map(|v| self.vertex_colours[v as usize].to_array());
         Planes::new(region.corners, values)
     }
-    #[inline]
+    #[inline(always)] // returning a Vec3 through memory would stall on store forwarding
     fn colour(&self, planes: &Planes<3>, i: u32, j: u32) -> Vec3 {
         Vec3::from_array(planes.at(centre(i, j)))
     }
@@ -127,7 +127,7 @@ impl PixelProgram for PhongProgram<'_> {
         });
         Planes::new(region.corners, values)
     }
-    #[inline]
+    #[inline(always)] // returning a Vec3 through memory would stall on store forwarding
     fn colour(&self, planes: &Planes<4>, i: u32, j: u32) -> Vec3 {
         let [nx, ny, nz, z] = planes.at(centre(i, j));
         let normal = Vec3::new(nx, ny, nz).normalize_or(Vec3::Z);

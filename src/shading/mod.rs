@@ -98,7 +98,7 @@ impl Shader {
     /// fragColour at a surface point with unit normal `normal`, before clamping: the same sum as
     /// [`Lighting::frag_colour`], with the per-frame constants hoisted and the specular power
     /// skipped where [`Shader::highlight_may_show`] says it cannot show.
-    #[inline]
+    #[inline(always)]
     pub fn shade(&self, position: Vec3, normal: Vec3) -> Vec3 {
         let to_viewer = self.to_viewer(position);
         let (l, terms) = (self.lighting.to_light, &self.frame);
