@@ -253,7 +253,8 @@ pub fn draw(rows: &[Measurement], title: &str) -> Result<Pixmap, Error> {
         ink,
     );
 
-    let (lx, ly) = (w - RIGHT - 250.0, TOP + 12.0);
+    // Legend bottom left, below the flat line, where no point falls.
+    let (lx, ly) = (LEFT + 24.0, h - BOTTOM - 150.0);
     let legend =
         Rect::from_xywh(lx - 12.0, ly - 8.0, 250.0, 34.0 * 4.0 + 4.0).expect("a positive box");
     pixmap.fill_rect(legend, &paint(Color::WHITE), Transform::identity(), None);
@@ -269,12 +270,16 @@ pub fn draw(rows: &[Measurement], title: &str) -> Result<Pixmap, Error> {
         for (r, p) in &points {
             marker(&mut pixmap, *p, kind, colour);
             let label = r.vertices.to_string();
-            // Flat above right, Gouraud to the left, Phong to the right: the smooth modes'
-            // lines run close together.
-            let (dx, dy, anchor) = match mode {
-                ShadingMode::Flat => (10.0, -9.0, Anchor::BaselineLeft),
-                ShadingMode::Gouraud => (-13.0, 0.0, Anchor::CentreRight),
-                _ => (13.0, 0.0, Anchor::CentreLeft),
+            // Flat above right. The smooth modes' lines run close together, so each of their
+            // labels goes on the side away from the other smooth mode's point of the same mesh.
+            let twin = rows.iter().find(|o| {
+                o.requested == r.requested && o.mode != r.mode && o.mode != ShadingMode::Flat
+            });
+            let right = twin.is_none_or(|o| r.times.total >= o.times.total);
+            let (dx, dy, anchor) = match (mode, right) {
+                (ShadingMode::Flat, _) => (10.0, -9.0, Anchor::BaselineLeft),
+                (_, true) => (13.0, 0.0, Anchor::CentreLeft),
+                (_, false) => (-13.0, 0.0, Anchor::CentreRight),
             };
             draw_text(
                 &mut pixmap,
