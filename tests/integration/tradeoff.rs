@@ -92,3 +92,51 @@ fn renders_are_byte_identical_on_any_number_of_threads() {
         }
     }
 }
+
+#[test]
+fn the_command_writes_its_csv_and_chart_and_refuses_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let (csv, plot) = (dir.path().join("t.csv"), dir.path().join("t.png"));
+    let run = |extra: &[&str]| {
+        let mut cmd = assert_cmd::Command::cargo_bin("phong-figures").unwrap();
+        cmd.args([
+            "tradeoff",
+            "--size",
+            "64",
+            "--vertices",
+            "25,100",
+            "--repeats",
+            "1",
+        ]);
+        cmd.args(extra).assert()
+    };
+    let out = run(&[
+        "--csv",
+        csv.to_str().unwrap(),
+        "--plot",
+        plot.to_str().unwrap(),
+    ])
+    .success();
+    let stdout = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    assert!(stdout.contains("convergence order") && stdout.contains("phong"));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(text.lines().count(), 1 + 3 * 2);
+    assert_eq!(text.lines().next(), Some(tradeoff::CSV_HEADER));
+    assert!(std::fs::read(&plot).unwrap().starts_with(b"\x89PNG"));
+    for (bad, flag) in [
+        (vec!["--threads", "0"], "threads"),
+        (vec!["--vertices", "4,100"], "vertices"),
+        (vec!["--repeats", "0"], "repeats"),
+    ] {
+        let fresh = dir.path().join("fresh.csv");
+        let mut args = bad.clone();
+        args.extend(["--csv", fresh.to_str().unwrap()]);
+        let out = run(&args).code(2);
+        let stderr = String::from_utf8(out.get_output().stderr.clone()).unwrap();
+        assert!(
+            stderr.contains(flag) && stderr.lines().count() == 1,
+            "{stderr}"
+        );
+        assert!(!fresh.exists());
+    }
+}
