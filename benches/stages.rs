@@ -8,7 +8,7 @@ use std::time::Duration;
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use phong_figures::output::{PngCompression, encode_png};
 use phong_figures::raster;
-use phong_figures::{Scene, Shader, ShadingMode, normals, render, triangulate};
+use phong_figures::{Scene, Shader, ShadingMode, normals, render, tradeoff, triangulate};
 
 /// A pool of one thread: the passes' parallel loops run on it sequentially.
 fn one_thread() -> rayon::ThreadPool {
@@ -131,6 +131,25 @@ fn encode_and_render(c: &mut Criterion) {
     group.finish();
 }
 
+/// The frames the trade-off times, through the same function (`tradeoff::timed_frame`: render
+/// then encode), on all threads as `phong-figures tradeoff` runs them.
+fn tradeoff_frames(c: &mut Criterion) {
+    let mut group = c.benchmark_group("tradeoff/512");
+    for mode in tradeoff::MODES {
+        for vertices in [400, 6400] {
+            let scene = Scene {
+                shading: mode,
+                vertices,
+                ..Scene::default()
+            };
+            group.bench_function(BenchmarkId::new(mode.name(), vertices), |b| {
+                b.iter(|| tradeoff::timed_frame(&scene, PngCompression::Balanced).unwrap())
+            });
+        }
+    }
+    group.finish();
+}
+
 fn config() -> Criterion {
     Criterion::default()
         .sample_size(20)
@@ -138,5 +157,5 @@ fn config() -> Criterion {
         .measurement_time(Duration::from_secs(2))
 }
 
-criterion_group! { name = stages; config = config(); targets = mesh_stages, raster_stages, encode_and_render }
+criterion_group! { name = stages; config = config(); targets = mesh_stages, raster_stages, encode_and_render, tradeoff_frames }
 criterion_main!(stages);
