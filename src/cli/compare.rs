@@ -55,5 +55,5 @@ pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
     }
     let layout = config.layout(config.shadings.len());
     let plan = figure::compare(&config.scene, &config.shadings, layout, config.overlays);
-    figure_run::write_figure(&config, &args.run, &plan, &args.output)
+    figure_run::write_figure(&config, &plan, &args.output)
 }

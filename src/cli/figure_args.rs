@@ -51,7 +51,7 @@ pub struct LayoutArgs {
     pub caption_pt: f32,
 }
 
-/// `--scene`, `--print-scene`, `--threads`: where the values come from and how to run.
+/// `--scene`, `--print-scene`: where the values come from.
 #[derive(Args, Debug, Clone)]
 pub struct RunArgs {
     /// Read every flag from a TOML file (keys named like the flags); flags given here win.
@@ -60,7 +60,4 @@ pub struct RunArgs {
     /// Print the full effective scene as TOML on stdout and exit without rendering.
     #[arg(long)]
     pub print_scene: bool,
-    /// Worker threads for the panels (0: one per core). The output is the same for any count.
-    #[arg(long, default_value_t = 0)]
-    pub threads: usize,
 }

@@ -23,17 +23,8 @@ pub fn print_scene(config: &Config, run: &RunArgs, subcommand: &str) -> Result<b
     Ok(true)
 }
 
-/// Runs `work` on a pool of `threads` workers (0: one per core).
-pub fn with_threads<T: Send>(threads: usize, work: impl FnOnce() -> T + Send) -> Result<T, Error> {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .map_err(|e| Error::invalid("threads", threads, e.to_string()))?;
-    Ok(pool.install(work))
-}
-
 /// Renders every panel of `figure`, with a progress bar on stderr only when it is a terminal.
-pub fn render_panels(figure: &Figure, run: &RunArgs) -> Result<Vec<Pixmap>, Error> {
+pub fn render_panels(figure: &Figure) -> Result<Vec<Pixmap>, Error> {
     let count = figure.panels.len() as u64;
     let bar = if std::io::stderr().is_terminal() && count > 1 {
         indicatif::ProgressBar::new(count)
@@ -45,21 +36,17 @@ pub fn render_panels(figure: &Figure, run: &RunArgs) -> Result<Vec<Pixmap>, Erro
         serial: false,
         progress: Some(&tick),
     };
-    let panels = with_threads(run.threads, || figure.render_panels(&options))?;
+    // The panels share the pool `--threads` set up for the whole command.
+    let panels = figure.render_panels(&options);
     bar.finish_and_clear();
     panels
 }
 
 /// Renders the figure and writes it to `path`.
-pub fn write_figure(
-    config: &Config,
-    run: &RunArgs,
-    figure: &Figure,
-    path: &Path,
-) -> Result<(), Error> {
+pub fn write_figure(config: &Config, figure: &Figure, path: &Path) -> Result<(), Error> {
     config.blame(figure.panel_scenes())?;
     output::check_writable(path)?;
-    let panels = render_panels(figure, run)?;
+    let panels = render_panels(figure)?;
     let sheet = figure.compose(&panels)?;
     write_png(config, &sheet, path)
 }

@@ -11,6 +11,7 @@ mod scene_file;
 mod scene_print;
 mod sweep;
 mod terms;
+mod tradeoff;
 
 use clap::{ArgMatches, Parser, Subcommand};
 use phong_figures::Error;
@@ -18,6 +19,7 @@ use phong_figures::Error;
 pub use diagram::DiagramArgs;
 pub use render::RenderArgs;
 pub use scene_args::SceneArgs;
+pub use tradeoff::TradeoffArgs;
 
 /// Teaching figures of the Phong lighting model: a sphere shaded flat, Gouraud, Phong or
 /// analytically, rendered on the CPU to PNG.
@@ -27,6 +29,9 @@ pub struct Cli {
     /// What to draw.
     #[command(subcommand)]
     pub command: Command,
+    /// Threads to render with [default: all cores]; the output is the same on any number.
+    #[arg(long, global = true, value_name = "N")]
+    pub threads: Option<usize>,
 }
 
 /// The figures the tool makes.
@@ -42,19 +47,34 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// A vector diagram of the lighting geometry: diffuse, specular, normals or lights.
     Diagram(DiagramArgs),
+    /// Speed against accuracy: flat, Gouraud and Phong over a ladder of mesh sizes, timed and
+    /// measured against the analytic reference; a table, CSV and a chart.
+    Tradeoff(TradeoffArgs),
 }
 
-/// Runs one subcommand; `matches` are the parsed arguments `cli` came from (they tell which
-/// flags were given on the command line, so those win over a scene file).
+/// Runs one subcommand on a pool of `--threads` workers; `matches` are the parsed arguments
+/// `cli` came from (they tell which flags were given on the command line, so those win over a
+/// scene file).
 pub fn run(cli: Cli, matches: &ArgMatches) -> Result<(), Error> {
-    let sub = matches.subcommand().map_or(matches, |(_, m)| m);
-    match cli.command {
-        Command::Render(args) => render::run(&args, sub),
-        Command::Compare(args) => compare::run(&args, sub),
-        Command::Terms(args) => terms::run(&args, sub),
-        Command::Sweep(args) => sweep::run(&args, sub),
-        Command::Diagram(args) => diagram::run(&args),
+    let mut pool = rayon::ThreadPoolBuilder::new();
+    if let Some(threads) = cli.threads {
+        if threads == 0 {
+            return Err(Error::invalid("threads", 0, "must be at least 1"));
+        }
+        pool = pool.num_threads(threads);
     }
+    let pool = pool
+        .build()
+        .map_err(|e| Error::invalid("threads", cli.threads.unwrap_or(0), e.to_string()))?;
+    let sub = matches.subcommand().map_or(matches, |(_, m)| m);
+    pool.install(|| match &cli.command {
+        Command::Render(args) => render::run(args, sub),
+        Command::Compare(args) => compare::run(args, sub),
+        Command::Terms(args) => terms::run(args, sub),
+        Command::Sweep(args) => sweep::run(args, sub),
+        Command::Diagram(args) => diagram::run(args),
+        Command::Tradeoff(args) => tradeoff::run(args),
+    })
 }
 
 #[cfg(test)]

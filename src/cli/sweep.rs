@@ -104,7 +104,7 @@ pub fn run(args: &SweepArgs, matches: &ArgMatches) -> Result<(), Error> {
         }
         None => Vec::new(),
     };
-    let panels = figure_run::render_panels(&plan, &args.run)?;
+    let panels = figure_run::render_panels(&plan)?;
     let sheet = plan.compose(&panels)?;
     for (panel, path) in panels.iter().zip(&each) {
         figure_run::write_png(&config, panel, path)?;

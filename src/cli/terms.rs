@@ -44,5 +44,5 @@ pub fn run(args: &TermsArgs, matches: &ArgMatches) -> Result<(), Error> {
         return Ok(());
     }
     let plan = figure::terms(&config.scene, config.layout(4), config.overlays);
-    figure_run::write_figure(&config, &args.run, &plan, &args.output)
+    figure_run::write_figure(&config, &plan, &args.output)
 }

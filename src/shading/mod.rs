@@ -29,7 +29,26 @@ pub struct Shader {
     pub tone: ToneMap,
     /// The largest value the frame can produce, for [`ToneMap::Reinhard`].
     pub white: f32,
+    /// Per-frame constants of the lecture's terms (see [`FrameTerms`]).
+    frame: FrameTerms,
+    /// The highlight can show only where 1 − V·R is below this (see [`Shader::highlight_may_show`]).
+    highlight_cutoff: f32,
 }
+
+/// The parts of the Phong terms that are the same at every pixel of a frame, computed once:
+/// ambient = lightColour·ambientStrength, and the colours the diffuse and specular factors scale.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct FrameTerms {
+    ambient: Vec3,
+    diffuse_colour: Vec3,
+    specular_colour: Vec3,
+}
+
+/// The largest specular contribution, in 8-bit output levels, the shader may leave out.
+///
+/// Leaving out less than a quarter level changes an output value only where the full value lies
+/// within a quarter level of a rounding boundary, and then by one level.
+pub const NEGLIGIBLE_SPECULAR_LEVELS: f64 = 0.25;
 
 impl Shader {
     /// The shader for a scene. In linear mode the scene's sRGB colours are decoded first.
@@ -43,16 +62,17 @@ impl Shader {
         };
         let m = &scene.material;
         let (light_colour, object_colour) = (decode(scene.light.colour), decode(m.colour));
+        let lighting = Lighting {
+            to_light: scene.light.to_light(),
+            light_colour,
+            object_colour,
+            ambient_strength: m.ambient,
+            diffuse_strength: m.diffuse,
+            specular_strength: m.specular,
+            shininess: m.shininess,
+        };
         Shader {
-            lighting: Lighting {
-                to_light: scene.light.to_light(),
-                light_colour,
-                object_colour,
-                ambient_strength: m.ambient,
-                diffuse_strength: m.diffuse,
-                specular_strength: m.specular,
-                shininess: m.shininess,
-            },
+            lighting,
             viewer: scene.viewer,
             linear: scene.linear,
             tone: scene.tone,
@@ -61,10 +81,30 @@ impl Shader {
                 light_colour,
                 m.ambient + m.diffuse + m.specular,
             ),
+            frame: FrameTerms {
+                ambient: lighting.light_colour * lighting.ambient_strength,
+                diffuse_colour: lighting.light_colour * lighting.diffuse_strength,
+                specular_colour: lighting.light_colour * lighting.specular_strength,
+            },
+            highlight_cutoff: highlight_cutoff(&lighting, scene.linear),
         }
     }
 
+    /// Whether the specular term can add a visible amount at a point: N·L > 0 and
+    /// x = 1 − V·R (as |V − R|²/2) is small enough that (1 − x)^shininess could exceed the
+    /// [`NEGLIGIBLE_SPECULAR_LEVELS`]. A cheap test that spares the power where it cannot matter.
+    #[inline]
+    pub fn highlight_may_show(&self, normal: Vec3, to_viewer: Vec3) -> bool {
+        let to_light = self.lighting.to_light;
+        if normal.dot(to_light) <= 0.0 {
+            return false;
+        }
+        let reflection = phong::reflect(-to_light, normal);
+        0.5 * (to_viewer - reflection).length_squared() < self.highlight_cutoff
+    }
+
     /// V: the unit vector from `position` towards the viewer.
+    #[inline]
     pub fn to_viewer(&self, position: Vec3) -> Vec3 {
         match self.viewer {
             None => Vec3::Z,
@@ -72,13 +112,26 @@ impl Shader {
         }
     }
 
-    /// fragColour at a surface point with unit normal `normal`, before clamping.
+    /// fragColour at a surface point with unit normal `normal`, before clamping: the same sum as
+    /// [`Lighting::frag_colour`], with the per-frame constants hoisted and the specular power
+    /// skipped where [`Shader::highlight_may_show`] says it cannot show.
+    #[inline(always)]
     pub fn shade(&self, position: Vec3, normal: Vec3) -> Vec3 {
-        self.lighting.frag_colour(normal, self.to_viewer(position))
+        let to_viewer = self.to_viewer(position);
+        let (l, terms) = (self.lighting.to_light, &self.frame);
+        let diffuse = phong::diffuse_factor(normal, l) * terms.diffuse_colour;
+        let specular = if self.highlight_may_show(normal, to_viewer) {
+            let shininess = self.lighting.shininess;
+            phong::specular_factor(normal, l, to_viewer, shininess) * terms.specular_colour
+        } else {
+            Vec3::ZERO
+        };
+        self.lighting.object_colour * (terms.ambient + diffuse + specular)
     }
 
     /// The 8-bit output of a shaded value: brought into [0, 1] by the tone map (by default
     /// clamped) and written as round(255·c), after sRGB encoding in linear mode.
+    #[inline]
     pub fn encode(&self, colour: Vec3) -> [u8; 3] {
         let c = self.tone.apply(colour, self.white);
         let c = if self.linear {
@@ -86,9 +139,35 @@ impl Shader {
         } else {
             c
         };
-        let q = (255.0 * c).round();
-        [q.x as u8, q.y as u8, q.z as u8]
+        (255.0 * c).to_array().map(round_to_level)
     }
+}
+
+/// The cutoff on x = 1 − V·R beyond which the specular term adds less than
+/// [`NEGLIGIBLE_SPECULAR_LEVELS`] to every channel: (1 − x)^s · peak < ε ⟺ x > 1 − (ε/peak)^(1/s),
+/// with peak the term's largest value in output levels (times sRGB's steepest slope, 12.92, in
+/// linear mode, a safe bound).
+fn highlight_cutoff(lighting: &Lighting, linear: bool) -> f32 {
+    let channel = (lighting.light_colour * lighting.object_colour).max_element() as f64;
+    let slope = if linear { 12.92 } else { 1.0 };
+    let peak = 255.0 * lighting.specular_strength as f64 * channel * slope;
+    let shininess = lighting.shininess as f64;
+    if peak <= NEGLIGIBLE_SPECULAR_LEVELS {
+        -1.0 // never visible
+    } else if shininess == 0.0 {
+        f32::INFINITY // (1 − x)⁰ = 1 wherever lit
+    } else {
+        (1.0 - (NEGLIGIBLE_SPECULAR_LEVELS / peak).powf(1.0 / shininess)) as f32
+    }
+}
+
+/// round(v) for v in [0, 255], exactly as `f32::round` (halves away from zero), without its
+/// library call: v + 0.5 truncated, less one where adding 0.5 itself rounded up (q − 0.5 is exact).
+#[inline]
+fn round_to_level(v: f32) -> u8 {
+    let q = (v + 0.5) as u32;
+    let q = if v < q as f32 - 0.5 { q - 1 } else { q };
+    q as u8
 }
 
 /// The sRGB transfer function's inverse: a stored value in [0, 1] to linear light.
@@ -134,6 +213,59 @@ mod tests {
         assert!((srgb_to_linear(1.0) - 1.0).abs() < 1e-6);
         // Mid-grey 0.5 in sRGB is about 21.4 % linear light.
         assert!((srgb_to_linear(0.5) - 0.214).abs() < 1e-3);
+    }
+
+    #[test]
+    fn skipping_the_highlight_changes_no_pixel_by_more_than_one_level() {
+        // Over many normals: the shortcut and the full formula differ by at most the negligible
+        // amount in float, so by at most one level after rounding.
+        for shininess in [1.0, 8.0, 32.0, 256.0] {
+            let mut scene = Scene::default();
+            scene.material.shininess = shininess;
+            let shader = Shader::new(&scene);
+            let mut skipped = 0;
+            for k in 0..4000 {
+                let (a, b) = (k as f32 * 0.618_034, k as f32 / 4000.0);
+                let normal = Vec3::new(a.cos() * b.sqrt(), a.sin() * b.sqrt(), (1.0 - b).sqrt());
+                let full = shader.lighting.frag_colour(normal, Vec3::Z);
+                let fast = shader.shade(normal, normal);
+                let gap = 255.0 * (full - fast).abs().max_element();
+                let shows = shader.highlight_may_show(normal, Vec3::Z);
+                // Where the highlight is computed, the sum is the lecture's, to rounding.
+                let allowed = if shows {
+                    1e-3
+                } else {
+                    NEGLIGIBLE_SPECULAR_LEVELS as f32 + 1e-4
+                };
+                assert!(gap < allowed, "{shininess}: {gap}");
+                skipped += usize::from(!shows);
+            }
+            assert!(skipped > 0, "shininess {shininess}: nothing was skipped");
+        }
+    }
+
+    #[test]
+    fn rounding_to_levels_matches_f32_round() {
+        let mut v = 0.0f32;
+        while v <= 255.0 {
+            assert_eq!(round_to_level(v), v.round() as u8, "{v}");
+            // Every value near each half-step, and a sweep between.
+            v = if (v.fract() - 0.5).abs() < 1e-3 {
+                v.next_up()
+            } else {
+                v + 0.000_37
+            };
+        }
+        for v in [
+            0.5f32.next_down(),
+            0.5,
+            127.5f32.next_down(),
+            127.5,
+            254.5,
+            255.0,
+        ] {
+            assert_eq!(round_to_level(v), v.round() as u8, "{v}");
+        }
     }
 
     #[test]

@@ -10,3 +10,4 @@ mod highlight;
 mod properties;
 mod raster;
 mod reference;
+mod tradeoff;
