@@ -70,6 +70,13 @@ fn raster_stages(c: &mut Criterion) {
                 pool.install(|| raster::draw_flat(&mut pixmap, camera, &mesh, &flat, &shader))
             })
         });
+        // The same flat colours through the per-pixel pass's edge-function rasteriser, for
+        // comparison with tiny-skia's path fills.
+        let regions = raster::regions(camera, &mesh);
+        let program = raster::FlatProgram::new(&flat, &shader);
+        group.bench_function(BenchmarkId::new("flat-edge-functions", size), |b| {
+            b.iter(|| pool.install(|| raster::draw(&mut pixmap, &regions, &program)))
+        });
         group.bench_function(BenchmarkId::new("gouraud", size), |b| {
             b.iter(|| {
                 pool.install(|| raster::draw_gouraud(&mut pixmap, camera, &mesh, &gouraud, &shader))
@@ -95,6 +102,9 @@ fn raster_stages(c: &mut Criterion) {
         });
         group.bench_function(BenchmarkId::new("phong-all-threads", size), |b| {
             b.iter(|| raster::draw_phong(&mut pixmap, camera, &mesh, &vertex_normals, &shader))
+        });
+        group.bench_function(BenchmarkId::new("flat-all-threads", size), |b| {
+            b.iter(|| raster::draw_flat(&mut pixmap, camera, &mesh, &flat, &shader))
         });
     }
     group.finish();

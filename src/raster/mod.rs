@@ -1,6 +1,7 @@
 //! From shaded meshes to pixels.
 //!
-//! Every mode draws opaque colours into a colour pixmap without anti-aliasing, so neighbouring
+//! Every mode draws opaque colours into a colour pixmap without anti-aliasing (flat as one
+//! tiny-skia path per triangle, the others by the per-pixel pass of [`per_pixel`]), so neighbouring
 //! triangles can neither leave a crack nor blend twice along their shared edge. The silhouette is
 //! anti-aliased once, at the end, by compositing that pixmap over the background through a
 //! coverage mask of the outline ([`silhouette_mask`], [`disc_mask`]), drawn by tiny-skia.
@@ -11,6 +12,7 @@
 //! (flat) or with the edge's attributes carried radially outward (Gouraud, Phong). Skirts lie between rays
 //! from the centre, so they tile the fringe without overlapping each other.
 
+mod flat;
 pub mod modes;
 pub mod per_pixel;
 
@@ -83,9 +85,9 @@ pub fn regions(camera: Camera, mesh: &Mesh) -> Vec<Region> {
     triangles.chain(skirts).collect()
 }
 
-/// For each band of [`BAND_ROWS`] rows, the regions that reach into it, in region order.
-fn bin_by_band(regions: &[Region], height: u32) -> Vec<Vec<u32>> {
-    let bands = height.div_ceil(BAND_ROWS) as usize;
+/// For each band of `band_rows` rows, the regions that reach into it, in region order.
+fn bin_by_band(regions: &[Region], height: u32, band_rows: u32) -> Vec<Vec<u32>> {
+    let bands = height.div_ceil(band_rows) as usize;
     let mut bins = vec![Vec::new(); bands];
     for (index, region) in regions.iter().enumerate() {
         let ys = region.corners.map(|c| c.y);
@@ -101,7 +103,7 @@ fn bin_by_band(regions: &[Region], height: u32) -> Vec<Vec<u32>> {
             .fold(f32::NEG_INFINITY, f32::max)
             .ceil()
             .max(0.0) as usize;
-        let (first, last) = (top / BAND_ROWS as usize, bottom / BAND_ROWS as usize);
+        let (first, last) = (top / band_rows as usize, bottom / band_rows as usize);
         for bin in &mut bins[first.min(bands)..(last + 1).min(bands)] {
             bin.push(index as u32);
         }
@@ -109,20 +111,25 @@ fn bin_by_band(regions: &[Region], height: u32) -> Vec<Vec<u32>> {
     bins
 }
 
-/// Runs `draw` on every band of the pixmap, in parallel on the current rayon pool.
-fn for_each_band(pixmap: &mut Pixmap, draw: impl Fn(usize, &mut Target<'_>) + Sync) {
+/// Runs `draw` on every band of `band_rows` rows of the pixmap, in parallel on the current rayon
+/// pool.
+fn for_each_band(
+    pixmap: &mut Pixmap,
+    band_rows: u32,
+    draw: impl Fn(usize, &mut Target<'_>) + Sync,
+) {
     let (width, height) = (pixmap.width(), pixmap.height());
-    let band_bytes = 4 * (width * BAND_ROWS) as usize;
+    let band_bytes = 4 * (width * band_rows) as usize;
     pixmap
         .data_mut()
         .par_chunks_mut(band_bytes)
         .enumerate()
         .for_each(|(band, data)| {
-            let first = band as u32 * BAND_ROWS;
+            let first = band as u32 * band_rows;
             let mut target = Target {
                 data,
                 width,
-                rows: first..(first + BAND_ROWS).min(height),
+                rows: first..(first + band_rows).min(height),
             };
             draw(band, &mut target);
         });
@@ -131,8 +138,8 @@ fn for_each_band(pixmap: &mut Pixmap, draw: impl Fn(usize, &mut Target<'_>) + Sy
 /// Fills every region with the 8-bit colours a mode's [`PixelProgram`] gives, band by band in
 /// parallel.
 pub fn draw<P: PixelProgram>(pixmap: &mut Pixmap, regions: &[Region], program: &P) {
-    let bins = bin_by_band(regions, pixmap.height());
-    for_each_band(pixmap, |band, target| {
+    let bins = bin_by_band(regions, pixmap.height(), BAND_ROWS);
+    for_each_band(pixmap, BAND_ROWS, |band, target| {
         for &index in &bins[band] {
             let region = &regions[index as usize];
             if let Some(setup) = program.setup(region) {
@@ -157,7 +164,8 @@ pub fn shade_float<P: PixelProgram>(camera: Camera, regions: &[Region], program:
     out
 }
 
-/// Flat shading: one colour per triangle (unclamped, as [`Shader::shade`] gives it).
+/// Flat shading: one colour per triangle (unclamped, as [`Shader::shade`] gives it), each
+/// triangle and skirt filled as a tiny-skia path.
 pub fn draw_flat(
     pixmap: &mut Pixmap,
     camera: Camera,
@@ -165,11 +173,9 @@ pub fn draw_flat(
     colours: &[Vec3],
     shader: &Shader,
 ) {
-    draw(
-        pixmap,
-        &regions(camera, mesh),
-        &FlatProgram::new(colours, shader),
-    );
+    let program = FlatProgram::new(colours, shader);
+    let colour_of = |region: &Region| program.pixel(&region.triangle, 0, 0);
+    flat::fill_regions(pixmap, &regions(camera, mesh), colour_of, 255);
 }
 
 /// Gouraud shading: colours computed at the vertices (before clamping) and interpolated across
@@ -218,7 +224,7 @@ pub fn analytic_colour(camera: Camera, shader: &Shader, i: u32, j: u32) -> Vec3 
 pub fn draw_analytic(pixmap: &mut Pixmap, camera: Camera, mask: &Mask, shader: &Shader) {
     let coverage = mask.data();
     let width = camera.size as usize;
-    for_each_band(pixmap, |_, target| {
+    for_each_band(pixmap, BAND_ROWS, |_, target| {
         let first = target.rows.start as usize * width;
         let band_coverage = &coverage[first..first + target.data.len() / 4];
         for (index, pixel) in target.data.chunks_exact_mut(4).enumerate() {
