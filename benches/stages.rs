@@ -5,6 +5,7 @@
 use std::hint::black_box;
 use std::time::Duration;
 
+use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use phong_figures::output::{PngCompression, encode_png};
 use phong_figures::raster;
@@ -16,6 +17,46 @@ fn one_thread() -> rayon::ThreadPool {
         .num_threads(1)
         .build()
         .expect("a one-thread pool")
+}
+
+/// The process's CPU time (all its threads), for the one-thread passes: on this shared machine
+/// wall-clock time also counts the time other engineers' builds hold the core, CPU time does not.
+struct CpuTime(WallTime);
+
+impl CpuTime {
+    fn now() -> Duration {
+        let mut t = libc::timespec {
+            tv_sec: 0,
+            tv_nsec: 0,
+        };
+        // SAFETY: `t` is a valid timespec to write into; the clock id is a constant.
+        let status = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut t) };
+        assert_eq!(status, 0, "clock_gettime(CLOCK_PROCESS_CPUTIME_ID) failed");
+        Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
+    }
+}
+
+impl Measurement for CpuTime {
+    type Intermediate = Duration;
+    type Value = Duration;
+    fn start(&self) -> Duration {
+        Self::now()
+    }
+    fn end(&self, start: Duration) -> Duration {
+        Self::now() - start
+    }
+    fn add(&self, a: &Duration, b: &Duration) -> Duration {
+        *a + *b
+    }
+    fn zero(&self) -> Duration {
+        Duration::ZERO
+    }
+    fn to_f64(&self, value: &Duration) -> f64 {
+        value.as_nanos() as f64
+    }
+    fn formatter(&self) -> &dyn ValueFormatter {
+        self.0.formatter()
+    }
 }
 
 fn mesh_stages(c: &mut Criterion) {
@@ -38,6 +79,15 @@ fn mesh_stages(c: &mut Criterion) {
 /// The per-pixel passes alone (regions set up, no mask, no composite), at 6,400 vertices, through
 /// the same functions `render` calls.
 fn raster_stages(c: &mut Criterion) {
+    pass_group(c, "pass", true);
+}
+
+/// The one-thread passes again, timed in process CPU time.
+fn raster_cpu_time(c: &mut Criterion<CpuTime>) {
+    pass_group(c, "pass-cpu-time", false);
+}
+
+fn pass_group<M: Measurement>(c: &mut Criterion<M>, name: &str, all_threads: bool) {
     let mesh = triangulate::sphere_mesh(6400).unwrap();
     let faces = normals::face_normals(&mesh);
     let vertex_normals = normals::vertex_normals(&mesh, &faces);
@@ -55,7 +105,7 @@ fn raster_stages(c: &mut Criterion) {
         .zip(&vertex_normals)
         .map(|(p, n)| shader.shade(*p, *n))
         .collect();
-    let mut group = c.benchmark_group("pass");
+    let mut group = c.benchmark_group(name);
     for size in [512, 1024] {
         let camera = Scene {
             size,
@@ -100,6 +150,9 @@ fn raster_stages(c: &mut Criterion) {
                 })
             })
         });
+        if !all_threads {
+            continue;
+        }
         group.bench_function(BenchmarkId::new("phong-all-threads", size), |b| {
             b.iter(|| raster::draw_phong(&mut pixmap, camera, &mesh, &vertex_normals, &shader))
         });
@@ -168,4 +221,9 @@ fn config() -> Criterion {
 }
 
 criterion_group! { name = stages; config = config(); targets = mesh_stages, raster_stages, encode_and_render, tradeoff_frames }
-criterion_main!(stages);
+criterion_group! {
+    name = cpu_time;
+    config = config().with_measurement(CpuTime(WallTime));
+    targets = raster_cpu_time
+}
+criterion_main!(stages, cpu_time);

@@ -27,7 +27,7 @@ use crate::triangulate::Mesh;
 pub use modes::{
     FlatProgram, GouraudProgram, PhongProgram, PixelProgram, flat_colours, gouraud_colours,
 };
-use per_pixel::{Target, covered_pixels, fill_triangle};
+use per_pixel::{Target, covered_pixels, fill_spans};
 
 /// How far the skirts reach beyond the silhouette, in pixels: more than the anti-aliasing fringe.
 pub const SKIRT_PIXELS: f32 = 1.5;
@@ -143,7 +143,9 @@ pub fn draw<P: PixelProgram>(pixmap: &mut Pixmap, regions: &[Region], program: &
         for &index in &bins[band] {
             let region = &regions[index as usize];
             if let Some(setup) = program.setup(region) {
-                fill_triangle(target, region.corners, |i, j| program.pixel(&setup, i, j));
+                fill_spans(target, region.corners, |j, columns, pixels| {
+                    program.fill_span(&setup, j, columns, pixels)
+                });
             }
         }
     });

@@ -1,6 +1,8 @@
 //! What each mesh-based mode computes per region and per pixel, apart from which pixels a region
 //! covers ([`per_pixel`](super::per_pixel)) and how the work is split ([`draw`](super::draw)).
 
+use std::ops::Range;
+
 use glam::{Vec2, Vec3};
 
 use super::Region;
@@ -20,6 +22,30 @@ pub trait PixelProgram: Sync {
     fn colour(&self, setup: &Self::Setup, i: u32, j: u32) -> Vec3;
     /// The 8-bit colour written at pixel (i, j).
     fn pixel(&self, setup: &Self::Setup, i: u32, j: u32) -> [u8; 3];
+    /// Writes the opaque RGBA pixels of row j at the `columns` into `pixels` (4 bytes each): by
+    /// default [`PixelProgram::pixel`] for each; a program may hoist what the row shares.
+    #[inline]
+    fn fill_span(&self, setup: &Self::Setup, j: u32, columns: Range<u32>, pixels: &mut [u8]) {
+        for (i, pixel) in columns.zip(pixels.chunks_exact_mut(4)) {
+            let [r, g, b] = self.pixel(setup, i, j);
+            pixel.copy_from_slice(&[r, g, b, 255]);
+        }
+    }
+}
+
+/// Writes `colour(x)` for each pixel of a span, x the pixel centre's column coordinate, encoded
+/// by `shader`.
+#[inline(always)]
+fn write_span(
+    shader: &Shader,
+    columns: Range<u32>,
+    pixels: &mut [u8],
+    mut colour: impl FnMut(u32, f32) -> Vec3,
+) {
+    for (i, pixel) in columns.zip(pixels.chunks_exact_mut(4)) {
+        let [r, g, b] = shader.encode(colour(i, i as f32 + 0.5));
+        pixel.copy_from_slice(&[r, g, b, 255]);
+    }
 }
 
 /// The pixel centre in screen coordinates, where the planes are evaluated.
@@ -103,6 +129,13 @@ impl PixelProgram for GouraudProgram<'_> {
     fn pixel(&self, planes: &Planes<3>, i: u32, j: u32) -> [u8; 3] {
         self.shader.encode(self.colour(planes, i, j))
     }
+    #[inline]
+    fn fill_span(&self, planes: &Planes<3>, j: u32, columns: Range<u32>, pixels: &mut [u8]) {
+        let row = planes.row(j as f32 + 0.5);
+        write_span(self.shader, columns, pixels, |_, x| {
+            Vec3::from_array(row.at(x))
+        });
+    }
 }
 
 /// Phong shading: the vertex normals (and depth) interpolated, renormalised and lit per pixel.
@@ -129,17 +162,53 @@ impl PixelProgram for PhongProgram<'_> {
     }
     #[inline(always)] // returning a Vec3 through memory would stall on store forwarding
     fn colour(&self, planes: &Planes<4>, i: u32, j: u32) -> Vec3 {
-        let [nx, ny, nz, z] = planes.at(centre(i, j));
-        let normal = Vec3::new(nx, ny, nz).normalize_or(Vec3::Z);
-        // The surface point matters only to a viewer at a finite distance.
-        let position = match self.shader.viewer {
-            None => Vec3::ZERO,
-            Some(_) => self.camera.pixel_centre(i, j).extend(z),
-        };
-        self.shader.shade(position, normal)
+        self.lit(self.shader, planes.at(centre(i, j)), i, j)
     }
     #[inline]
     fn pixel(&self, planes: &Planes<4>, i: u32, j: u32) -> [u8; 3] {
         self.shader.encode(self.colour(planes, i, j))
+    }
+    #[inline]
+    fn fill_span(&self, planes: &Planes<4>, j: u32, columns: Range<u32>, pixels: &mut [u8]) {
+        // A local copy of the shader: its constants and its branches (viewer, tone, colour
+        // space) are then visibly the same at every pixel of the span, and the viewer's is
+        // taken once here.
+        let shader = *self.shader;
+        let row = planes.row(j as f32 + 0.5);
+        match shader.viewer {
+            None => write_span(&shader, columns, pixels, |_, x| {
+                let [nx, ny, nz, _] = row.at(x);
+                shader.shade(Vec3::ZERO, unit(Vec3::new(nx, ny, nz)))
+            }),
+            Some(_) => write_span(&shader, columns, pixels, |i, x| {
+                self.lit(&shader, row.at(x), i, j)
+            }),
+        }
+    }
+}
+
+/// The interpolated normal renormalised (Z if it has no length, which interpolating the unit
+/// normals of one triangle cannot give): one square root and one division.
+#[inline(always)]
+fn unit(normal: Vec3) -> Vec3 {
+    let length_squared = normal.length_squared();
+    if length_squared > 0.0 {
+        normal * (1.0 / length_squared.sqrt())
+    } else {
+        Vec3::Z
+    }
+}
+
+impl PhongProgram<'_> {
+    /// The lit colour at pixel (i, j) from the interpolated normal and depth there.
+    #[inline(always)]
+    fn lit(&self, shader: &Shader, [nx, ny, nz, z]: [f32; 4], i: u32, j: u32) -> Vec3 {
+        let normal = unit(Vec3::new(nx, ny, nz));
+        // The surface point matters only to a viewer at a finite distance.
+        let position = match shader.viewer {
+            None => Vec3::ZERO,
+            Some(_) => self.camera.pixel_centre(i, j).extend(z),
+        };
+        shader.shade(position, normal)
     }
 }

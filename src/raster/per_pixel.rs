@@ -54,7 +54,32 @@ impl<const K: usize> Planes<K> {
     /// The attributes at a point, in pixels.
     #[inline]
     pub fn at(&self, p: Vec2) -> [f32; K] {
-        std::array::from_fn(|k| self.at_origin[k] + self.dx[k] * p.x + self.dy[k] * p.y)
+        self.row(p.y).at(p.x)
+    }
+
+    /// The planes along the row at height y: what stays the same along a row, summed once.
+    #[inline]
+    pub fn row(&self, y: f32) -> RowPlanes<K> {
+        RowPlanes {
+            at_row: std::array::from_fn(|k| self.at_origin[k] + self.dy[k] * y),
+            dx: self.dx,
+        }
+    }
+}
+
+/// [`Planes`] restricted to one row: value(x) = at_row + dx·x, one multiply-add per attribute
+/// and pixel. [`Planes::at`] goes through it, so both give the same bits.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RowPlanes<const K: usize> {
+    at_row: [f32; K],
+    dx: [f32; K],
+}
+
+impl<const K: usize> RowPlanes<K> {
+    /// The attributes at column position x, in pixels.
+    #[inline(always)]
+    pub fn at(&self, x: f32) -> [f32; K] {
+        std::array::from_fn(|k| self.at_row[k] + self.dx[k] * x)
     }
 }
 
@@ -77,12 +102,27 @@ pub fn fill_triangle(
     region: [Vec2; 3],
     mut shade: impl FnMut(u32, u32) -> [u8; 3],
 ) {
+    fill_spans(target, region, |j, columns, pixels| {
+        for (i, pixel) in columns.zip(pixels.chunks_exact_mut(4)) {
+            let [r, g, b] = shade(i, j);
+            pixel.copy_from_slice(&[r, g, b, 255]);
+        }
+    });
+}
+
+/// Calls `fill` for each row j of the band the triangle `region` covers, with the covered
+/// columns and their RGBA bytes (4 per pixel) to write.
+pub fn fill_spans(
+    target: &mut Target<'_>,
+    region: [Vec2; 3],
+    mut fill: impl FnMut(u32, Range<u32>, &mut [u8]),
+) {
     let (width, first_row) = (target.width, target.rows.start);
     let data = &mut *target.data;
-    covered_pixels(region, width, target.rows.clone(), |i, j| {
-        let [r, g, b] = shade(i, j);
-        let at = 4 * ((j - first_row) * width + i) as usize;
-        data[at..at + 4].copy_from_slice(&[r, g, b, 255]);
+    covered_spans(region, width, target.rows.clone(), |j, columns| {
+        let start = 4 * ((j - first_row) * width + columns.start) as usize;
+        let pixels = &mut data[start..start + 4 * columns.len()];
+        fill(j, columns, pixels);
     });
 }
 
@@ -94,6 +134,21 @@ pub fn covered_pixels(
     rows: Range<u32>,
     mut visit: impl FnMut(u32, u32),
 ) {
+    covered_spans(region, width, rows, |j, columns| {
+        for i in columns {
+            visit(i, j);
+        }
+    });
+}
+
+/// Visits, top to bottom, each row j in `rows` with the columns i < `width` whose pixel centres
+/// lie inside the triangle `region` (any winding), by the top-left rule: one span per row.
+pub fn covered_spans(
+    region: [Vec2; 3],
+    width: u32,
+    rows: Range<u32>,
+    mut visit: impl FnMut(u32, Range<u32>),
+) {
     let snap = |p: Vec2| {
         [
             (p.x * SUBPIXEL).round() as i64,
@@ -101,10 +156,7 @@ pub fn covered_pixels(
         ]
     };
     let mut v = region.map(snap);
-    let edge = |a: [i64; 2], b: [i64; 2], p: [i64; 2]| {
-        (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
-    };
-    let area = edge(v[0], v[1], v[2]);
+    let area = edge_function(v[0], v[1], v[2]);
     if area == 0 {
         return;
     }
@@ -124,7 +176,8 @@ pub fn covered_pixels(
     }
     // Edge k runs from v[k] to v[k+1]; inside is E ≥ 0. On an edge (E = 0) a pixel is kept only
     // for top or left edges, so neighbours sharing the edge never both take it. E is affine in
-    // the pixel position, so it is stepped by constant increments instead of recomputed.
+    // the pixel position: along a row it changes by step_x per pixel, so where each edge lets
+    // the row in or out is found by one division per edge and row, not a test per pixel.
     let edges: [([i64; 2], [i64; 2]); 3] = [(v[0], v[1]), (v[1], v[2]), (v[2], v[0])];
     let bias = edges.map(|(a, b)| {
         let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
@@ -133,23 +186,68 @@ pub fn covered_pixels(
     });
     let step_x = edges.map(|(a, b)| -(b[1] - a[1]) * s);
     let step_y = edges.map(|(a, b)| (b[0] - a[0]) * s);
+    let inverse = step_x.map(|step| if step == 0 { 0.0 } else { 1.0 / step as f64 });
     let half = s / 2;
     let corner = [i0 as i64 * s + half, j0 as i64 * s + half];
-    let mut row_start = [0, 1, 2].map(|k| edge(edges[k].0, edges[k].1, corner) + bias[k]);
+    let mut row_start = [0, 1, 2].map(|k| edge_function(edges[k].0, edges[k].1, corner) + bias[k]);
+    let columns = (i1 - i0) as i64;
     for j in j0..j1 {
-        let mut e = row_start;
-        for i in i0..i1 {
-            if e[0] >= 0 && e[1] >= 0 && e[2] >= 0 {
-                visit(i, j);
+        // The pixels n = 0, 1, … from i0 inside every edge: E_k + n·step_x[k] ≥ 0 for all k.
+        let (mut first, mut end) = (0, columns);
+        for k in 0..3 {
+            let (e, step) = (row_start[k], step_x[k]);
+            if step > 0 && e < 0 {
+                first = first.max(first_inside(e, step, inverse[k]));
+            } else if step < 0 {
+                end = end.min(if e < 0 {
+                    0
+                } else {
+                    last_inside(e, step, inverse[k]) + 1
+                });
+            } else if step == 0 && e < 0 {
+                end = 0;
             }
-            for k in 0..3 {
-                e[k] += step_x[k];
-            }
+        }
+        if first < end {
+            visit(j, i0 + first as u32..i0 + end as u32);
         }
         for k in 0..3 {
             row_start[k] += step_y[k];
         }
     }
+}
+
+/// Twice the signed area of (a, b, p): positive when p lies to the left of a→b (y down).
+fn edge_function(a: [i64; 2], b: [i64; 2], p: [i64; 2]) -> i64 {
+    (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
+}
+
+/// The least n ≥ 0 with e + n·step ≥ 0, for e < 0 < step (`inverse` = 1/step): estimated in
+/// floating point (no integer division, and no libm `ceil`), then made exact.
+#[inline]
+fn first_inside(e: i64, step: i64, inverse: f64) -> i64 {
+    let mut n = (-e as f64 * inverse) as i64;
+    while e + n * step < 0 {
+        n += 1;
+    }
+    while n > 0 && e + (n - 1) * step >= 0 {
+        n -= 1;
+    }
+    n
+}
+
+/// The greatest n with e + n·step ≥ 0, for step < 0 ≤ e (`inverse` = 1/step), as
+/// [`first_inside`].
+#[inline]
+fn last_inside(e: i64, step: i64, inverse: f64) -> i64 {
+    let mut n = (e as f64 * -inverse) as i64;
+    while n > 0 && e + n * step < 0 {
+        n -= 1;
+    }
+    while e + (n + 1) * step >= 0 {
+        n += 1;
+    }
+    n
 }
 
 #[cfg(test)]
@@ -206,6 +304,53 @@ mod tests {
                     assert_eq!(counts[(j * w + i) as usize], 1, "hole at ({i}, {j})");
                 }
             }
+        }
+    }
+
+    #[test]
+    fn spans_are_exactly_the_pixels_the_edge_functions_accept() {
+        // Against a test of every pixel of the box: E_k ≥ 0 on all three edges, with the
+        // top-left rule's bias, over many triangles (slivers, near-horizontal and vertical edges,
+        // both windings, partly off the image).
+        let mut seed = 12345u64;
+        let mut next = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 40) as f32 / (1u64 << 24) as f32
+        };
+        for case in 0..3000 {
+            let mut tri = [0; 3].map(|_| Vec2::new(40.0 * next() - 4.0, 40.0 * next() - 4.0));
+            if case % 3 == 0 {
+                tri[1].y = tri[0].y + 0.01 * next(); // near-horizontal edge
+            }
+            if case % 5 == 0 {
+                tri[2].x = tri[1].x; // vertical edge
+            }
+            let mut spans = vec![];
+            covered_pixels(tri, 32, 0..32, |i, j| spans.push((i, j)));
+            let mut brute = vec![];
+            let snap = |p: Vec2| [(p.x * 256.0).round() as i64, (p.y * 256.0).round() as i64];
+            let mut v = tri.map(snap);
+            if edge_function(v[0], v[1], v[2]) < 0 {
+                v.swap(1, 2);
+            }
+            for j in 0..32 {
+                for i in 0..32 {
+                    let p = [i as i64 * 256 + 128, j as i64 * 256 + 128];
+                    let inside = (0..3).all(|k| {
+                        let (a, b) = (v[k], v[(k + 1) % 3]);
+                        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+                        let top_left = dy < 0 || (dy == 0 && dx > 0);
+                        let e = edge_function(a, b, p);
+                        e > 0 || (e == 0 && top_left)
+                    });
+                    if inside && edge_function(v[0], v[1], v[2]) != 0 {
+                        brute.push((i, j));
+                    }
+                }
+            }
+            assert_eq!(spans, brute, "triangle {tri:?}");
         }
     }
 

@@ -180,6 +180,11 @@ pub fn srgb_to_linear(c: f32) -> f32 {
 }
 
 /// The sRGB transfer function: linear light in [0, 1] to a stored value.
+///
+/// Never inlined: inlined into [`Shader::encode`], the optimiser may compute its `powf` (which
+/// it knows has no side effects) at every pixel and select the result only in linear mode; that
+/// made the Gouraud pass twice as slow in the default, non-linear mode.
+#[inline(never)]
 pub fn linear_to_srgb(c: f32) -> f32 {
     if c <= 0.003_130_8 {
         12.92 * c
