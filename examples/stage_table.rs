@@ -1,11 +1,12 @@
 //! Prints milliseconds per stage (median of warm renders) for each shading mode at 512 and
-//! 1024 px and two mesh sizes, on the current rayon pool (set `RAYON_NUM_THREADS=1` for one core).
+//! 1024 px and two mesh sizes, on the current rayon pool (set `RAYON_NUM_THREADS=1` for one core),
+//! then the time and size of the PNG at each compression setting for 1024 px renders.
 //!
 //! `cargo run --release --example stage_table`
 
 use std::time::{Duration, Instant};
 
-use phong_figures::output::{PngCompression, encode_png};
+use phong_figures::output::{PngCompression, encode_png, encode_png_with};
 use phong_figures::{Scene, ShadingMode, render_frame};
 
 const REPEATS: usize = 15;
@@ -16,6 +17,60 @@ fn median(mut xs: Vec<Duration>) -> f64 {
 }
 
 fn main() {
+    stages();
+    png_levels();
+}
+
+/// Encoding time (median of REPEATS) and file size of a 1024 px, 6,400-vertex render of each mode
+/// for the png crate's settings: fdeflate, zlib levels 1–9, each with the adaptive filter, and
+/// fdeflate with the Up filter (png's `Fastest`).
+fn png_levels() {
+    use png::{DeflateCompression, Filter};
+    let mut settings = vec![
+        ("fdeflate+up", DeflateCompression::FdeflateUltraFast, Filter::Up),
+        ("fdeflate", DeflateCompression::FdeflateUltraFast, Filter::Adaptive),
+    ];
+    let names = ["zlib-1", "zlib-2", "zlib-3", "zlib-4", "zlib-5", "zlib-6", "zlib-7", "zlib-8", "zlib-9"];
+    for (level, name) in (1..=9).zip(names) {
+        settings.push((name, DeflateCompression::Level(level), Filter::Adaptive));
+    }
+    println!();
+    println!("PNG encoding at 1024 px, 6400 vertices: median ms / KB");
+    print!("{:<12}", "setting");
+    for shading in ShadingMode::ALL {
+        print!(" {:>17}", shading.name());
+    }
+    println!();
+    let frames: Vec<_> = ShadingMode::ALL
+        .iter()
+        .map(|&shading| {
+            let scene = Scene {
+                size: 1024,
+                vertices: 6400,
+                shading,
+                ..Scene::default()
+            };
+            render_frame(&scene).expect("the scene is valid").pixmap
+        })
+        .collect();
+    for (name, deflate, filter) in settings {
+        print!("{name:<12}");
+        for pixmap in &frames {
+            let mut times = vec![];
+            let mut size = 0;
+            for _ in 0..REPEATS {
+                let start = Instant::now();
+                let png = encode_png_with(pixmap, 300.0, deflate, filter).expect("encoding succeeds");
+                times.push(start.elapsed());
+                size = png.len();
+            }
+            print!(" {:>8.1} / {:>5.0}", median(times), size as f64 / 1024.0);
+        }
+        println!();
+    }
+}
+
+fn stages() {
     let threads = rayon::current_num_threads();
     println!("median of {REPEATS} warm renders, {threads} thread(s); times in ms");
     println!(

@@ -9,14 +9,18 @@ use crate::Error;
 
 /// How hard the PNG encoder compresses: a trade of encoding time against file size only (the
 /// pixels are identical).
+///
+/// Measured on a 1024 px Phong render (`examples/stage_table.rs`): fast 7 ms / 357 KB, balanced
+/// 24 ms / 209 KB, best 206 ms / 161 KB. zlib's own default, level 6, would take 73 ms for
+/// 180 KB: three times balanced's time for files 14 % smaller, and more than a whole render.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum PngCompression {
-    /// Quick to write, larger files: for drafts.
+    /// fdeflate, the png crate's `Fast`: quick to write, larger files, for drafts.
     Fast,
-    /// The `png` crate's balanced default.
+    /// zlib level 3 (not the png crate's `Balanced`, level 6; see above).
     #[default]
     Balanced,
-    /// Smallest files, slowest.
+    /// zlib level 9: smallest files, slowest.
     Best,
 }
 
@@ -27,16 +31,30 @@ pub fn encode_png(
     dpi: f32,
     compression: PngCompression,
 ) -> Result<Vec<u8>, Error> {
+    // All with the adaptive per-row filter, as every png crate preset above NoCompression.
+    let deflate = match compression {
+        PngCompression::Fast => png::DeflateCompression::FdeflateUltraFast,
+        PngCompression::Balanced => png::DeflateCompression::Level(3),
+        PngCompression::Best => png::DeflateCompression::Level(9),
+    };
+    encode_png_with(pixmap, dpi, deflate, png::Filter::Adaptive)
+}
+
+/// [`encode_png`] with the `png` crate's own settings: for measuring what each level costs
+/// (`examples/stage_table.rs`).
+pub fn encode_png_with(
+    pixmap: &Pixmap,
+    dpi: f32,
+    deflate: png::DeflateCompression,
+    filter: png::Filter,
+) -> Result<Vec<u8>, Error> {
     let (width, height) = (pixmap.width(), pixmap.height());
     let mut bytes = Vec::new();
     let mut encoder = png::Encoder::new(&mut bytes, width, height);
     encoder.set_color(png::ColorType::Rgba);
     encoder.set_depth(png::BitDepth::Eight);
-    encoder.set_compression(match compression {
-        PngCompression::Fast => png::Compression::Fast,
-        PngCompression::Balanced => png::Compression::Balanced,
-        PngCompression::Best => png::Compression::High,
-    });
+    encoder.set_deflate_compression(deflate);
+    encoder.set_filter(filter);
     let per_metre = (dpi as f64 / 0.0254).round() as u32;
     encoder.set_pixel_dims(Some(png::PixelDimensions {
         xppu: per_metre,
