@@ -27,10 +27,20 @@ fn main() {
 fn png_levels() {
     use png::{DeflateCompression, Filter};
     let mut settings = vec![
-        ("fdeflate+up", DeflateCompression::FdeflateUltraFast, Filter::Up),
-        ("fdeflate", DeflateCompression::FdeflateUltraFast, Filter::Adaptive),
+        (
+            "fdeflate+up",
+            DeflateCompression::FdeflateUltraFast,
+            Filter::Up,
+        ),
+        (
+            "fdeflate",
+            DeflateCompression::FdeflateUltraFast,
+            Filter::Adaptive,
+        ),
     ];
-    let names = ["zlib-1", "zlib-2", "zlib-3", "zlib-4", "zlib-5", "zlib-6", "zlib-7", "zlib-8", "zlib-9"];
+    let names = [
+        "zlib-1", "zlib-2", "zlib-3", "zlib-4", "zlib-5", "zlib-6", "zlib-7", "zlib-8", "zlib-9",
+    ];
     for (level, name) in (1..=9).zip(names) {
         settings.push((name, DeflateCompression::Level(level), Filter::Adaptive));
     }
@@ -60,7 +70,8 @@ fn png_levels() {
             let mut size = 0;
             for _ in 0..REPEATS {
                 let start = Instant::now();
-                let png = encode_png_with(pixmap, 300.0, deflate, filter).expect("encoding succeeds");
+                let png =
+                    encode_png_with(pixmap, 300.0, deflate, filter).expect("encoding succeeds");
                 times.push(start.elapsed());
                 size = png.len();
             }
