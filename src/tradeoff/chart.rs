@@ -271,15 +271,22 @@ pub fn draw(rows: &[Measurement], title: &str) -> Result<Pixmap, Error> {
             marker(&mut pixmap, *p, kind, colour);
             let label = r.vertices.to_string();
             // Flat above right. The smooth modes' lines run close together, so each of their
-            // labels goes on the side away from the other smooth mode's point of the same mesh.
+            // labels goes on the side away from the other smooth mode's point of the same mesh,
+            // and Phong's (the lower line) a little lower, Gouraud's a little higher, so labels
+            // of different meshes that meet between the lines stay apart.
             let twin = rows.iter().find(|o| {
                 o.requested == r.requested && o.mode != r.mode && o.mode != ShadingMode::Flat
             });
             let right = twin.is_none_or(|o| r.times.total >= o.times.total);
+            let lift = if *mode == ShadingMode::Phong {
+                7.0
+            } else {
+                -7.0
+            };
             let (dx, dy, anchor) = match (mode, right) {
                 (ShadingMode::Flat, _) => (10.0, -9.0, Anchor::BaselineLeft),
-                (_, true) => (13.0, 0.0, Anchor::CentreLeft),
-                (_, false) => (-13.0, 0.0, Anchor::CentreRight),
+                (_, true) => (13.0, lift, Anchor::CentreLeft),
+                (_, false) => (-13.0, lift, Anchor::CentreRight),
             };
             draw_text(
                 &mut pixmap,
