@@ -4,6 +4,7 @@ use clap::ArgMatches;
 use clap::ValueEnum;
 use clap::parser::ValueSource;
 use phong_figures::figure::{Layout, NormalKind, Overlays, PanelSize, SweepParam, sweep};
+use phong_figures::shading::ToneMap;
 use phong_figures::{Background, Error, Scene, ShadingMode};
 
 use super::figure_args::{LayoutArgs, OverlayArgs, RunArgs};
@@ -182,6 +183,14 @@ impl Config {
         });
         take!("linear", linear, |v| -> Result<(), Error> {
             scene.linear = v;
+            Ok(())
+        });
+        take!("tone", tone, |v: String| -> Result<(), Error> {
+            scene.tone = match v.as_str() {
+                "clamp" => ToneMap::Clamp,
+                "reinhard" => ToneMap::Reinhard,
+                _ => return Err(bad("tone", format!("'{v}' is not one of clamp, reinhard"))),
+            };
             Ok(())
         });
         let mut png = a.png;

@@ -66,6 +66,7 @@ pub struct SceneFile {
     pub background: Option<TripleOr>,
     pub dpi: Option<f64>,
     pub linear: Option<bool>,
+    pub tone: Option<String>,
     pub png: Option<String>,
     pub wireframe: Option<bool>,
     pub normals: Option<String>,

@@ -3,6 +3,7 @@
 use clap::ValueEnum;
 use phong_figures::Background;
 use phong_figures::figure::NormalKind;
+use phong_figures::shading::ToneMap;
 
 use super::config::Config;
 use super::scene_file::{OneOrMany, SceneFile, TripleOr, widen, widen3};
@@ -36,6 +37,13 @@ impl Config {
             }),
             dpi: Some(widen(s.dpi)),
             linear: Some(s.linear),
+            tone: Some(
+                match s.tone {
+                    ToneMap::Clamp => "clamp",
+                    ToneMap::Reinhard => "reinhard",
+                }
+                .to_string(),
+            ),
             png: Some(
                 self.png
                     .to_possible_value()

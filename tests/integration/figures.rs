@@ -487,3 +487,45 @@ fn physical_width_sets_the_figure_size() {
         "{width} vs {target}"
     );
 }
+
+/// Every flag a figure takes can come from a scene file, so `--print-scene` must print a key for
+/// each (a new flag without one would be silently lost in a round trip).
+#[test]
+fn print_scene_has_a_key_for_every_scene_flag() {
+    // Flags that are about the run, not the scene, and optional keys printed only when set.
+    let not_scene = [
+        "help",
+        "output",
+        "scene",
+        "print-scene",
+        "threads",
+        "each",
+        "width-cm",
+        "color",
+        "light-color",
+    ];
+    for subcommand in ["render", "compare", "terms", "sweep"] {
+        let help = String::from_utf8(run_ok(&[subcommand, "--help"])).unwrap();
+        let toml = String::from_utf8(run_ok(&[subcommand, "--print-scene"])).unwrap();
+        let keys: Vec<&str> = toml
+            .lines()
+            .filter_map(|line| line.split_once(" = ").map(|(key, _)| key.trim()))
+            .collect();
+        // The option lines of --help start with the flag ("  -o, --output <OUTPUT>").
+        let flags = help.lines().filter_map(|line| {
+            let line = line.trim_start();
+            let line = line.strip_prefix("-o, ").unwrap_or(line);
+            let name = line.strip_prefix("--")?;
+            name.split([' ', '=', '<']).next().filter(|n| !n.is_empty())
+        });
+        for flag in flags {
+            if not_scene.contains(&flag) {
+                continue;
+            }
+            assert!(
+                keys.contains(&flag),
+                "{subcommand}: --{flag} has no key in --print-scene:\n{toml}"
+            );
+        }
+    }
+}
