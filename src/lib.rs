@@ -37,6 +37,7 @@ pub mod figure;
 pub mod geometry;
 pub mod measure;
 pub mod normals;
+pub mod object;
 pub mod output;
 pub mod raster;
 pub mod scene;
@@ -103,8 +104,14 @@ pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
 
     if scene.shading == ShadingMode::Analytic {
         let start = Instant::now();
-        let mask = raster::disc_mask(camera)?;
-        raster::draw_analytic(&mut pixmap, camera, &mask, &shader);
+        let mask = raster::surface::outline_mask(camera, &scene.object)?;
+        if scene.object == object::Object::Sphere {
+            raster::draw_analytic(&mut pixmap, camera, &mask, &shader);
+        } else {
+            let terrain = object::terrain_of(&scene.object);
+            let surface = |xy| object::exact_surface(&scene.object, terrain.as_ref(), xy);
+            raster::surface::draw_exact(&mut pixmap, camera, &mask, &shader, &surface);
+        }
         raster::composite(&mut pixmap, &mask, scene.background);
         times.shade = start.elapsed();
         return Ok(Frame {
@@ -115,15 +122,12 @@ pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
     }
 
     let start = Instant::now();
-    let mesh = triangulate::sphere_mesh(scene.vertices)?;
+    let mesh = object::model_mesh(scene, &shader)?;
     times.triangulate = start.elapsed();
 
     let start = Instant::now();
-    let face_normals = normals::face_normals(&mesh);
-    let vertex_normals = match scene.shading {
-        ShadingMode::Flat => Vec::new(),
-        _ => normals::vertex_normals(&mesh, &face_normals),
-    };
+    let flat = scene.shading == ShadingMode::Flat;
+    let (mesh, face_normals, vertex_normals) = object::world_mesh(scene, mesh, flat);
     times.normals = start.elapsed();
 
     let start = Instant::now();

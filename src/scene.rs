@@ -7,7 +7,10 @@
 use glam::{Vec2, Vec3};
 
 use crate::Error;
+pub use crate::object::{MeshKind, Object};
 use crate::shading::ToneMap;
+use crate::shading::blinn::SpecularModel;
+use crate::shading::lights::Light;
 
 /// How a surface's colour is computed across each triangle (the lecture's "flat" vs "Phong
 /// shading", plus Gouraud and an exact reference).
@@ -141,7 +144,23 @@ pub struct Scene {
     /// How shaded values above 1 are brought into range (clamped by default, as the lecture's
     /// shader does).
     pub tone: ToneMap,
+    /// Every light (`--light`, repeated), their contributions summed; empty means the one
+    /// directional [`light`](Scene::light) of the single-light flags.
+    pub lights: Vec<Light>,
+    /// The specular term: Phong's reflection vector or Blinn–Phong's halfway vector.
+    pub specular_model: SpecularModel,
+    /// Sample points per area light (fixed pattern: more is smoother and slower).
+    pub area_samples: u32,
+    /// What is drawn: the unit sphere, an ellipsoid, or a terrain.
+    pub object: Object,
+    /// Where the mesh's vertices go: a uniform pattern or adaptively.
+    pub mesh: MeshKind,
 }
+
+/// The default `--area-samples`.
+pub const DEFAULT_AREA_SAMPLES: u32 = 16;
+/// The most `--area-samples` allowed (the shading cost grows linearly with it).
+pub const MAX_AREA_SAMPLES: u32 = 4096;
 
 impl Default for Scene {
     fn default() -> Self {
@@ -156,6 +175,11 @@ impl Default for Scene {
             dpi: 300.0,
             linear: false,
             tone: ToneMap::Clamp,
+            lights: Vec::new(),
+            specular_model: SpecularModel::Phong,
+            area_samples: DEFAULT_AREA_SAMPLES,
+            object: Object::Sphere,
+            mesh: MeshKind::Uniform,
         }
     }
 }
@@ -233,6 +257,19 @@ impl Scene {
                 ));
             }
         }
+        for light in &self.lights {
+            light
+                .validate()
+                .map_err(|message| Error::invalid("light", light, message))?;
+        }
+        if self.area_samples == 0 || self.area_samples > MAX_AREA_SAMPLES {
+            return Err(Error::invalid(
+                "area-samples",
+                self.area_samples,
+                format!("must be between 1 and {MAX_AREA_SAMPLES}"),
+            ));
+        }
+        self.object.validate()?;
         if !(self.dpi.is_finite() && self.dpi > 0.0 && self.dpi <= 100_000.0) {
             return Err(Error::invalid(
                 "dpi",

@@ -53,7 +53,76 @@ pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
     if figure_run::print_scene(&config, &args.run, "compare")? {
         return Ok(());
     }
-    let layout = config.layout(config.shadings.len());
-    let plan = figure::compare(&config.scene, &config.shadings, layout, config.overlays);
+    let plan = if config.specular_models.len() > 1 || config.normal_transforms.len() > 1 {
+        variants(&config)?
+    } else {
+        let layout = config.layout(config.shadings.len());
+        figure::compare(&config.scene, &config.shadings, layout, config.overlays)
+    };
     figure_run::write_figure(&config, &plan, &args.output)
+}
+
+/// `--specular-model phong,blinn` or `--normal-transform naive,correct`: one panel per value, in
+/// the one shading mode given.
+fn variants(config: &Config) -> Result<figure::Figure, Error> {
+    use phong_figures::object::Object;
+    if config.specular_models.len() > 1 && config.normal_transforms.len() > 1 {
+        return Err(Error::invalid(
+            "specular-model",
+            config.specular_models.len(),
+            "compare varies one list at a time: give several --specular-model or several --normal-transform values, not both",
+        ));
+    }
+    if config.shadings.len() > 1 {
+        return config.blame(Err(Error::invalid(
+            "shading",
+            config.shadings.len(),
+            "with several --specular-model or --normal-transform values, give one --shading",
+        )));
+    }
+    let scenes: Vec<(phong_figures::Scene, String)> = if config.specular_models.len() > 1 {
+        config
+            .specular_models
+            .iter()
+            .map(|&model| {
+                let scene = phong_figures::Scene {
+                    specular_model: model,
+                    ..config.scene.clone()
+                };
+                (scene, figure::specular_caption(model).to_string())
+            })
+            .collect()
+    } else {
+        let Object::Ellipsoid { scale, .. } = config.scene.object else {
+            return Err(Error::invalid(
+                "normal-transform",
+                "naive,correct",
+                "a list of normal transforms needs --object ellipsoid",
+            ));
+        };
+        config
+            .normal_transforms
+            .iter()
+            .map(|&normals| {
+                let scene = phong_figures::Scene {
+                    object: Object::Ellipsoid { scale, normals },
+                    ..config.scene.clone()
+                };
+                (scene, figure::normal_transform_caption(normals).to_string())
+            })
+            .collect()
+    };
+    Ok(figure::Figure {
+        layout: config.layout(scenes.len()),
+        panels: scenes
+            .into_iter()
+            .map(|(scene, caption)| figure::Panel {
+                scene,
+                caption,
+                overlays: None,
+            })
+            .collect(),
+        signs: Vec::new(),
+        overlays: config.overlays,
+    })
 }

@@ -4,10 +4,17 @@ use clap::ArgMatches;
 use clap::ValueEnum;
 use clap::parser::ValueSource;
 use phong_figures::figure::{Layout, NormalKind, Overlays, PanelSize, SweepParam, sweep};
+use phong_figures::object::Object;
+use phong_figures::shading::blinn::SpecularModel;
+use phong_figures::shading::lights::Light;
+use phong_figures::shading::sun;
+use phong_figures::transform::NormalTransform;
 use phong_figures::{Background, Error, Scene, ShadingMode};
 
 use super::figure_args::{LayoutArgs, OverlayArgs, RunArgs};
-use super::scene_args::{Png, SceneArgs};
+use super::scene_args::{
+    MeshArg, Normals, ObjectKind, Png, SceneArgs, Specular, TerrainArg, object_of,
+};
 use super::scene_file::{Loaded, OneOrMany, TripleOr, narrow3};
 
 /// Everything a figure subcommand needs, merged and ready.
@@ -33,6 +40,11 @@ pub struct Config {
     pub png: Png,
     /// `--sweep PARAM=VALUES`.
     pub sweep: Option<(SweepParam, Vec<f32>)>,
+    /// Every `--specular-model` given (the scene has the first).
+    pub specular_models: Vec<SpecularModel>,
+    /// Every `--normal-transform` given (the scene's ellipsoid has the first).
+    pub normal_transforms: Vec<NormalTransform>,
+
     /// The scene file, if one was read.
     pub file: Option<Loaded>,
     given: Vec<String>,
@@ -184,6 +196,145 @@ impl Config {
             scene.linear = v;
             Ok(())
         });
+        let mut specular_models: Vec<SpecularModel> =
+            a.specular_model.iter().map(|&m| m.into()).collect();
+        take!(
+            "specular_model",
+            specular_model,
+            |v: OneOrMany<String>| -> Result<(), Error> {
+                specular_models = v
+                    .to_vec()
+                    .iter()
+                    .map(|name| {
+                        Specular::from_str(name, false)
+                            .map(Into::into)
+                            .map_err(|_| {
+                                bad(
+                                    "specular-model",
+                                    format!("'{name}' is not one of phong, blinn"),
+                                )
+                            })
+                    })
+                    .collect::<Result<_, _>>()?;
+                Ok(())
+            }
+        );
+        scene.specular_model = specular_models.first().copied().unwrap_or_default();
+        take!(
+            "lights",
+            light,
+            |v: OneOrMany<String>| -> Result<(), Error> {
+                scene.lights = v
+                    .to_vec()
+                    .iter()
+                    .map(|text| text.parse::<Light>().map_err(|m| bad("light", m)))
+                    .collect::<Result<_, _>>()?;
+                Ok(())
+            }
+        );
+        take!("area_samples", area_samples, |v| -> Result<(), Error> {
+            scene.area_samples = v;
+            Ok(())
+        });
+        let (mut kind, mut scale, mut terrain, mut seed) =
+            (a.object, a.scale, a.terrain, a.terrain_seed);
+        let mut normal_transforms: Vec<NormalTransform> =
+            a.normal_transform.iter().map(|&n| n.into()).collect();
+        take!("object", object, |v: String| -> Result<(), Error> {
+            kind = ObjectKind::from_str(&v, false).map_err(|_| {
+                bad(
+                    "object",
+                    format!("'{v}' is not one of sphere, ellipsoid, terrain"),
+                )
+            })?;
+            Ok(())
+        });
+        take!("scale", scale, |v| -> Result<(), Error> {
+            scale = narrow3(v);
+            Ok(())
+        });
+        take!("normal_transform", normal_transform, |v: OneOrMany<
+            String,
+        >|
+         -> Result<
+            (),
+            Error,
+        > {
+            normal_transforms = v
+                .to_vec()
+                .iter()
+                .map(|name| {
+                    Normals::from_str(name, false).map(Into::into).map_err(|_| {
+                        bad(
+                            "normal-transform",
+                            format!("'{name}' is not one of correct, naive"),
+                        )
+                    })
+                })
+                .collect::<Result<_, _>>()?;
+            Ok(())
+        });
+        take!("terrain", terrain, |v: String| -> Result<(), Error> {
+            terrain = TerrainArg::from_str(&v, false).map_err(|_| {
+                bad(
+                    "terrain",
+                    format!("'{v}' is not one of hills, waves, crater"),
+                )
+            })?;
+            Ok(())
+        });
+        take!("terrain_seed", terrain_seed, |v| -> Result<(), Error> {
+            seed = v;
+            Ok(())
+        });
+        scene.object = object_of(
+            kind,
+            scale,
+            normal_transforms.first().copied().unwrap_or_default(),
+            terrain.into(),
+            seed,
+        );
+        let mut mesh = a.mesh;
+        take!("mesh", mesh, |v: String| -> Result<(), Error> {
+            mesh = MeshArg::from_str(&v, false)
+                .map_err(|_| bad("mesh", format!("'{v}' is not one of uniform, adaptive")))?;
+            Ok(())
+        });
+        scene.mesh = mesh.into();
+        // The sun: given (flag or file), or the terrain's default light unless a direction was.
+        let (mut azimuth, mut altitude) = (a.sun_azimuth, a.sun_altitude);
+        take!("sun_azimuth", sun_azimuth, |v: f64| -> Result<(), Error> {
+            azimuth = Some(v as f32);
+            Ok(())
+        });
+        take!(
+            "sun_altitude",
+            sun_altitude,
+            |v: f64| -> Result<(), Error> {
+                altitude = Some(v as f32);
+                Ok(())
+            }
+        );
+        let direction_given = on_cli("light_dir") || keys.light_dir.is_some();
+        let sun_given = azimuth.is_some() || altitude.is_some();
+        if sun_given && direction_given {
+            return Err(Error::invalid(
+                "sun-azimuth",
+                azimuth.or(altitude).unwrap_or_default(),
+                "give either --light-dir or --sun-azimuth/--sun-altitude, not both",
+            ));
+        }
+        let terrain_default = matches!(scene.object, Object::Terrain { .. }) && !direction_given;
+        let sun = (sun_given || terrain_default).then(|| {
+            (
+                azimuth.unwrap_or(sun::DEFAULT_AZIMUTH_DEG),
+                altitude.unwrap_or(sun::DEFAULT_ALTITUDE_DEG),
+            )
+        });
+        if let Some((az, alt)) = sun {
+            sun::validate_sun(az, alt)?;
+            scene.light.direction = -sun::to_sun(az, alt);
+        }
         let mut png = a.png;
         take!("png", png, |v: String| -> Result<(), Error> {
             png = Png::from_str(&v, false)
@@ -254,6 +405,8 @@ impl Config {
             caption_pt,
             png,
             sweep,
+            specular_models,
+            normal_transforms,
             file,
             given,
         };

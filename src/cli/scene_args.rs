@@ -2,8 +2,13 @@
 
 use clap::{Args, ValueEnum};
 use glam::Vec3;
+use phong_figures::geometry::terrain::TerrainPreset;
+use phong_figures::object::{MeshKind, Object};
 use phong_figures::output::PngCompression;
 use phong_figures::shading::ToneMap;
+use phong_figures::shading::blinn::SpecularModel;
+use phong_figures::shading::lights::Light;
+use phong_figures::transform::NormalTransform;
 use phong_figures::{Background, DirectionalLight, Material, Scene, ShadingMode};
 
 /// The scene and lighting flags shared by every figure.
@@ -59,6 +64,157 @@ pub struct SceneArgs {
     /// PNG compression: fast (drafts), balanced, best (smallest files).
     #[arg(long, value_enum, default_value_t = Png::Balanced)]
     pub png: Png,
+    /// A light, repeatable, contributions summed (replaces --light-dir/--light-colour):
+    /// directional:dir=X,Y,Z | point:pos=X,Y,Z[:atten=C,L,Q] |
+    /// spot:pos=X,Y,Z:dir=X,Y,Z[:cone=INNER,OUTER][:atten=C,L,Q] |
+    /// area:pos=X,Y,Z:normal=X,Y,Z:size=W,H[:atten=C,L,Q], each with [:colour=R,G,B];
+    /// defaults atten=1,0.09,0.032 (1/(c + l·d + q·d²)), cone=12.5,17.5 degrees.
+    #[arg(long = "light", value_name = "KIND:KEY=VALUE:...", value_parser = parse_light, allow_hyphen_values = true)]
+    pub lights: Vec<Light>,
+    /// Sample points per area light (a fixed pattern: fewer is faster and noisier).
+    #[arg(long, default_value_t = phong_figures::scene::DEFAULT_AREA_SAMPLES, allow_hyphen_values = true)]
+    pub area_samples: u32,
+    /// The specular term: phong (max(V·R, 0)^s) or blinn (max(N·H, 0)^s, H = normalize(L + V);
+    /// an exponent about 4× Phong's gives a similar highlight); `compare` takes a list.
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "phong")]
+    pub specular_model: Vec<Specular>,
+    /// What to draw: the unit sphere, an ellipsoid (the sphere scaled by --scale) or a terrain.
+    #[arg(long, value_enum, default_value_t = ObjectKind::Sphere)]
+    pub object: ObjectKind,
+    /// The ellipsoid's scale sx,sy,sz (its model matrix); drawn divided by max(sx, sy) to fit.
+    #[arg(long, value_name = "SX,SY,SZ", default_value = "2,1,0.5", value_parser = parse_triple, allow_hyphen_values = true)]
+    pub scale: Vec3,
+    /// How the ellipsoid's normals are transformed: correct (the normal matrix,
+    /// mat3(transpose(inverse(model)))) or naive (the model matrix); `compare` takes a list.
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "correct")]
+    pub normal_transform: Vec<Normals>,
+    /// The terrain: hills (h = Σ aₖ·exp(−|p − cₖ|²/(2σₖ²)), 6 Gaussians placed by the seed),
+    /// waves (h = 0.15·sin(1.5πx)·sin(1.5πy)) or crater (h = 0.25·exp(−((r² − 0.3025)/0.12)²)
+    /// − 0.35·exp(−r²/0.12)), over [−1, 1]².
+    #[arg(long, value_enum, default_value_t = TerrainArg::Hills)]
+    pub terrain: TerrainArg,
+    /// The seed of the hills terrain.
+    #[arg(long, default_value_t = 1)]
+    pub terrain_seed: u64,
+    /// The sun's azimuth in degrees, clockwise from north (up the image); 315 is north-west.
+    /// Sets the directional light; the terrain's default light [default: 315].
+    #[arg(long, allow_hyphen_values = true)]
+    pub sun_azimuth: Option<f32>,
+    /// The sun's altitude above the horizon in degrees, (0, 90] [default: 45].
+    #[arg(long, allow_hyphen_values = true)]
+    pub sun_altitude: Option<f32>,
+    /// Where the vertices go: uniform, or adaptive (where the shading changes fastest, same
+    /// --vertices budget).
+    #[arg(long, value_enum, default_value_t = MeshArg::Uniform)]
+    pub mesh: MeshArg,
+}
+
+/// `--specular-model`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Specular {
+    /// The lecture's reflection vector.
+    Phong,
+    /// Blinn–Phong's halfway vector.
+    Blinn,
+}
+
+impl From<Specular> for SpecularModel {
+    fn from(s: Specular) -> Self {
+        match s {
+            Specular::Phong => SpecularModel::Phong,
+            Specular::Blinn => SpecularModel::Blinn,
+        }
+    }
+}
+
+/// `--object`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ObjectKind {
+    /// The unit sphere.
+    Sphere,
+    /// The unit sphere under the model matrix scale(--scale).
+    Ellipsoid,
+    /// A heightfield over a square, from above.
+    Terrain,
+}
+
+/// `--normal-transform`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Normals {
+    /// mat3(transpose(inverse(model))).
+    Correct,
+    /// mat3(model): the wrongly skewed normals.
+    Naive,
+}
+
+impl From<Normals> for NormalTransform {
+    fn from(n: Normals) -> Self {
+        match n {
+            Normals::Correct => NormalTransform::NormalMatrix,
+            Normals::Naive => NormalTransform::Naive,
+        }
+    }
+}
+
+/// `--terrain`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum TerrainArg {
+    /// Six Gaussian hills.
+    Hills,
+    /// A product of sines.
+    Waves,
+    /// A rim around a bowl.
+    Crater,
+}
+
+impl From<TerrainArg> for TerrainPreset {
+    fn from(t: TerrainArg) -> Self {
+        match t {
+            TerrainArg::Hills => TerrainPreset::Hills,
+            TerrainArg::Waves => TerrainPreset::Waves,
+            TerrainArg::Crater => TerrainPreset::Crater,
+        }
+    }
+}
+
+/// `--mesh`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum MeshArg {
+    /// The uniform pattern.
+    Uniform,
+    /// Error-driven refinement.
+    Adaptive,
+}
+
+impl From<MeshArg> for MeshKind {
+    fn from(m: MeshArg) -> Self {
+        match m {
+            MeshArg::Uniform => MeshKind::Uniform,
+            MeshArg::Adaptive => MeshKind::Adaptive,
+        }
+    }
+}
+
+fn parse_light(text: &str) -> Result<Light, String> {
+    text.parse()
+}
+
+/// The object the flags describe, with the first `--normal-transform`.
+pub fn object_of(
+    kind: ObjectKind,
+    scale: Vec3,
+    normals: NormalTransform,
+    terrain: TerrainPreset,
+    seed: u64,
+) -> Object {
+    match kind {
+        ObjectKind::Sphere => Object::Sphere,
+        ObjectKind::Ellipsoid => Object::Ellipsoid { scale, normals },
+        ObjectKind::Terrain => Object::Terrain {
+            preset: terrain,
+            seed,
+        },
+    }
 }
 
 /// `--shading`.
@@ -169,6 +325,22 @@ impl SceneArgs {
             dpi: self.dpi,
             linear: self.linear,
             tone: self.tone.into(),
+            lights: self.lights.clone(),
+            specular_model: self
+                .specular_model
+                .first()
+                .map_or_else(Default::default, |&s| s.into()),
+            area_samples: self.area_samples,
+            object: object_of(
+                self.object,
+                self.scale,
+                self.normal_transform
+                    .first()
+                    .map_or_else(Default::default, |&n| n.into()),
+                self.terrain.into(),
+                self.terrain_seed,
+            ),
+            mesh: self.mesh.into(),
         }
     }
 }

@@ -74,6 +74,17 @@ pub struct SceneFile {
     pub columns: Option<u32>,
     pub caption_pt: Option<f64>,
     pub sweep: Option<String>,
+    pub light: Option<OneOrMany<String>>,
+    pub area_samples: Option<u32>,
+    pub specular_model: Option<OneOrMany<String>>,
+    pub object: Option<String>,
+    pub scale: Option<[f64; 3]>,
+    pub normal_transform: Option<OneOrMany<String>>,
+    pub terrain: Option<String>,
+    pub terrain_seed: Option<u64>,
+    pub sun_azimuth: Option<f64>,
+    pub sun_altitude: Option<f64>,
+    pub mesh: Option<String>,
 }
 
 /// A scene file as read: its keys and its text (for locating keys in later errors).

@@ -3,6 +3,8 @@
 use clap::ValueEnum;
 use phong_figures::Background;
 use phong_figures::figure::NormalKind;
+use phong_figures::object::Object;
+use phong_figures::transform::NormalTransform;
 
 use super::config::Config;
 use super::scene_file::{OneOrMany, SceneFile, TripleOr, widen, widen3};
@@ -58,6 +60,49 @@ impl Config {
                 let values: Vec<String> = v.iter().map(f32::to_string).collect();
                 format!("{}={}", p.name(), values.join(","))
             }),
+            light: (!s.lights.is_empty())
+                .then(|| OneOrMany::Many(s.lights.iter().map(|l| l.to_string()).collect())),
+            area_samples: Some(s.area_samples),
+            specular_model: Some(OneOrMany::from_vec(
+                self.specular_models
+                    .iter()
+                    .map(|m| m.name().to_string())
+                    .collect(),
+            )),
+            object: Some(s.object.name().to_string()),
+            scale: match s.object {
+                Object::Ellipsoid { scale, .. } => Some(widen3(scale)),
+                _ => None,
+            },
+            normal_transform: match s.object {
+                Object::Ellipsoid { .. } => Some(OneOrMany::from_vec(
+                    self.normal_transforms
+                        .iter()
+                        .map(|&n| normal_transform_name(n).to_string())
+                        .collect(),
+                )),
+                _ => None,
+            },
+            terrain: match s.object {
+                Object::Terrain { preset, .. } => Some(preset.name().to_string()),
+                _ => None,
+            },
+            terrain_seed: match s.object {
+                Object::Terrain { seed, .. } => Some(seed),
+                _ => None,
+            },
+            // The sun is written as the light-dir it set.
+            sun_azimuth: None,
+            sun_altitude: None,
+            mesh: Some(s.mesh.name().to_string()),
         }
+    }
+}
+
+/// `--normal-transform`'s word for a method.
+fn normal_transform_name(n: NormalTransform) -> &'static str {
+    match n {
+        NormalTransform::NormalMatrix => "correct",
+        NormalTransform::Naive => "naive",
     }
 }

@@ -65,6 +65,22 @@ pub fn mode_caption(mode: ShadingMode) -> &'static str {
     }
 }
 
+/// The caption of a specular model's panel.
+pub fn specular_caption(model: crate::shading::blinn::SpecularModel) -> &'static str {
+    match model {
+        crate::shading::blinn::SpecularModel::Phong => "Phong: max(V·R, 0)^s",
+        crate::shading::blinn::SpecularModel::Blinn => "Blinn: max(N·H, 0)^s",
+    }
+}
+
+/// The caption of a normal transform's panel.
+pub fn normal_transform_caption(method: crate::transform::NormalTransform) -> &'static str {
+    match method {
+        crate::transform::NormalTransform::NormalMatrix => "Normal matrix (correct)",
+        crate::transform::NormalTransform::Naive => "Model matrix (naive)",
+    }
+}
+
 /// The same scene in several shading modes side by side, each captioned with its mode.
 pub fn compare(scene: &Scene, modes: &[ShadingMode], layout: Layout, overlays: Overlays) -> Figure {
     let panels = modes

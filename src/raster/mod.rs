@@ -13,6 +13,7 @@
 
 pub mod modes;
 pub mod per_pixel;
+pub mod surface;
 
 use glam::{Vec2, Vec3};
 use rayon::prelude::*;

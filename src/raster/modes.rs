@@ -131,10 +131,11 @@ impl PixelProgram for PhongProgram<'_> {
     fn colour(&self, planes: &Planes<4>, i: u32, j: u32) -> Vec3 {
         let [nx, ny, nz, z] = planes.at(centre(i, j));
         let normal = Vec3::new(nx, ny, nz).normalize_or(Vec3::Z);
-        // The surface point matters only to a viewer at a finite distance.
-        let position = match self.shader.viewer {
-            None => Vec3::ZERO,
-            Some(_) => self.camera.pixel_centre(i, j).extend(z),
+        // The surface point matters only to a viewer at a finite distance or a positioned light.
+        let position = if self.shader.needs_position() {
+            self.camera.pixel_centre(i, j).extend(z)
+        } else {
+            Vec3::ZERO
         };
         self.shader.shade(position, normal)
     }

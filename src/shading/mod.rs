@@ -5,19 +5,21 @@ pub mod blinn;
 pub mod light_syntax;
 pub mod lights;
 pub mod phong;
+pub mod scene_lights;
 pub mod sun;
 pub mod tone;
 
 use glam::{Vec2, Vec3};
 
 pub use phong::{Lighting, PhongTerms};
+pub use scene_lights::SceneLights;
 pub use tone::ToneMap;
 
 use crate::scene::Scene;
 
 /// Everything needed to turn a surface point and its normal into an output colour: the frame's
 /// [`Lighting`] plus the viewer and the colour space.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Shader {
     /// The light and material constants, in the space the arithmetic happens in.
     pub lighting: Lighting,
@@ -33,6 +35,9 @@ pub struct Shader {
     frame: FrameTerms,
     /// The highlight can show only where 1 − V·R is below this (see [`Shader::highlight_may_show`]).
     highlight_cutoff: f32,
+    /// Several lights or Blinn–Phong: the general path ([`SceneLights`]); `None` for the lecture's
+    /// one directional light with Phong's specular term, shaded by the fast path here.
+    many: Option<std::sync::Arc<SceneLights>>,
 }
 
 /// The parts of the Phong terms that are the same at every pixel of a frame, computed once:
@@ -61,7 +66,11 @@ impl Shader {
             }
         };
         let m = &scene.material;
+        let many = SceneLights::of(scene, decode);
         let (light_colour, object_colour) = (decode(scene.light.colour), decode(m.colour));
+        let white_light = many
+            .as_ref()
+            .map_or(light_colour, SceneLights::total_colour);
         let lighting = Lighting {
             to_light: scene.light.to_light(),
             light_colour,
@@ -78,7 +87,7 @@ impl Shader {
             tone: scene.tone,
             white: tone::white_point(
                 object_colour,
-                light_colour,
+                white_light,
                 m.ambient + m.diffuse + m.specular,
             ),
             frame: FrameTerms {
@@ -87,7 +96,15 @@ impl Shader {
                 specular_colour: lighting.light_colour * lighting.specular_strength,
             },
             highlight_cutoff: highlight_cutoff(&lighting, scene.linear),
+            many: many.map(std::sync::Arc::new),
         }
+    }
+
+    /// Whether the colour depends on the surface point itself, not only on its normal: a viewer
+    /// at a finite distance, or a light with a position (point, spot, area).
+    #[inline]
+    pub fn needs_position(&self) -> bool {
+        self.viewer.is_some() || self.many.as_ref().is_some_and(|m| m.positioned)
     }
 
     /// Whether the specular term can add a visible amount at a point: N·L > 0 and
@@ -112,12 +129,16 @@ impl Shader {
         }
     }
 
-    /// fragColour at a surface point with unit normal `normal`, before clamping: the same sum as
-    /// [`Lighting::frag_colour`], with the per-frame constants hoisted and the specular power
+    /// fragColour at a surface point with unit normal `normal`, before clamping. Several lights or
+    /// Blinn–Phong go through [`SceneLights::shade`]; the lecture's single directional light is
+    /// the same sum as [`Lighting::frag_colour`], with the per-frame constants hoisted and the specular power
     /// skipped where [`Shader::highlight_may_show`] says it cannot show.
     #[inline(always)]
     pub fn shade(&self, position: Vec3, normal: Vec3) -> Vec3 {
         let to_viewer = self.to_viewer(position);
+        if let Some(many) = &self.many {
+            return many.shade(position, normal, to_viewer);
+        }
         let (l, terms) = (self.lighting.to_light, &self.frame);
         let diffuse = phong::diffuse_factor(normal, l) * terms.diffuse_colour;
         let specular = if self.highlight_may_show(normal, to_viewer) {

@@ -2,11 +2,13 @@
 
 mod accuracy;
 mod cli;
+mod cli_objects;
 mod diagrams;
 mod edges;
 mod figures;
 mod grazing;
 mod highlight;
+mod light_types;
 mod properties;
 mod raster;
 mod reference;

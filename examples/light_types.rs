@@ -1,0 +1,56 @@
+//! The lecture's four light types on the same sphere, side by side: `output/light_types.png`.
+//!
+//! Each panel is one light (ambient 0.1 as everywhere). The same panels from the command line:
+//!
+//! ```text
+//! phong-figures render --light directional:dir=1,-1,-1
+//! phong-figures render --light point:pos=1.2,1.2,1.6:atten=1,0.09,0.032
+//! phong-figures render --light spot:pos=0.4,0.4,3:dir=-0.1,-0.1,-1:cone=12.5,17.5
+//! phong-figures render --light area:pos=-1.5,1.5,1.5:normal=1,-1,-1:size=1.6,0.4 --area-samples 64
+//! ```
+
+use phong_figures::figure::{Figure, Layout, Panel, PanelSize, RenderOptions};
+use phong_figures::shading::lights::Light;
+use phong_figures::{Scene, output};
+
+const LIGHTS: [(&str, &str); 4] = [
+    ("Directional", "directional:dir=1,-1,-1"),
+    ("Point", "point:pos=1.2,1.2,1.6:atten=1,0.09,0.032"),
+    ("Spot", "spot:pos=0.4,0.4,3:dir=-0.1,-0.1,-1:cone=12.5,17.5"),
+    ("Area", "area:pos=-1.5,1.5,1.5:normal=1,-1,-1:size=1.6,0.4"),
+];
+
+fn main() -> Result<(), phong_figures::Error> {
+    let layout = Layout {
+        size: PanelSize::Pixels(208),
+        dpi: 150.0,
+        ..Layout::default()
+    };
+    let panels = LIGHTS
+        .iter()
+        .map(|(caption, light)| {
+            let light: Light = light.parse().expect("the example's lights parse");
+            Panel {
+                scene: Scene {
+                    dpi: 150.0,
+                    lights: vec![light],
+                    area_samples: 64,
+                    ..Scene::default()
+                },
+                caption: caption.to_string(),
+                overlays: None,
+            }
+        })
+        .collect();
+    let plan = Figure {
+        panels,
+        signs: Vec::new(),
+        layout,
+        overlays: Default::default(),
+    };
+    let sheet = plan.render(&RenderOptions::default())?;
+    let png = output::encode_png(&sheet, layout.dpi, output::PngCompression::Best)?;
+    output::write_atomic("output/light_types.png".as_ref(), &png)?;
+    println!("wrote output/light_types.png ({} bytes)", png.len());
+    Ok(())
+}

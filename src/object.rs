@@ -1,0 +1,188 @@
+//! What a scene draws — the unit sphere, an ellipsoid (the sphere under a model matrix) or a
+//! terrain — and, per object, its mesh, its normals and its exact surface for the analytic mode.
+//!
+//! Framing: the camera's contract (a unit of world space is 0.45·size pixels, see
+//! [`Camera`](crate::Camera)) is kept for every object by a uniform *fit* scale applied after the
+//! model matrix: the ellipsoid with semi-axes (sx, sy, sz) is shown divided by max(sx, sy), so its
+//! longest on-screen semi-axis has the sphere's radius and the whole outline fits the panel. A
+//! uniform scale changes no normal, so shading is the same as without it (lights are given in
+//! this fitted space). The terrain's square [−1, 1]² already fits (corners at 5 % from the edges).
+
+use glam::{Vec2, Vec3};
+
+use crate::geometry::adaptive::{self, SphereMap};
+use crate::geometry::terrain::{self, Terrain, TerrainPreset};
+use crate::transform::{ModelTransform, NormalTransform, ellipsoid_normal, validate_scale};
+use crate::triangulate::{self, Mesh};
+use crate::{Error, Scene, Shader, normals};
+
+/// What the scene draws.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub enum Object {
+    /// The unit sphere at the origin.
+    #[default]
+    Sphere,
+    /// The unit sphere scaled by `scale` (the model matrix), normals transformed by `normals`.
+    Ellipsoid {
+        /// sx, sy, sz: the semi-axes.
+        scale: Vec3,
+        /// The normal matrix (correct) or the model matrix itself (the lecture's mistake).
+        normals: NormalTransform,
+    },
+    /// A heightfield z = h(x, y) over [−1, 1]², seen from straight above.
+    Terrain {
+        /// Which formula.
+        preset: TerrainPreset,
+        /// Where the `hills` preset's randomness comes from.
+        seed: u64,
+    },
+}
+
+/// Where a mesh's vertices go (`--mesh`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum MeshKind {
+    /// The object's uniform pattern.
+    #[default]
+    Uniform,
+    /// Error-driven insertion where the shading changes fastest
+    /// ([`adaptive`](crate::geometry::adaptive)), same vertex budget.
+    Adaptive,
+}
+
+impl MeshKind {
+    /// The name used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            MeshKind::Uniform => "uniform",
+            MeshKind::Adaptive => "adaptive",
+        }
+    }
+}
+
+impl Object {
+    /// The name used on the command line (`sphere`, `ellipsoid`, `terrain`).
+    pub fn name(&self) -> &'static str {
+        match self {
+            Object::Sphere => "sphere",
+            Object::Ellipsoid { .. } => "ellipsoid",
+            Object::Terrain { .. } => "terrain",
+        }
+    }
+
+    /// Checks the object's parameters (the scale: see [`validate_scale`]).
+    pub fn validate(&self) -> Result<(), Error> {
+        match self {
+            Object::Ellipsoid { scale, .. } => validate_scale(*scale),
+            _ => Ok(()),
+        }
+    }
+
+    /// The ellipsoid's model matrix followed by the fit scale (identity for the other objects).
+    fn model(&self) -> Option<ModelTransform> {
+        match self {
+            Object::Ellipsoid { scale, .. } => ModelTransform::from_scale(fitted(*scale)).ok(),
+            _ => None,
+        }
+    }
+}
+
+/// The ellipsoid's semi-axes as drawn: `scale` / max(sx, sy).
+pub fn fitted(scale: Vec3) -> Vec3 {
+    scale / scale.x.max(scale.y)
+}
+
+/// The mesh in model space (for the ellipsoid: the unit sphere's), with about `scene.vertices`
+/// vertices, uniform or adaptive.
+pub fn model_mesh(scene: &Scene, shader: &Shader) -> Result<Mesh, Error> {
+    let adaptive = scene.mesh == MeshKind::Adaptive;
+    let tolerance = 0.25 / scene.camera().scale() as f64;
+    let colour = |p: Vec3, n: Vec3| shader.shade(p, n);
+    match scene.object {
+        Object::Sphere if adaptive => {
+            adaptive::adaptive_mesh(&SphereMap, scene.vertices, tolerance, colour)
+        }
+        Object::Sphere => triangulate::sphere_mesh(scene.vertices),
+        Object::Ellipsoid { .. } if adaptive => Err(Error::invalid(
+            "mesh",
+            "adaptive",
+            "adaptive meshes are for the sphere and the terrain; use --mesh uniform for the ellipsoid",
+        )),
+        Object::Ellipsoid { .. } => triangulate::sphere_mesh(scene.vertices),
+        Object::Terrain { preset, seed } => {
+            let t = Terrain::new(preset, seed);
+            if adaptive {
+                adaptive::adaptive_mesh(&t, scene.vertices, tolerance, colour)
+            } else {
+                triangulate::triangulate(&terrain::grid_samples(scene.vertices), |p| t.point(p))
+            }
+        }
+    }
+}
+
+/// The mesh in world space with its face normals and (unless `flat`) averaged vertex normals.
+///
+/// Normals are computed on the model-space mesh, as the lecture's vertex shader receives them, and
+/// then transformed: by the normal matrix or, for `--normal-transform naive`, by the model matrix.
+/// (Through the normal matrix a face normal is exactly the transformed triangle's own normal.)
+pub fn world_mesh(scene: &Scene, model: Mesh, flat: bool) -> (Mesh, Vec<Vec3>, Vec<Vec3>) {
+    let face = normals::face_normals(&model);
+    let vertex = if flat {
+        Vec::new()
+    } else {
+        normals::vertex_normals(&model, &face)
+    };
+    match (scene.object, scene.object.model()) {
+        (
+            Object::Ellipsoid {
+                normals: method, ..
+            },
+            Some(transform),
+        ) => {
+            let (world, face) = transform.apply(&model, &face, method);
+            let vertex = vertex
+                .iter()
+                .map(|&n| transform.normal(n, method))
+                .collect();
+            (world, face, vertex)
+        }
+        _ => (model, face, vertex),
+    }
+}
+
+/// The exact surface point and unit normal seen at world (x, y), for the analytic mode. Points
+/// beyond the outline (only ever anti-aliasing coverage) take the nearest outline point's.
+pub fn exact_surface(object: &Object, terrain: Option<&Terrain>, xy: Vec2) -> (Vec3, Vec3) {
+    match (object, terrain) {
+        (Object::Ellipsoid { scale, .. }, _) => exact_ellipsoid(fitted(*scale), xy),
+        (Object::Terrain { .. }, Some(t)) => {
+            let p = xy.clamp(Vec2::NEG_ONE, Vec2::ONE).as_dvec2();
+            (t.point(p), t.normal(p))
+        }
+        _ => {
+            let n = crate::shading::analytic_sphere_normal(xy);
+            (n, n)
+        }
+    }
+}
+
+/// The ellipsoid with semi-axes `axes` seen at (x, y): z = c·√(1 − x²/a² − y²/b²), normal the
+/// normalised gradient (x/a², y/b², z/c²).
+pub fn exact_ellipsoid(axes: Vec3, xy: Vec2) -> (Vec3, Vec3) {
+    let u = (xy / axes.truncate()).length_squared();
+    if u < 1.0 {
+        let p = xy.extend(axes.z * (1.0 - u).sqrt());
+        (p, ellipsoid_normal(p, axes))
+    } else {
+        let rim = (xy / u.sqrt()).extend(0.0);
+        let n = (rim / (axes * axes)).normalize_or(Vec3::X);
+        (rim, n)
+    }
+}
+
+/// The terrain an object describes, if it is one.
+pub fn terrain_of(object: &Object) -> Option<Terrain> {
+    match *object {
+        Object::Terrain { preset, seed } => Some(Terrain::new(preset, seed)),
+        _ => None,
+    }
+}

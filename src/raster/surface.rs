@@ -1,0 +1,63 @@
+//! The analytic mode for every object: its exact outline as a coverage mask, and its exact
+//! surface point and normal at each pixel the mask touches.
+
+use glam::{Vec2, Vec3};
+use tiny_skia::{Mask, PathBuilder, Rect};
+
+use super::{disc_mask, for_each_band, mask_of};
+use crate::Error;
+use crate::object::{Object, fitted};
+use crate::scene::Camera;
+use crate::shading::Shader;
+
+/// Anti-aliased coverage of the object's exact outline: the sphere's disc, the ellipse of the
+/// fitted semi-axes, or the terrain's square [−1, 1]².
+pub fn outline_mask(camera: Camera, object: &Object) -> Result<Mask, Error> {
+    let half = 0.5 * camera.size as f32;
+    let rect = |rx: f32, ry: f32| {
+        Rect::from_ltrb(half - rx, half - ry, half + rx, half + ry)
+            .expect("invariant broken: a positive extent")
+    };
+    let path = match object {
+        Object::Sphere => return disc_mask(camera),
+        Object::Ellipsoid { scale, .. } => {
+            let axes = fitted(*scale) * camera.scale();
+            PathBuilder::from_oval(rect(axes.x, axes.y))
+        }
+        Object::Terrain { .. } => {
+            Some(PathBuilder::from_rect(rect(camera.scale(), camera.scale())))
+        }
+    };
+    let mut builder = PathBuilder::new();
+    if let Some(path) = path {
+        builder.push_path(&path);
+    }
+    mask_of(camera, builder)
+}
+
+/// The analytic mode: at every pixel the mask touches, `surface(x, y)` gives the exact surface
+/// point and unit normal at the pixel centre's world (x, y), lit by the shader.
+pub fn draw_exact(
+    pixmap: &mut tiny_skia::Pixmap,
+    camera: Camera,
+    mask: &Mask,
+    shader: &Shader,
+    surface: &(dyn Fn(Vec2) -> (Vec3, Vec3) + Sync),
+) {
+    let coverage = mask.data();
+    let width = camera.size as usize;
+    for_each_band(pixmap, |_, target| {
+        let first = target.rows.start as usize * width;
+        let band_coverage = &coverage[first..first + target.data.len() / 4];
+        for (index, pixel) in target.data.chunks_exact_mut(4).enumerate() {
+            if band_coverage[index] == 0 {
+                continue;
+            }
+            let index = first + index;
+            let (i, j) = ((index % width) as u32, (index / width) as u32);
+            let (position, normal) = surface(camera.pixel_centre(i, j));
+            let [r, g, b] = shader.encode(shader.shade(position, normal));
+            pixel.copy_from_slice(&[r, g, b, 255]);
+        }
+    });
+}
