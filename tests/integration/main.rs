@@ -9,6 +9,7 @@ mod figures;
 mod grazing;
 mod highlight;
 mod light_types;
+mod objects;
 mod properties;
 mod raster;
 mod reference;

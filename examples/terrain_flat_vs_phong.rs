@@ -1,0 +1,46 @@
+//! The crater terrain seen from straight above (a hillshade map, sun from the north-west at 45°), flat
+//! against Phong shading, with the exact normal for reference: `output/terrain_flat_vs_phong.png`.
+//!
+//! ```text
+//! phong-figures compare --object terrain --terrain crater \
+//!     --shading flat,phong,analytic --ambient 0.25 --specular 0.2 --vertices 900
+//! ```
+
+use phong_figures::figure::{self, Layout, PanelSize, RenderOptions};
+use phong_figures::geometry::terrain::TerrainPreset;
+use phong_figures::object::Object;
+use phong_figures::shading::sun::to_sun;
+use phong_figures::{DirectionalLight, Scene, ShadingMode, output};
+
+fn main() -> Result<(), phong_figures::Error> {
+    let layout = Layout {
+        size: PanelSize::Pixels(224),
+        dpi: 150.0,
+        ..Layout::default()
+    };
+    let mut scene = Scene {
+        dpi: 150.0,
+        vertices: 900,
+        object: Object::Terrain {
+            preset: TerrainPreset::Crater,
+            seed: 1,
+        },
+        light: DirectionalLight {
+            direction: -to_sun(315.0, 45.0),
+            ..DirectionalLight::default()
+        },
+        ..Scene::default()
+    };
+    scene.material.ambient = 0.25;
+    scene.material.specular = 0.2;
+    let modes = [ShadingMode::Flat, ShadingMode::Phong, ShadingMode::Analytic];
+    let plan = figure::compare(&scene, &modes, layout, Default::default());
+    let sheet = plan.render(&RenderOptions::default())?;
+    let png = output::encode_png(&sheet, layout.dpi, output::PngCompression::Best)?;
+    output::write_atomic("output/terrain_flat_vs_phong.png".as_ref(), &png)?;
+    println!(
+        "wrote output/terrain_flat_vs_phong.png ({} bytes)",
+        png.len()
+    );
+    Ok(())
+}
