@@ -45,7 +45,7 @@ pub enum MeshKind {
     #[default]
     Uniform,
     /// Error-driven insertion where the shading changes fastest
-    /// ([`adaptive`](crate::geometry::adaptive)), same vertex budget.
+    /// ([`crate::geometry::adaptive`]), same vertex budget.
     Adaptive,
 }
 
