@@ -503,6 +503,14 @@ fn print_scene_has_a_key_for_every_scene_flag() {
         "width-cm",
         "color",
         "light-color",
+        // Keys of another object, printed when that object is drawn.
+        "scale",
+        "normal-transform",
+        "terrain",
+        "terrain-seed",
+        // The sun, a shorthand printed as the light-dir it sets.
+        "sun-azimuth",
+        "sun-altitude",
     ];
     for subcommand in ["render", "compare", "terms", "sweep"] {
         let help = String::from_utf8(run_ok(&[subcommand, "--help"])).unwrap();
