@@ -1,6 +1,6 @@
 //! The lecture's diagrams, drawn from the shading code: writes output/diagram_diffuse.png
 //! (θ = 0°, 45°, 90°), diagram_specular.png (shininess 2, 8, 32), diagram_normals.png and
-//! diagram_lights.png. Each equals `phong-figures diagram KIND ...` (see docs/sections/issue7.md).
+//! diagram_lights.png. Each equals `phong-figures diagram KIND ...` (see docs/diagrams.md).
 
 use phong_figures::diagram::{self, Drawing, Options};
 use phong_figures::{Error, output};

@@ -1,5 +1,5 @@
 //! The default scene, Phong-shaded: `cargo run --release --example sphere` writes
-//! `output/sphere.png` (the same as `phong-figures render --size 320 -o output/sphere.png`).
+//! `output/sphere.png` (the same as `phong-figures render --size 320 --png best -o output/sphere.png`).
 
 use phong_figures::{Scene, output};
 
