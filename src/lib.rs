@@ -38,6 +38,7 @@ pub mod geometry;
 pub mod measure;
 pub mod normals;
 pub mod object;
+pub mod oblique;
 pub mod output;
 pub mod raster;
 pub mod scene;
@@ -97,6 +98,9 @@ pub struct Frame {
 /// [`render`], keeping the mesh and the stage timings.
 pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
     scene.validate()?;
+    if oblique::is_oblique(scene) {
+        return oblique::render_frame(scene);
+    }
     let camera = scene.camera();
     let shader = Shader::new(scene);
     let mut times = StageTimes::default();

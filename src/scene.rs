@@ -7,6 +7,7 @@
 use glam::{Vec2, Vec3};
 
 use crate::Error;
+pub use crate::geometry::view::View;
 pub use crate::object::{MeshKind, Object};
 use crate::shading::ToneMap;
 use crate::shading::blinn::SpecularModel;
@@ -155,6 +156,8 @@ pub struct Scene {
     pub object: Object,
     /// Where the mesh's vertices go: a uniform pattern or adaptively.
     pub mesh: MeshKind,
+    /// Where the terrain is seen from (`--elevation`, `--azimuth`); the default is straight down.
+    pub view: View,
 }
 
 /// The default `--area-samples`.
@@ -180,6 +183,7 @@ impl Default for Scene {
             area_samples: DEFAULT_AREA_SAMPLES,
             object: Object::Sphere,
             mesh: MeshKind::Uniform,
+            view: View::default(),
         }
     }
 }
@@ -270,6 +274,23 @@ impl Scene {
             ));
         }
         self.object.validate()?;
+        self.view.validate()?;
+        if !self.view.is_top_down() {
+            if !matches!(self.object, Object::Terrain { .. }) {
+                return Err(Error::invalid(
+                    "elevation",
+                    self.view.elevation,
+                    "an oblique view (--elevation below 90 or --azimuth other than 180) is for --object terrain",
+                ));
+            }
+            if let Some(v) = self.viewer {
+                return Err(Error::invalid(
+                    "viewer",
+                    triple(v),
+                    "the oblique terrain view is orthographic (V is the camera direction); drop --viewer",
+                ));
+            }
+        }
         if !(self.dpi.is_finite() && self.dpi > 0.0 && self.dpi <= 100_000.0) {
             return Err(Error::invalid(
                 "dpi",

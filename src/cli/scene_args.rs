@@ -103,6 +103,14 @@ pub struct SceneArgs {
     /// The sun's altitude above the horizon in degrees, (0, 90] [default: 45].
     #[arg(long, allow_hyphen_values = true)]
     pub sun_altitude: Option<f32>,
+    /// The terrain camera's elevation above the horizon in degrees, (0, 90]: 90 looks straight
+    /// down (the map); lower values give an oblique orthographic view where hills hide valleys.
+    #[arg(long, default_value_t = phong_figures::geometry::view::DEFAULT_ELEVATION_DEG, allow_hyphen_values = true)]
+    pub elevation: f32,
+    /// The terrain camera's azimuth in degrees, as the sun's: where the camera stands, clockwise
+    /// from north (+y); the default 180 looks from the south, so north is up the image.
+    #[arg(long, default_value_t = phong_figures::geometry::view::DEFAULT_AZIMUTH_DEG, allow_hyphen_values = true)]
+    pub azimuth: f32,
     /// Where the vertices go: uniform, or adaptive (where the shading changes fastest, same
     /// --vertices budget).
     #[arg(long, value_enum, default_value_t = MeshArg::Uniform)]
@@ -341,6 +349,10 @@ impl SceneArgs {
                 self.terrain_seed,
             ),
             mesh: self.mesh.into(),
+            view: phong_figures::scene::View {
+                elevation: self.elevation,
+                azimuth: self.azimuth,
+            },
         }
     }
 }

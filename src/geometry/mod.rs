@@ -7,3 +7,4 @@
 pub mod adaptive;
 pub mod sphere;
 pub mod terrain;
+pub mod view;

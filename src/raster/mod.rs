@@ -11,6 +11,7 @@
 //! (flat) or with the edge's attributes carried radially outward (Gouraud, Phong). Skirts lie between rays
 //! from the centre, so they tile the fringe without overlapping each other.
 
+pub mod depth;
 pub mod modes;
 pub mod per_pixel;
 pub mod surface;

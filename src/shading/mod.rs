@@ -25,6 +25,9 @@ pub struct Shader {
     pub lighting: Lighting,
     /// The viewer's position; `None` is a viewer at infinity along +z.
     pub viewer: Option<Vec3>,
+    /// V for the viewer at infinity: +z, or the oblique terrain camera's direction
+    /// ([`crate::geometry::view::View::to_camera`]).
+    pub view_dir: Vec3,
     /// Whether the arithmetic happens in linear light (and the result is sRGB-encoded).
     pub linear: bool,
     /// How values above 1 are brought into range.
@@ -83,6 +86,11 @@ impl Shader {
         Shader {
             lighting,
             viewer: scene.viewer,
+            view_dir: if scene.view.is_top_down() {
+                Vec3::Z
+            } else {
+                scene.view.to_camera()
+            },
             linear: scene.linear,
             tone: scene.tone,
             white: tone::white_point(
@@ -124,7 +132,7 @@ impl Shader {
     #[inline]
     pub fn to_viewer(&self, position: Vec3) -> Vec3 {
         match self.viewer {
-            None => Vec3::Z,
+            None => self.view_dir,
             Some(eye) => (eye - position).normalize(),
         }
     }

@@ -1,0 +1,240 @@
+//! The oblique terrain view: the terrain seen from `--elevation`/`--azimuth`, where triangles hide
+//! one another.
+//!
+//! Lighting stays in world space: colours, normals and surface points are computed on the world
+//! mesh exactly as for the top-down map, with V the camera direction. Only rasterising happens in
+//! view space ([`ViewTransform`]). Hidden surfaces:
+//!
+//! * flat: the triangles in an exact back-to-front order ([`depth::back_to_front`]), filled over
+//!   one another, so it works with any fill, including path fills;
+//! * Gouraud and Phong: a depth buffer in the per-pixel pass ([`depth::draw_depth`]);
+//! * analytic: the same depth buffer on a dense mesh (about one vertex per 2 × 2 pixels of the
+//!   image, at least [`MIN_ANALYTIC_VERTICES`]) finds the surface point seen at each pixel
+//!   (interpolated (x, y)); the exact height h(x, y) and the exact gradient normal are then
+//!   evaluated at that (x, y). Where the dense mesh and h differ by less than its sampling error
+//!   the pixel may show the point next door; occlusion edges are the dense mesh's.
+//!
+//! The outline is the union of the projected triangles ([`depth::union_mask`]); the fringe
+//! pixels it touches outside every triangle take a drawn neighbour's colour
+//! ([`depth::fill_fringe`]).
+
+use std::time::Instant;
+
+use glam::{DVec2, Vec3};
+
+use crate::geometry::terrain::{self, Terrain};
+use crate::geometry::view::ViewTransform;
+use crate::raster::per_pixel::Planes;
+use crate::raster::{self, FlatProgram, GouraudProgram, PixelProgram, Region, depth};
+use crate::triangulate::{self, Mesh};
+use crate::{Error, Frame, Scene, ShadedMesh, Shader, ShadingMode, StageTimes, object};
+
+/// The fewest vertices of the analytic mode's dense depth mesh.
+pub const MIN_ANALYTIC_VERTICES: u32 = 4096;
+
+/// The mesh a scene's oblique view draws, in world space, with face and (unless flat) vertex
+/// normals: the scene's own mesh, or for the analytic mode the dense depth mesh.
+pub fn oblique_mesh(scene: &Scene, shader: &Shader) -> Result<(Mesh, Vec<Vec3>, Vec<Vec3>), Error> {
+    if scene.shading == ShadingMode::Analytic {
+        let t = terrain_of(scene)?;
+        let n = (scene.size * scene.size / 4).max(MIN_ANALYTIC_VERTICES);
+        let mesh = triangulate::triangulate(&terrain::grid_samples(n), |p| t.point(p))?;
+        return Ok((mesh, Vec::new(), Vec::new()));
+    }
+    let mesh = object::model_mesh(scene, shader)?;
+    Ok(object::world_mesh(
+        scene,
+        mesh,
+        scene.shading == ShadingMode::Flat,
+    ))
+}
+
+fn terrain_of(scene: &Scene) -> Result<Terrain, Error> {
+    object::terrain_of(&scene.object).ok_or_else(|| {
+        Error::invalid(
+            "elevation",
+            scene.view.elevation,
+            "an oblique view is for --object terrain",
+        )
+    })
+}
+
+/// The view's regions (one per triangle, no skirts) and each vertex's view depth.
+pub fn view_regions(scene: &Scene, mesh: &Mesh) -> Result<(Vec<Region>, Vec<f32>), Error> {
+    let transform = ViewTransform::of_terrain(scene.view, &terrain_of(scene)?);
+    let camera = scene.camera();
+    let view: Vec<Vec3> = mesh.positions.iter().map(|&p| transform.apply(p)).collect();
+    let regions = (0..mesh.num_triangles())
+        .map(|t| Region {
+            corners: mesh.triangles[t].map(|v| camera.project(view[v as usize])),
+            triangle: t,
+            carriers: mesh.triangles[t],
+        })
+        .collect();
+    Ok((regions, view.iter().map(|v| v.z).collect()))
+}
+
+/// Phong shading in the oblique view: the world normals and world surface point interpolated.
+pub struct ObliquePhong<'a> {
+    /// The world mesh.
+    pub mesh: &'a Mesh,
+    /// One averaged unit normal per vertex.
+    pub vertex_normals: &'a [Vec3],
+    /// The lighting (V = the camera direction).
+    pub shader: &'a Shader,
+}
+
+impl PixelProgram for ObliquePhong<'_> {
+    type Setup = Planes<6>;
+    fn setup(&self, region: &Region) -> Option<Planes<6>> {
+        let values = region.carriers.map(|v| {
+            let (n, p) = (
+                self.vertex_normals[v as usize],
+                self.mesh.positions[v as usize],
+            );
+            [n.x, n.y, n.z, p.x, p.y, p.z]
+        });
+        Planes::new(region.corners, values)
+    }
+    fn colour(&self, planes: &Planes<6>, i: u32, j: u32) -> Vec3 {
+        let [nx, ny, nz, x, y, z] = planes.at(glam::Vec2::new(i as f32 + 0.5, j as f32 + 0.5));
+        let normal = Vec3::new(nx, ny, nz).normalize_or(Vec3::Z);
+        self.shader.shade(Vec3::new(x, y, z), normal)
+    }
+    fn pixel(&self, planes: &Planes<6>, i: u32, j: u32) -> [u8; 3] {
+        self.shader.encode(self.colour(planes, i, j))
+    }
+}
+
+/// The world (x, y) of the surface point a pixel sees, interpolated on the mesh; `colour` gives
+/// the point itself (x, y, mesh z).
+pub struct SeenPoint<'a> {
+    /// The world mesh.
+    pub mesh: &'a Mesh,
+}
+
+impl PixelProgram for SeenPoint<'_> {
+    type Setup = Planes<3>;
+    fn setup(&self, region: &Region) -> Option<Planes<3>> {
+        let values = region
+            .carriers
+            .map(|v| self.mesh.positions[v as usize].to_array());
+        Planes::new(region.corners, values)
+    }
+    fn colour(&self, planes: &Planes<3>, i: u32, j: u32) -> Vec3 {
+        Vec3::from_array(planes.at(glam::Vec2::new(i as f32 + 0.5, j as f32 + 0.5)))
+    }
+    fn pixel(&self, _: &Planes<3>, _: u32, _: u32) -> [u8; 3] {
+        [0; 3]
+    }
+}
+
+/// The analytic mode: the exact height and normal at the (x, y) the dense mesh's depth test found.
+struct ExactTerrain<'a> {
+    seen: SeenPoint<'a>,
+    terrain: &'a Terrain,
+    shader: &'a Shader,
+}
+
+impl PixelProgram for ExactTerrain<'_> {
+    type Setup = Planes<3>;
+    fn setup(&self, region: &Region) -> Option<Planes<3>> {
+        self.seen.setup(region)
+    }
+    fn colour(&self, planes: &Planes<3>, i: u32, j: u32) -> Vec3 {
+        let p = self.seen.colour(planes, i, j).truncate().as_dvec2();
+        let p = p.clamp(DVec2::NEG_ONE, DVec2::ONE);
+        self.shader
+            .shade(self.terrain.point(p), self.terrain.normal(p))
+    }
+    fn pixel(&self, planes: &Planes<3>, i: u32, j: u32) -> [u8; 3] {
+        self.shader.encode(self.colour(planes, i, j))
+    }
+}
+
+/// The world surface point seen at each pixel (row-major, `None` outside the terrain), by the
+/// depth test on the mesh the scene's mode draws: for checking hidden surfaces.
+pub fn seen_points(scene: &Scene) -> Result<Vec<Option<Vec3>>, Error> {
+    let shader = Shader::new(scene);
+    let (mesh, _, _) = oblique_mesh(scene, &shader)?;
+    let (regions, depths) = view_regions(scene, &mesh)?;
+    let points = depth::shade_float_depth(
+        scene.camera(),
+        &regions,
+        &depths,
+        &SeenPoint { mesh: &mesh },
+    );
+    Ok(points
+        .into_iter()
+        .map(|p| p.is_finite().then_some(p))
+        .collect())
+}
+
+/// Renders the terrain in the scene's oblique view ([`crate::render_frame`] calls this for every
+/// view but the top-down map).
+pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
+    scene.validate()?;
+    let camera = scene.camera();
+    let shader = Shader::new(scene);
+    let mut times = StageTimes::default();
+    let mut pixmap = raster::new_pixmap(camera)?;
+
+    let start = Instant::now();
+    let (mesh, face_normals, vertex_normals) = oblique_mesh(scene, &shader)?;
+    times.triangulate = start.elapsed();
+
+    let start = Instant::now();
+    let (regions, depths) = view_regions(scene, &mesh)?;
+    match scene.shading {
+        ShadingMode::Flat => {
+            let colours = raster::flat_colours(&mesh, &face_normals, &shader);
+            let order = depth::back_to_front(&mesh, scene.view.horizontal());
+            let ordered: Vec<Region> = order.iter().map(|&t| regions[t]).collect();
+            raster::draw(&mut pixmap, &ordered, &FlatProgram::new(&colours, &shader));
+        }
+        ShadingMode::Gouraud => {
+            let vertex_colours = raster::gouraud_colours(&mesh, &vertex_normals, &shader);
+            let program = GouraudProgram {
+                vertex_colours: &vertex_colours,
+                shader: &shader,
+            };
+            depth::draw_depth(&mut pixmap, &regions, &depths, &program);
+        }
+        ShadingMode::Phong => {
+            let program = ObliquePhong {
+                mesh: &mesh,
+                vertex_normals: &vertex_normals,
+                shader: &shader,
+            };
+            depth::draw_depth(&mut pixmap, &regions, &depths, &program);
+        }
+        ShadingMode::Analytic => {
+            let terrain = terrain_of(scene)?;
+            let program = ExactTerrain {
+                seen: SeenPoint { mesh: &mesh },
+                terrain: &terrain,
+                shader: &shader,
+            };
+            depth::draw_depth(&mut pixmap, &regions, &depths, &program);
+        }
+    }
+    let mask = depth::union_mask(camera, &regions)?;
+    depth::fill_fringe(&mut pixmap, &mask);
+    raster::composite(&mut pixmap, &mask, scene.background);
+    times.shade = start.elapsed();
+    let mesh = (scene.shading != ShadingMode::Analytic).then_some(ShadedMesh {
+        mesh,
+        face_normals,
+        vertex_normals,
+    });
+    Ok(Frame {
+        pixmap,
+        mesh,
+        times,
+    })
+}
+
+/// Whether a scene is drawn by the oblique view (a terrain seen other than straight down).
+pub fn is_oblique(scene: &Scene) -> bool {
+    !scene.view.is_top_down() && matches!(scene.object, object::Object::Terrain { .. })
+}
