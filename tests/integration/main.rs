@@ -10,6 +10,7 @@ mod grazing;
 mod highlight;
 mod light_types;
 mod objects;
+mod oblique;
 mod properties;
 mod raster;
 mod reference;
