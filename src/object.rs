@@ -29,7 +29,8 @@ pub enum Object {
         /// The normal matrix (correct) or the model matrix itself (the lecture's mistake).
         normals: NormalTransform,
     },
-    /// A heightfield z = h(x, y) over [−1, 1]², seen from straight above.
+    /// A heightfield z = h(x, y) over [−1, 1]², seen from straight above or, with
+    /// [`crate::scene::View`], obliquely ([`crate::oblique`]).
     Terrain {
         /// Which formula.
         preset: TerrainPreset,

@@ -310,6 +310,14 @@ impl Config {
             Ok(())
         });
         scene.mesh = mesh.into();
+        take!("elevation", elevation, |v: f64| -> Result<(), Error> {
+            scene.view.elevation = v as f32;
+            Ok(())
+        });
+        take!("azimuth", azimuth, |v: f64| -> Result<(), Error> {
+            scene.view.azimuth = v as f32;
+            Ok(())
+        });
         // The sun: given (flag or file), or the terrain's default light unless a direction was.
         let (mut azimuth, mut altitude) = (a.sun_azimuth, a.sun_altitude);
         take!("sun_azimuth", sun_azimuth, |v: f64| -> Result<(), Error> {

@@ -86,6 +86,8 @@ pub struct SceneFile {
     pub sun_azimuth: Option<f64>,
     pub sun_altitude: Option<f64>,
     pub mesh: Option<String>,
+    pub elevation: Option<f64>,
+    pub azimuth: Option<f64>,
 }
 
 /// A scene file as read: its keys and its text (for locating keys in later errors).

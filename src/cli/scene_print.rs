@@ -105,6 +105,8 @@ impl Config {
             sun_azimuth: None,
             sun_altitude: None,
             mesh: Some(s.mesh.name().to_string()),
+            elevation: Some(s.view.elevation as f64),
+            azimuth: Some(s.view.azimuth as f64),
         }
     }
 }

@@ -1,0 +1,49 @@
+//! The crater terrain seen obliquely (camera 30° up, from azimuth 200°, south-south-west; sun from
+//! the north-west at 45°), flat against Phong shading: `output/terrain_oblique.png`. Triangles hide
+//! one another: flat fills in back-to-front order, Phong through the depth buffer.
+//!
+//! ```text
+//! phong-figures compare --object terrain --terrain crater \
+//!     --shading flat,phong --elevation 30 --azimuth 200 --ambient 0.25 --specular 0.2 --vertices 900
+//! ```
+
+use phong_figures::figure::{self, Layout, PanelSize, RenderOptions};
+use phong_figures::geometry::terrain::TerrainPreset;
+use phong_figures::object::Object;
+use phong_figures::scene::View;
+use phong_figures::shading::sun::to_sun;
+use phong_figures::{DirectionalLight, Scene, ShadingMode, output};
+
+fn main() -> Result<(), phong_figures::Error> {
+    let layout = Layout {
+        size: PanelSize::Pixels(288),
+        dpi: 150.0,
+        ..Layout::default()
+    };
+    let mut scene = Scene {
+        dpi: 150.0,
+        vertices: 900,
+        object: Object::Terrain {
+            preset: TerrainPreset::Crater,
+            seed: 1,
+        },
+        light: DirectionalLight {
+            direction: -to_sun(315.0, 45.0),
+            ..DirectionalLight::default()
+        },
+        view: View {
+            elevation: 30.0,
+            azimuth: 200.0,
+        },
+        ..Scene::default()
+    };
+    scene.material.ambient = 0.25;
+    scene.material.specular = 0.2;
+    let modes = [ShadingMode::Flat, ShadingMode::Phong];
+    let plan = figure::compare(&scene, &modes, layout, Default::default());
+    let sheet = plan.render(&RenderOptions::default())?;
+    let png = output::encode_png(&sheet, layout.dpi, output::PngCompression::Best)?;
+    output::write_atomic("output/terrain_oblique.png".as_ref(), &png)?;
+    println!("wrote output/terrain_oblique.png ({} bytes)", png.len());
+    Ok(())
+}
