@@ -204,7 +204,7 @@ fn averaged(mesh: &Mesh) -> Vec<Vec3> {
 
 /// With the exact normal at each vertex, adaptive Gouraud beats uniform at equal vertex count.
 /// (Phong mode and the lecture's averaged normals are printed, not asserted: see
-/// docs/sections/issue6.md for what they showed.)
+/// docs/objects-and-lights.md for what they showed.)
 #[test]
 fn adaptive_gouraud_is_closer_to_analytic_than_uniform() {
     let colour = sphere_colour();
