@@ -12,9 +12,11 @@
 //! (flat) or with the edge's attributes carried radially outward (Gouraud, Phong). Skirts lie between rays
 //! from the centre, so they tile the fringe without overlapping each other.
 
+pub mod depth;
 mod flat;
 pub mod modes;
 pub mod per_pixel;
+pub mod surface;
 
 use glam::{Vec2, Vec3};
 use rayon::prelude::*;
@@ -175,9 +177,21 @@ pub fn draw_flat(
     colours: &[Vec3],
     shader: &Shader,
 ) {
+    draw_flat_regions(pixmap, &regions(camera, mesh), colours, shader);
+}
+
+/// Flat shading of given regions, each filled as a tiny-skia path in the order given (later
+/// regions cover earlier ones where they overlap, as the oblique view's back-to-front order
+/// needs), with its triangle's colour from `colours`.
+pub fn draw_flat_regions(
+    pixmap: &mut Pixmap,
+    regions: &[Region],
+    colours: &[Vec3],
+    shader: &Shader,
+) {
     let program = FlatProgram::new(colours, shader);
     let colour_of = |region: &Region| program.pixel(&region.triangle, 0, 0);
-    flat::fill_regions(pixmap, &regions(camera, mesh), colour_of, 255);
+    flat::fill_regions(pixmap, regions, colour_of, 255);
 }
 
 /// Gouraud shading: colours computed at the vertices (before clamping) and interpolated across

@@ -170,19 +170,17 @@ impl PixelProgram for PhongProgram<'_> {
     }
     #[inline]
     fn fill_span(&self, planes: &Planes<4>, j: u32, columns: Range<u32>, pixels: &mut [u8]) {
-        // A local copy of the shader: its constants and its branches (viewer, tone, colour
-        // space) are then visibly the same at every pixel of the span, and the viewer's is
-        // taken once here.
-        let shader = *self.shader;
-        let row = planes.row(j as f32 + 0.5);
-        match shader.viewer {
-            None => write_span(&shader, columns, pixels, |_, x| {
+        // Whether the surface point is needed is asked once per span, not per pixel.
+        let (shader, row) = (self.shader, planes.row(j as f32 + 0.5));
+        if shader.needs_position() {
+            write_span(shader, columns, pixels, |i, x| {
+                self.lit(shader, row.at(x), i, j)
+            });
+        } else {
+            write_span(shader, columns, pixels, |_, x| {
                 let [nx, ny, nz, _] = row.at(x);
                 shader.shade(Vec3::ZERO, unit(Vec3::new(nx, ny, nz)))
-            }),
-            Some(_) => write_span(&shader, columns, pixels, |i, x| {
-                self.lit(&shader, row.at(x), i, j)
-            }),
+            });
         }
     }
 }
@@ -204,10 +202,11 @@ impl PhongProgram<'_> {
     #[inline(always)]
     fn lit(&self, shader: &Shader, [nx, ny, nz, z]: [f32; 4], i: u32, j: u32) -> Vec3 {
         let normal = unit(Vec3::new(nx, ny, nz));
-        // The surface point matters only to a viewer at a finite distance.
-        let position = match shader.viewer {
-            None => Vec3::ZERO,
-            Some(_) => self.camera.pixel_centre(i, j).extend(z),
+        // The surface point matters only to a viewer at a finite distance or a positioned light.
+        let position = if shader.needs_position() {
+            self.camera.pixel_centre(i, j).extend(z)
+        } else {
+            Vec3::ZERO
         };
         shader.shade(position, normal)
     }
