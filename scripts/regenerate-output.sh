@@ -4,7 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 for example in examples/*.rs; do
   name=$(basename "$example" .rs)
-  [ "$name" = stage_table ] && continue   # prints a timing table, writes no figure
+  case "$name" in stage_table|adaptive_tradeoff) continue ;; esac   # print tables, write no figure
   cargo run --release --quiet --example "$name"
 done
 cargo run --release --quiet -- tradeoff --plot output/tradeoff.png --csv output/tradeoff.csv > output/tradeoff.txt

@@ -101,8 +101,9 @@ pub fn run(args: &DiagramArgs) -> Result<(), Error> {
     let bytes = if is_svg(&args.output) {
         phong_figures::svg::drawing(&drawing)?.into_bytes()
     } else {
+        // Line art is small and quick to encode: always the smallest file.
         let pixmap = drawing.to_pixmap()?;
-        output::encode_png(&pixmap, drawing.dpi, Default::default())?
+        output::encode_png(&pixmap, drawing.dpi, output::PngCompression::Best)?
     };
     output::write_atomic(&args.output, &bytes)
 }
