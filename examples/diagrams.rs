@@ -6,7 +6,11 @@ use phong_figures::diagram::{self, Drawing, Options};
 use phong_figures::{Error, output};
 
 fn save(drawing: &Drawing, name: &str) -> Result<(), Error> {
-    let png = output::encode_png(&drawing.to_pixmap()?, drawing.dpi, output::PngCompression::Best)?;
+    let png = output::encode_png(
+        &drawing.to_pixmap()?,
+        drawing.dpi,
+        output::PngCompression::Best,
+    )?;
     let path = std::path::Path::new("output").join(name);
     output::write_atomic(&path, &png)?;
     println!("{} ({} bytes)", path.display(), png.len());
