@@ -252,14 +252,14 @@ impl Scene {
                 ));
             }
         }
-        if let Background::Colour(c) = self.background {
-            if !c.is_finite() || c.min_element() < 0.0 || c.max_element() > 1.0 {
-                return Err(Error::invalid(
-                    "background",
-                    triple(c),
-                    "each channel must be in [0, 1], or the word 'transparent'",
-                ));
-            }
+        if let Background::Colour(c) = self.background
+            && (!c.is_finite() || c.min_element() < 0.0 || c.max_element() > 1.0)
+        {
+            return Err(Error::invalid(
+                "background",
+                triple(c),
+                "each channel must be in [0, 1], or the word 'transparent'",
+            ));
         }
         for light in &self.lights {
             light

@@ -155,7 +155,7 @@ impl Figure {
             .take(self.panels.len().saturating_sub(1))
         {
             // A sign sits between two panels of one row, never at a row's end.
-            if (k as u32 + 1) % grid.columns != 0 {
+            if !(k as u32 + 1).is_multiple_of(grid.columns) {
                 let (x, y) = grid.gap_centre(k as u32);
                 let size = fit(sign, sign_px, 0.9 * grid.gap as f32);
                 text::draw_text(&mut sheet, sign, size, x, y, Anchor::Centre, ink);

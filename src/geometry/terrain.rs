@@ -198,7 +198,7 @@ fn gaussian(d: DVec2, sigma: f64) -> f64 {
 pub fn grid_samples(vertices: u32) -> Vec<DVec2> {
     // Rows m ≈ (n − 1)·2/√3 + 1 for n columns (equilateral), give or take a row, whichever pair
     // (n, m) gives the count closest to the request; odd interior rows hold n + 1 points.
-    let count = |n: u32, m: u32| n * m + m / 2 - u32::from(m % 2 == 0);
+    let count = |n: u32, m: u32| n * m + m / 2 - u32::from(m.is_multiple_of(2));
     let target = vertices.max(9);
     let (columns, rows) = (3u32..)
         .take_while(|&n| n * n <= 4 * target)

@@ -1,5 +1,5 @@
-//! Flat shading's fill: one tiny-skia path per triangle (and per skirt half), without
-//! anti-aliasing, in parallel across bands of rows.
+//! Flat shading's fill: tiny-skia paths of the triangles (and skirt halves), one fill per colour,
+//! without anti-aliasing, in parallel across bands of rows.
 //!
 //! Each band is its own [`PixmapMut`] over the band's rows of the image, and each region that
 //! reaches into a band is filled there with its corners moved up by the band's first row. The
@@ -18,6 +18,15 @@ use super::{Region, bin_by_band, for_each_band};
 /// straddles two bands costs a second `fill_path`, and flat's cost is mostly per call.
 pub const FLAT_BAND_ROWS: u32 = 64;
 
+/// Whether the regions may be filled in any order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Order {
+    /// The regions do not overlap: fill all regions of a colour with one call.
+    Any,
+    /// Later regions cover earlier ones (a back-to-front order): one fill per region, in order.
+    AsGiven,
+}
+
 /// Fills every region with the opaque (`alpha` 255) or translucent 8-bit colour `colour_of`
 /// gives it. Translucent paint blends over what is there, which only the tests use.
 pub(super) fn fill_regions(
@@ -25,6 +34,7 @@ pub(super) fn fill_regions(
     regions: &[Region],
     colour_of: impl Fn(&Region) -> [u8; 3] + Sync,
     alpha: u8,
+    order: Order,
 ) {
     let bins = bin_by_band(regions, pixmap.height(), FLAT_BAND_ROWS);
     for_each_band(pixmap, FLAT_BAND_ROWS, |band, target| {
@@ -39,23 +49,45 @@ pub(super) fn fill_regions(
         };
         let mut builder = PathBuilder::new();
         let bottom = target.rows.end as f32;
+        // One fill per colour, not per region: the regions of a colour become the contours of
+        // one path. They never overlap, so the non-zero rule fills each exactly as its own fill
+        // would, and tiny-skia's cost is mostly per call (12,592 triangles of a 6,400-vertex
+        // sphere have fewer than 500 distinct colours). Colours in first-seen order keep the
+        // output deterministic.
+        let mut groups: Vec<([u8; 3], Vec<u32>)> = Vec::new();
+        let mut group_of = std::collections::HashMap::new();
         for &index in &bins[band] {
-            let region = &regions[index as usize];
-            let (corners, count) = clip_to_rows(region.corners, top, bottom);
-            for (k, corner) in corners[..count].iter().enumerate() {
-                let (x, y) = (corner.x, corner.y - top);
-                if k == 0 {
-                    builder.move_to(x, y);
-                } else {
-                    builder.line_to(x, y);
+            let colour = colour_of(&regions[index as usize]);
+            let group = match order {
+                Order::Any => *group_of.entry(colour).or_insert_with(|| {
+                    groups.push((colour, Vec::new()));
+                    groups.len() - 1
+                }),
+                Order::AsGiven => {
+                    groups.push((colour, Vec::new()));
+                    groups.len() - 1
                 }
+            };
+            groups[group].1.push(index);
+        }
+        for (colour, members) in &groups {
+            for &index in members {
+                let (corners, count) = clip_to_rows(regions[index as usize].corners, top, bottom);
+                for (k, corner) in corners[..count].iter().enumerate() {
+                    let (x, y) = (corner.x, corner.y - top);
+                    if k == 0 {
+                        builder.move_to(x, y);
+                    } else {
+                        builder.line_to(x, y);
+                    }
+                }
+                builder.close();
             }
-            builder.close();
             let Some(path) = builder.finish() else {
                 builder = PathBuilder::new();
-                continue; // a degenerate (non-finite) region fills nothing
+                continue; // only degenerate (non-finite) regions: nothing to fill
             };
-            let [r, g, b] = colour_of(region);
+            let [r, g, b] = *colour;
             paint.set_color_rgba8(r, g, b, alpha);
             band_pixmap.fill_path(
                 &path,
@@ -148,6 +180,7 @@ mod tests {
                 &regions,
                 |r| [(r.triangle % 251) as u8, 0, 0],
                 128,
+                Order::Any,
             );
             let corners: Vec<Vec2> = mesh.positions.iter().map(|&p| camera.project(p)).collect();
             // Well inside the polygon of the n silhouette vertices on the unit circle.

@@ -168,8 +168,9 @@ pub fn shade_float<P: PixelProgram>(camera: Camera, regions: &[Region], program:
     out
 }
 
-/// Flat shading: one colour per triangle (unclamped, as [`Shader::shade`] gives it), each
-/// triangle and skirt filled as a tiny-skia path.
+/// Flat shading: one colour per triangle (unclamped, as [`Shader::shade`] gives it), the
+/// triangles and skirts filled as tiny-skia paths, one fill per colour (a mesh seen from the
+/// front has no overlapping triangles, so the order of fills does not matter).
 pub fn draw_flat(
     pixmap: &mut Pixmap,
     camera: Camera,
@@ -177,7 +178,15 @@ pub fn draw_flat(
     colours: &[Vec3],
     shader: &Shader,
 ) {
-    draw_flat_regions(pixmap, &regions(camera, mesh), colours, shader);
+    let program = FlatProgram::new(colours, shader);
+    let colour_of = |region: &Region| program.pixel(&region.triangle, 0, 0);
+    flat::fill_regions(
+        pixmap,
+        &regions(camera, mesh),
+        colour_of,
+        255,
+        flat::Order::Any,
+    );
 }
 
 /// Flat shading of given regions, each filled as a tiny-skia path in the order given (later
@@ -191,7 +200,7 @@ pub fn draw_flat_regions(
 ) {
     let program = FlatProgram::new(colours, shader);
     let colour_of = |region: &Region| program.pixel(&region.triangle, 0, 0);
-    flat::fill_regions(pixmap, regions, colour_of, 255);
+    flat::fill_regions(pixmap, regions, colour_of, 255, flat::Order::AsGiven);
 }
 
 /// Gouraud shading: colours computed at the vertices (before clamping) and interpolated across
