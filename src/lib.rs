@@ -114,7 +114,7 @@ pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
         } else {
             let terrain = object::terrain_of(&scene.object);
             let surface = |xy| object::exact_surface(&scene.object, terrain.as_ref(), xy);
-            raster::surface::draw_exact(&mut pixmap, camera, &mask, &shader, &surface);
+            raster::surface::draw_exact(&mut pixmap, camera, &mask, &shader, surface);
         }
         raster::composite(&mut pixmap, &mask, scene.background);
         times.shade = start.elapsed();

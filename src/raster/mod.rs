@@ -247,21 +247,12 @@ pub fn analytic_colour(camera: Camera, shader: &Shader, i: u32, j: u32) -> Vec3 
 
 /// The analytic reference: the exact sphere normal at every pixel the disc's mask touches.
 pub fn draw_analytic(pixmap: &mut Pixmap, camera: Camera, mask: &Mask, shader: &Shader) {
-    let coverage = mask.data();
-    let width = camera.size as usize;
-    for_each_band(pixmap, BAND_ROWS, |_, target| {
-        let first = target.rows.start as usize * width;
-        let band_coverage = &coverage[first..first + target.data.len() / 4];
-        for (index, pixel) in target.data.chunks_exact_mut(4).enumerate() {
-            if band_coverage[index] == 0 {
-                continue;
-            }
-            let index = first + index;
-            let (i, j) = ((index % width) as u32, (index / width) as u32);
-            let [r, g, b] = shader.encode(analytic_colour(camera, shader, i, j));
-            pixel.copy_from_slice(&[r, g, b, 255]);
-        }
-    });
+    // On the unit sphere the point is its own normal.
+    let sphere = |xy: Vec2| {
+        let normal = analytic_sphere_normal(xy);
+        (normal, normal)
+    };
+    surface::draw_exact(pixmap, camera, mask, shader, sphere);
 }
 
 /// Anti-aliased coverage of the mesh's outline, the polygon of its silhouette edges.

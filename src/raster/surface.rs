@@ -42,7 +42,7 @@ pub fn draw_exact(
     camera: Camera,
     mask: &Mask,
     shader: &Shader,
-    surface: &(dyn Fn(Vec2) -> (Vec3, Vec3) + Sync),
+    surface: impl Fn(Vec2) -> (Vec3, Vec3) + Sync,
 ) {
     let coverage = mask.data();
     let width = camera.size as usize;

@@ -13,7 +13,7 @@
 
 use glam::Vec3;
 
-use super::phong::specular_factor;
+use super::phong::{lobe, specular_factor};
 
 /// Which specular term a scene uses (`--specular-model`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
@@ -63,8 +63,7 @@ pub fn blinn_specular_factor(normal: Vec3, to_light: Vec3, to_viewer: Vec3, shin
     if normal.dot(halfway) <= 0.0 {
         return 0.0;
     }
-    let x = (0.5 * (normal - halfway).length_squared()).min(1.0);
-    (shininess * (-x).ln_1p()).exp()
+    lobe(0.5 * (normal - halfway).length_squared(), shininess)
 }
 
 #[cfg(test)]

@@ -47,9 +47,16 @@ pub fn specular_factor(normal: Vec3, to_light: Vec3, to_viewer: Vec3, shininess:
     if to_viewer.dot(reflection) <= 0.0 {
         return 0.0;
     }
-    // x = 1 − V·R without cancellation; clamped below 1 so ln(1 − x) stays finite.
-    let x = (0.5 * (to_viewer - reflection).length_squared()).min(1.0);
-    (shininess * (-x).ln_1p()).exp()
+    // x = 1 − V·R without cancellation.
+    lobe(0.5 * (to_viewer - reflection).length_squared(), shininess)
+}
+
+/// (1 − x)^shininess for x = 1 − cos in [0, 1], as exp(shininess · ln(1 − x)): `ln_1p` keeps x's
+/// relative precision near the peak, where cos itself is within rounding of 1. x is clamped to 1
+/// so the logarithm stays finite (−∞ only at x = 1, where the result is 0). Shared by Phong's
+/// V·R and Blinn–Phong's N·H lobes.
+pub fn lobe(x: f32, shininess: f32) -> f32 {
+    (shininess * (-x.min(1.0)).ln_1p()).exp()
 }
 
 /// The three Phong terms at one point, each already multiplied by its strength and the light's
