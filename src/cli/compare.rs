@@ -5,25 +5,16 @@ use std::path::PathBuf;
 use clap::{ArgMatches, Args};
 use phong_figures::{Error, figure};
 
-use super::config::{Config, Flags};
-use super::figure_args::{LayoutArgs, OverlayArgs, RunArgs};
-use super::{SceneArgs, figure_run};
+use super::config::Config;
+use super::figure_args::FigureArgs;
+use super::figure_run;
 
 /// `phong-figures compare`.
 #[derive(Args, Debug)]
 pub struct CompareArgs {
-    /// Every scene and lighting parameter; --shading takes a list [compare's default: flat,gouraud,phong].
+    /// The scene, overlays, layout and scene file; --shading takes a list [compare's default: flat,gouraud,phong].
     #[command(flatten)]
-    pub scene: SceneArgs,
-    /// Overlays on every panel.
-    #[command(flatten)]
-    pub overlays: OverlayArgs,
-    /// Panel arrangement.
-    #[command(flatten)]
-    pub layout: LayoutArgs,
-    /// Scene file and threads.
-    #[command(flatten)]
-    pub run: RunArgs,
+    pub figure: FigureArgs,
     /// The PNG file to write.
     #[arg(short, long, default_value = "compare.png")]
     pub output: PathBuf,
@@ -31,14 +22,7 @@ pub struct CompareArgs {
 
 /// Plans, then renders and writes the comparison.
 pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
-    let mut config = Config::build(Flags {
-        scene: &args.scene,
-        overlays: &args.overlays,
-        layout: Some(&args.layout),
-        run: &args.run,
-        sweep: None,
-        matches,
-    })?;
+    let mut config = Config::build(args.figure.flags(None, matches))?;
     // Without --shading (here or in the file), compare the three mesh-based modes.
     let from_file = config
         .file
@@ -50,7 +34,7 @@ pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
         config.shadings = vec![Flat, Gouraud, Phong];
     }
     config.single(false, true)?;
-    if figure_run::print_scene(&config, &args.run, "compare")? {
+    if figure_run::print_scene(&config, &args.figure.run, "compare")? {
         return Ok(());
     }
     let plan = if config.specular_models.len() > 1 || config.normal_transforms.len() > 1 {

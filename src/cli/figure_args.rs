@@ -1,9 +1,12 @@
-//! Flags every figure shares beyond the scene: overlays, layout, the scene file, threads.
+//! Flags every figure shares beyond the scene: overlays, layout, the scene file.
 
 use std::path::PathBuf;
 
-use clap::{Args, ValueEnum};
+use clap::{ArgMatches, Args, ValueEnum};
 use phong_figures::figure::NormalKind;
+
+use super::SceneArgs;
+use super::config::Flags;
 
 /// `--wireframe`, `--normals`, `--light-arrow`: drawn over every panel.
 #[derive(Args, Debug, Clone)]
@@ -60,4 +63,36 @@ pub struct RunArgs {
     /// Print the full effective scene as TOML on stdout and exit without rendering.
     #[arg(long)]
     pub print_scene: bool,
+}
+
+/// The flags of every multi-panel figure (`compare`, `terms`, `sweep`): the scene, overlays,
+/// layout and scene file.
+#[derive(Args, Debug)]
+pub struct FigureArgs {
+    /// Every scene and lighting parameter.
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// Overlays on every panel.
+    #[command(flatten)]
+    pub overlays: OverlayArgs,
+    /// Panel arrangement.
+    #[command(flatten)]
+    pub layout: LayoutArgs,
+    /// The scene file.
+    #[command(flatten)]
+    pub run: RunArgs,
+}
+
+impl FigureArgs {
+    /// These flags as the input of [`Config::build`](super::config::Config::build).
+    pub fn flags<'a>(&'a self, sweep: Option<&'a str>, matches: &'a ArgMatches) -> Flags<'a> {
+        Flags {
+            scene: &self.scene,
+            overlays: &self.overlays,
+            layout: Some(&self.layout),
+            run: &self.run,
+            sweep,
+            matches,
+        }
+    }
 }

@@ -6,9 +6,9 @@ use clap::{ArgMatches, Args};
 use phong_figures::figure::{SweepParam, sweep};
 use phong_figures::{Error, figure, output};
 
-use super::config::{Config, Flags};
-use super::figure_args::{LayoutArgs, OverlayArgs, RunArgs};
-use super::{SceneArgs, figure_run};
+use super::config::Config;
+use super::figure_args::FigureArgs;
+use super::figure_run;
 
 /// The shininess values swept when none are given: 1, 2, 4, … 256.
 pub const DEFAULT_SHININESS: &str = "1..256";
@@ -16,23 +16,14 @@ pub const DEFAULT_SHININESS: &str = "1..256";
 /// `phong-figures sweep`.
 #[derive(Args, Debug)]
 pub struct SweepArgs {
-    /// Every scene and lighting parameter; --shininess takes a list (1,8,64) or a doubling
+    /// The scene, overlays, layout and scene file; --shininess takes a list (1,8,64) or a doubling
     /// range (1..1024) [sweep's default: 1..256].
     #[command(flatten)]
-    pub scene: SceneArgs,
+    pub figure: FigureArgs,
     /// Sweep another parameter instead: ambient, diffuse, specular or shininess, with a list or
     /// range (ambient=0..1:5 is five values from 0 to 1).
     #[arg(long, value_name = "PARAM=VALUES", allow_hyphen_values = true)]
     pub sweep: Option<String>,
-    /// Overlays on every panel.
-    #[command(flatten)]
-    pub overlays: OverlayArgs,
-    /// Panel arrangement.
-    #[command(flatten)]
-    pub layout: LayoutArgs,
-    /// Scene file and threads.
-    #[command(flatten)]
-    pub run: RunArgs,
     /// Also write each panel alone into this directory, as PARAM-VALUE.png (shininess-32.png).
     #[arg(long, value_name = "DIR")]
     pub each: Option<PathBuf>,
@@ -43,14 +34,7 @@ pub struct SweepArgs {
 
 /// Plans, then renders and writes the sweep (and the single panels with `--each`).
 pub fn run(args: &SweepArgs, matches: &ArgMatches) -> Result<(), Error> {
-    let mut config = Config::build(Flags {
-        scene: &args.scene,
-        overlays: &args.overlays,
-        layout: Some(&args.layout),
-        run: &args.run,
-        sweep: args.sweep.as_deref(),
-        matches,
-    })?;
+    let mut config = Config::build(args.figure.flags(args.sweep.as_deref(), matches))?;
     config.single(true, false)?;
     // --shininess on the command line beats a shininess sweep read from the scene file.
     let cli_shininess =
@@ -78,7 +62,7 @@ pub fn run(args: &SweepArgs, matches: &ArgMatches) -> Result<(), Error> {
     if param == SweepParam::Shininess {
         config.shininess = vec![values[0]];
     }
-    if figure_run::print_scene(&config, &args.run, "sweep")? {
+    if figure_run::print_scene(&config, &args.figure.run, "sweep")? {
         return Ok(());
     }
     let plan = figure::sweep(
