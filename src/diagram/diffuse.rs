@@ -93,12 +93,7 @@ pub fn figure(angles: &[f32], options: &Options) -> Result<Drawing, Error> {
     validate_values("angles", angles, ANGLES)?;
     let mut drawing = Drawing::new(options, angles.len(), 1.0);
     for (i, &theta) in angles.iter().enumerate() {
-        let size = options.size as f32;
-        let panel = Panel {
-            x0: i as f32 * size,
-            size,
-            width: size,
-        };
+        let panel = Panel::nth_square(i, options.size as f32);
         let frame = Frame::new(panel, 0.54, angles.iter().any(|&t| t > 90.0));
         draw_panel(
             &mut Canvas::new(&mut drawing, panel),

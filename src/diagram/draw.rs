@@ -34,6 +34,15 @@ pub struct Panel {
 }
 
 impl Panel {
+    /// The `index`-th square panel of a row of panels `size` pixels wide.
+    pub fn nth_square(index: usize, size: f32) -> Self {
+        Panel {
+            x0: index as f32 * size,
+            size,
+            width: size,
+        }
+    }
+
     /// The pixel at panel coordinates (u, v): u across, v down, both in units of the height.
     pub fn at(&self, u: f32, v: f32) -> Vec2 {
         Vec2::new(self.x0 + u * self.size, v * self.size)

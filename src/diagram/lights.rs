@@ -26,11 +26,7 @@ pub fn figure(options: &Options) -> Result<Drawing, Error> {
     let mut drawing = Drawing::new(options, TYPES.len(), 1.0);
     let size = options.size as f32;
     for (i, (name, what)) in TYPES.iter().enumerate() {
-        let panel = Panel {
-            x0: i as f32 * size,
-            size,
-            width: size,
-        };
+        let panel = Panel::nth_square(i, size);
         let mut c = Canvas::new(&mut drawing, panel);
         surface(&mut c, 0.08, 0.92, GROUND);
         match i {

@@ -105,12 +105,7 @@ pub fn figure(
     validate_values("shininess", shininess, SHININESS)?;
     let mut drawing = Drawing::new(options, shininess.len(), 1.0);
     for (i, &s) in shininess.iter().enumerate() {
-        let size = options.size as f32;
-        let panel = Panel {
-            x0: i as f32 * size,
-            size,
-            width: size,
-        };
+        let panel = Panel::nth_square(i, options.size as f32);
         let g = SpecularGeometry::at(light_angle, view_angle, s);
         let frame = Frame::new(panel, 0.5, false);
         draw_panel(&mut Canvas::new(&mut drawing, panel), &frame, &g);
