@@ -98,9 +98,14 @@ pub fn model_mesh(scene: &Scene, shader: &Shader) -> Result<Mesh, Error> {
     let adaptive = scene.mesh == MeshKind::Adaptive;
     let tolerance = 0.25 / scene.camera().scale() as f64;
     let colour = |p: Vec3, n: Vec3| shader.shade(p, n);
+    let interpolation = if scene.shading == crate::ShadingMode::Phong {
+        adaptive::Interpolation::Normal
+    } else {
+        adaptive::Interpolation::Colour
+    };
     match scene.object {
         Object::Sphere if adaptive => {
-            adaptive::adaptive_mesh(&SphereMap, scene.vertices, tolerance, colour)
+            adaptive::adaptive_mesh(&SphereMap, scene.vertices, tolerance, interpolation, colour)
         }
         Object::Sphere => triangulate::sphere_mesh(scene.vertices),
         Object::Ellipsoid { .. } if adaptive => Err(Error::invalid(
@@ -112,7 +117,7 @@ pub fn model_mesh(scene: &Scene, shader: &Shader) -> Result<Mesh, Error> {
         Object::Terrain { preset, seed } => {
             let t = Terrain::new(preset, seed);
             if adaptive {
-                adaptive::adaptive_mesh(&t, scene.vertices, tolerance, colour)
+                adaptive::adaptive_mesh(&t, scene.vertices, tolerance, interpolation, colour)
             } else {
                 triangulate::triangulate(&terrain::grid_samples(scene.vertices), |p| t.point(p))
             }

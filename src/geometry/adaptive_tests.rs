@@ -107,7 +107,13 @@ fn rmse(
 #[test]
 fn budget_is_respected_and_meshes_are_sane() {
     for budget in [20u32, 100, 400, 1600] {
-        let points = adaptive_samples(&SphereMap, budget, TOLERANCE, sphere_colour());
+        let points = adaptive_samples(
+            &SphereMap,
+            budget,
+            TOLERANCE,
+            Interpolation::Colour,
+            sphere_colour(),
+        );
         assert!(
             points.len() <= budget as usize && points.len() as f64 >= 0.95 * budget as f64,
             "{budget}: {}",
@@ -126,7 +132,14 @@ fn budget_is_respected_and_meshes_are_sane() {
     }
     for preset in TerrainPreset::ALL {
         let terrain = Terrain::new(preset, 3);
-        let mesh = adaptive_mesh(&terrain, 400, TOLERANCE, terrain_colour()).unwrap();
+        let mesh = adaptive_mesh(
+            &terrain,
+            400,
+            TOLERANCE,
+            Interpolation::Colour,
+            terrain_colour(),
+        )
+        .unwrap();
         mesh.sanity_check()
             .unwrap_or_else(|e| panic!("{preset}: {e}"));
         assert!(
@@ -143,10 +156,22 @@ fn budget_is_respected_and_meshes_are_sane() {
 
 #[test]
 fn the_same_scene_gives_the_same_points() {
-    let a = adaptive_samples(&SphereMap, 300, TOLERANCE, sphere_colour());
+    let a = adaptive_samples(
+        &SphereMap,
+        300,
+        TOLERANCE,
+        Interpolation::Colour,
+        sphere_colour(),
+    );
     assert_eq!(
         a,
-        adaptive_samples(&SphereMap, 300, TOLERANCE, sphere_colour())
+        adaptive_samples(
+            &SphereMap,
+            300,
+            TOLERANCE,
+            Interpolation::Colour,
+            sphere_colour()
+        )
     );
 }
 
@@ -162,7 +187,14 @@ fn vertices_crowd_the_highlight_not_the_dark() {
             .filter(|p| p.angle_between(centre) < 20f32.to_radians())
             .count()
     };
-    let adaptive = adaptive_mesh(&SphereMap, 400, TOLERANCE, sphere_colour()).unwrap();
+    let adaptive = adaptive_mesh(
+        &SphereMap,
+        400,
+        TOLERANCE,
+        Interpolation::Colour,
+        sphere_colour(),
+    )
+    .unwrap();
     let uniform = triangulate::sphere_mesh(400).unwrap();
     let (hot, cold, before) = (
         near(&adaptive, highlight),
@@ -181,11 +213,11 @@ fn a_constant_colour_refines_only_the_curved_outline() {
     let flat = |_: Vec3, _: Vec3| Vec3::splat(0.5);
     // Terrain: nothing to refine (straight outline, no shading error): the coarse start only.
     let terrain = Terrain::new(TerrainPreset::Waves, 0);
-    let points = adaptive_samples(&terrain, 400, TOLERANCE, flat);
+    let points = adaptive_samples(&terrain, 400, TOLERANCE, Interpolation::Colour, flat);
     assert!(points.len() < 150, "{}", points.len());
     // Sphere: the outline is still split until every chord is within the tolerance of the
     // circle, and no further (no shading error pulls vertices anywhere).
-    let points = adaptive_samples(&SphereMap, 400, TOLERANCE, flat);
+    let points = adaptive_samples(&SphereMap, 400, TOLERANCE, Interpolation::Colour, flat);
     let mesh = triangulate::triangulate(&points, sphere::lift_from_map).unwrap();
     for edge in &mesh.silhouette {
         let [a, b] = edge.vertices.map(|v| mesh.positions[v as usize].truncate());
@@ -212,7 +244,14 @@ fn adaptive_gouraud_is_closer_to_analytic_than_uniform() {
     let interior = |p: DVec2| p.length() <= 0.9;
     let uniform = triangulate::sphere_mesh(400).unwrap();
     let budget = uniform.num_vertices() as u32;
-    let adaptive = adaptive_mesh(&SphereMap, budget, TOLERANCE, &colour).unwrap();
+    let adaptive = adaptive_mesh(
+        &SphereMap,
+        budget,
+        TOLERANCE,
+        Interpolation::Colour,
+        &colour,
+    )
+    .unwrap();
     assert!(adaptive.num_vertices() <= uniform.num_vertices());
     let exact_normals = |m: &Mesh| m.positions.iter().map(|p| sphere::normal(*p)).collect();
     compare(
@@ -231,7 +270,8 @@ fn adaptive_gouraud_is_closer_to_analytic_than_uniform() {
     let uniform =
         triangulate::triangulate(&terrain::grid_samples(400), |p| terrain.point(p)).unwrap();
     let budget = uniform.num_vertices() as u32;
-    let adaptive = adaptive_mesh(&terrain, budget, TOLERANCE, &colour).unwrap();
+    let adaptive =
+        adaptive_mesh(&terrain, budget, TOLERANCE, Interpolation::Colour, &colour).unwrap();
     let exact_normals = |m: &Mesh| {
         let at = |p: &Vec3| terrain.normal(p.truncate().as_dvec2());
         m.positions.iter().map(at).collect()
@@ -270,4 +310,46 @@ fn compare(
             assert!(a < 0.8 * u, "{name}: adaptive {a} vs uniform {u}");
         }
     }
+}
+
+#[test]
+fn the_unlit_side_gives_its_vertices_back() {
+    // Light from +x: the half x < 0 of the visible hemisphere is ambient only, drawn exactly by any
+    // mesh, so the sampler moves its interior vertices to the lit half. (With this light the final
+    // check in `adaptive_mesh` then keeps the ring mesh: the averaged normals next to the thinned
+    // half are predicted 6× worse; see docs/objects-and-lights.md.)
+    let lighting = lecture_lighting(Vec3::X);
+    let colour = move |_: Vec3, n: Vec3| lighting.frag_colour(n, Vec3::Z);
+    let uniform = triangulate::sphere_mesh(400).unwrap();
+    let points = adaptive_samples(&SphereMap, 400, TOLERANCE, Interpolation::Colour, colour);
+    let adaptive = triangulate::triangulate(&points, sphere::lift_from_map).unwrap();
+    let count = |m: &Mesh, keep: fn(&Vec3) -> bool| m.positions.iter().filter(|p| keep(p)).count();
+    let unlit = |p: &Vec3| p.x < -0.2 && p.z > 0.1;
+    let lit = |p: &Vec3| p.x > 0.0 && p.z > 0.1;
+    let (unlit_before, unlit_after) = (count(&uniform, unlit), count(&adaptive, unlit));
+    assert!(
+        3 * unlit_after < unlit_before,
+        "unlit interior: {unlit_after} adaptive vs {unlit_before} uniform"
+    );
+    assert!(count(&adaptive, lit) > count(&uniform, lit) + unlit_before / 2);
+    adaptive.sanity_check().unwrap();
+}
+
+#[test]
+fn the_ring_mesh_is_kept_where_it_is_predicted_closer() {
+    let colour = sphere_colour();
+    let uniform = triangulate::sphere_mesh(400).unwrap();
+    let predicted = |m: &Mesh, i| predicted_error(&SphereMap, m, i, &colour);
+    // Phong on the sphere: no adaptive placement beats the ring mesh with averaged normals.
+    let phong = adaptive_mesh(&SphereMap, 400, TOLERANCE, Interpolation::Normal, &colour).unwrap();
+    assert_eq!(phong.positions, uniform.positions);
+    // Gouraud: the adaptive mesh is kept, and predicted clearly closer.
+    let gouraud =
+        adaptive_mesh(&SphereMap, 400, TOLERANCE, Interpolation::Colour, &colour).unwrap();
+    assert_ne!(gouraud.positions, uniform.positions);
+    let (a, u) = (
+        predicted(&gouraud, Interpolation::Colour),
+        predicted(&uniform, Interpolation::Colour),
+    );
+    assert!(a < 0.8 * u, "predicted {a} adaptive vs {u} uniform");
 }

@@ -173,3 +173,72 @@ fn top_down_diffuse_terrain_is_the_hillshade() {
         assert!(worst_phong <= 15.0, "{preset}: phong off by {worst_phong}");
     }
 }
+
+/// The claim, through the real renderer: at equal vertex count an adaptive mesh is at
+/// least as close to the analytic render as the uniform one, and clearly closer wherever the
+/// sampler moves vertices (terrain in both modes, the sphere in Gouraud mode). On the sphere in
+/// Phong mode the sampler keeps the ring mesh (its own prediction: the averaged normals of any
+/// irregular mesh tried lose more than the placement gains), so that render is the uniform one.
+#[test]
+fn adaptive_meshes_are_closer_to_analytic_than_uniform_at_equal_vertex_count() {
+    use phong_figures::measure::in_interior;
+    use phong_figures::object::MeshKind;
+    let sun = DirectionalLight {
+        direction: -to_sun(315.0, 45.0),
+        ..DirectionalLight::default()
+    };
+    let hills = Object::Terrain {
+        preset: TerrainPreset::Hills,
+        seed: 1,
+    };
+    let crater = Object::Terrain {
+        preset: TerrainPreset::Crater,
+        seed: 1,
+    };
+    for (name, object) in [
+        ("sphere", Object::Sphere),
+        ("hills", hills),
+        ("crater", crater),
+    ] {
+        for shading in [ShadingMode::Gouraud, ShadingMode::Phong] {
+            let mut scene = Scene {
+                size: 192,
+                vertices: 400,
+                shading,
+                object,
+                ..Scene::default()
+            };
+            if name != "sphere" {
+                scene.light = sun;
+            }
+            let camera = scene.camera();
+            let reference = render(&Scene {
+                shading: ShadingMode::Analytic,
+                ..scene.clone()
+            })
+            .unwrap();
+            let error = |mesh| {
+                let image = render(&Scene {
+                    mesh,
+                    ..scene.clone()
+                })
+                .unwrap();
+                error_stats(&image, &reference, |i, j| in_interior(camera, i, j)).rmse
+            };
+            let (uniform, adaptive) = (error(MeshKind::Uniform), error(MeshKind::Adaptive));
+            eprintln!(
+                "{name} {}: uniform {uniform:.3} adaptive {adaptive:.3}",
+                shading.name()
+            );
+            if name == "sphere" && shading == ShadingMode::Phong {
+                assert_eq!(adaptive, uniform, "{name} phong: the ring mesh is kept");
+            } else {
+                assert!(
+                    adaptive < 0.9 * uniform,
+                    "{name} {}: adaptive {adaptive} vs uniform {uniform}",
+                    shading.name()
+                );
+            }
+        }
+    }
+}
