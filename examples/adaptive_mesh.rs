@@ -1,0 +1,67 @@
+//! Where `--mesh adaptive` puts its vertices (Gouraud, 400 vertices, wireframe; compare the
+//! uniform wireframe of `normals_overlay` or `--mesh uniform`): the sphere gives back its unlit side's vertices for the lit side, the
+//! crater crowds its rim and steep bowl. `output/adaptive_mesh.png`.
+//!
+//! ```text
+//! phong-figures render --shading gouraud --vertices 400 --wireframe --mesh adaptive
+//! phong-figures render --object terrain --terrain crater --shading gouraud --vertices 400 \
+//!     --wireframe --mesh adaptive --ambient 0.25 --specular 0.2
+//! ```
+
+use phong_figures::figure::{Figure, Layout, Overlays, Panel, PanelSize, RenderOptions};
+use phong_figures::geometry::terrain::TerrainPreset;
+use phong_figures::object::{MeshKind, Object};
+use phong_figures::shading::sun::to_sun;
+use phong_figures::{DirectionalLight, Scene, ShadingMode, output};
+
+fn main() -> Result<(), phong_figures::Error> {
+    let layout = Layout {
+        size: PanelSize::Pixels(180),
+        dpi: 150.0,
+        ..Layout::default()
+    };
+    let sphere = Scene {
+        dpi: 150.0,
+        vertices: 400,
+        shading: ShadingMode::Gouraud,
+        ..Scene::default()
+    };
+    let mut crater = Scene {
+        object: Object::Terrain {
+            preset: TerrainPreset::Crater,
+            seed: 1,
+        },
+        light: DirectionalLight {
+            direction: -to_sun(315.0, 45.0),
+            ..DirectionalLight::default()
+        },
+        ..sphere.clone()
+    };
+    crater.material.ambient = 0.25;
+    crater.material.specular = 0.2;
+    let panel = |scene: &Scene, mesh, caption: &str| Panel {
+        scene: Scene {
+            mesh,
+            ..scene.clone()
+        },
+        caption: caption.to_string(),
+        overlays: None,
+    };
+    let plan = Figure {
+        panels: vec![
+            panel(&sphere, MeshKind::Adaptive, "Sphere, adaptive"),
+            panel(&crater, MeshKind::Adaptive, "Crater, adaptive"),
+        ],
+        signs: Vec::new(),
+        layout,
+        overlays: Overlays {
+            wireframe: true,
+            ..Overlays::default()
+        },
+    };
+    let sheet = plan.render(&RenderOptions::default())?;
+    let png = output::encode_png(&sheet, layout.dpi, output::PngCompression::Best)?;
+    output::write_atomic("output/adaptive_mesh.png".as_ref(), &png)?;
+    println!("wrote output/adaptive_mesh.png ({} bytes)", png.len());
+    Ok(())
+}
