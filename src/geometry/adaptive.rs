@@ -320,37 +320,33 @@ impl<S: MapSurface, C: Fn(Vec3, Vec3) -> Vec3> Sampler<'_, S, C> {
         vertices: &mut Vec<Vertex>,
     ) {
         loop {
-            let n = delaunay.num_vertices();
-            let mut keep = vec![true; n];
-            let mut blocked = vec![false; n];
+            // Each triangle scored once per round: quiet if it has nothing to refine.
+            let mut quiet_face = vec![false; delaunay.num_all_faces()];
+            for f in delaunay.inner_faces() {
+                quiet_face[f.fix().index()] = self.best_candidate(vertices, f).is_none();
+            }
+            let mut blocked = vec![false; delaunay.num_vertices()];
             for e in delaunay.convex_hull() {
                 blocked[e.from().fix().index()] = true;
             }
-            let mut removed = 0;
+            let mut dropped = vec![false; delaunay.num_vertices()];
             for v in delaunay.vertices() {
                 let i = v.fix().index();
-                if blocked[i] {
+                // The outer face is never quiet, so outline vertices stay.
+                if blocked[i] || !v.out_edges().all(|e| quiet_face[e.face().fix().index()]) {
                     continue;
                 }
-                let quiet = v.out_edges().all(|e| {
-                    e.face()
-                        .as_inner()
-                        .is_some_and(|f| self.best_candidate(vertices, f).is_none())
-                });
-                if quiet {
-                    keep[i] = false;
-                    removed += 1;
-                    for e in v.out_edges() {
-                        blocked[e.to().fix().index()] = true;
-                    }
+                dropped[i] = true;
+                for e in v.out_edges() {
+                    blocked[e.to().fix().index()] = true;
                 }
             }
-            if removed == 0 {
+            if !dropped.contains(&true) {
                 return;
             }
             let old: Vec<(DVec2, Vertex)> = delaunay
                 .vertices()
-                .filter(|v| keep[v.fix().index()])
+                .filter(|v| !dropped[v.fix().index()])
                 .map(|v| {
                     (
                         DVec2::new(v.position().x, v.position().y),
