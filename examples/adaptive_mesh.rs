@@ -11,8 +11,8 @@
 use phong_figures::figure::{Figure, Layout, Overlays, Panel, PanelSize, RenderOptions};
 use phong_figures::geometry::terrain::TerrainPreset;
 use phong_figures::object::{MeshKind, Object};
-use phong_figures::shading::sun::to_sun;
-use phong_figures::{DirectionalLight, Scene, ShadingMode, output};
+use phong_figures::shading::sun::sun_directional;
+use phong_figures::{Scene, ShadingMode, output};
 
 fn main() -> Result<(), phong_figures::Error> {
     let layout = Layout {
@@ -31,21 +31,17 @@ fn main() -> Result<(), phong_figures::Error> {
             preset: TerrainPreset::Crater,
             seed: 1,
         },
-        light: DirectionalLight {
-            direction: -to_sun(315.0, 45.0),
-            ..DirectionalLight::default()
-        },
+        light: sun_directional(315.0, 45.0),
         ..sphere.clone()
     };
     crater.material.ambient = 0.25;
     crater.material.specular = 0.2;
-    let panel = |scene: &Scene, mesh, caption: &str| Panel {
-        scene: Scene {
+    let panel = |scene: &Scene, mesh, caption: &str| {
+        let scene = Scene {
             mesh,
             ..scene.clone()
-        },
-        caption: caption.to_string(),
-        overlays: None,
+        };
+        Panel::new(scene, caption)
     };
     let plan = Figure {
         panels: vec![

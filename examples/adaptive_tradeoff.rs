@@ -9,8 +9,8 @@ use std::time::{Duration, Instant};
 use phong_figures::geometry::terrain::TerrainPreset;
 use phong_figures::measure::{error_stats, in_interior};
 use phong_figures::object::{MeshKind, Object};
-use phong_figures::shading::sun::to_sun;
-use phong_figures::{DirectionalLight, Scene, ShadingMode, render, render_frame};
+use phong_figures::shading::sun::sun_directional;
+use phong_figures::{Scene, ShadingMode, render, render_frame};
 
 const REPEATS: usize = 7;
 
@@ -47,10 +47,7 @@ fn main() -> Result<(), phong_figures::Error> {
                     ..Scene::default()
                 };
                 if name != "sphere" {
-                    scene.light = DirectionalLight {
-                        direction: -to_sun(315.0, 45.0),
-                        ..DirectionalLight::default()
-                    };
+                    scene.light = sun_directional(315.0, 45.0);
                 }
                 let reference = render(&Scene {
                     shading: ShadingMode::Analytic,

@@ -21,8 +21,8 @@ fn main() -> Result<(), phong_figures::Error> {
         dpi: 150.0,
         ..Layout::default()
     };
-    let panel = |normals, shading, caption: &str| Panel {
-        scene: Scene {
+    let panel = |normals, shading, caption: &str| {
+        let scene = Scene {
             dpi: 150.0,
             shading,
             object: Object::Ellipsoid {
@@ -30,9 +30,8 @@ fn main() -> Result<(), phong_figures::Error> {
                 normals,
             },
             ..Scene::default()
-        },
-        caption: caption.to_string(),
-        overlays: None,
+        };
+        Panel::new(scene, caption)
     };
     let plan = Figure {
         panels: vec![

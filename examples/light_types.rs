@@ -30,16 +30,13 @@ fn main() -> Result<(), phong_figures::Error> {
         .iter()
         .map(|(caption, light)| {
             let light: Light = light.parse().expect("the example's lights parse");
-            Panel {
-                scene: Scene {
-                    dpi: 150.0,
-                    lights: vec![light],
-                    area_samples: 64,
-                    ..Scene::default()
-                },
-                caption: caption.to_string(),
-                overlays: None,
-            }
+            let scene = Scene {
+                dpi: 150.0,
+                lights: vec![light],
+                area_samples: 64,
+                ..Scene::default()
+            };
+            Panel::new(scene, *caption)
         })
         .collect();
     let plan = Figure {

@@ -41,11 +41,7 @@ fn main() -> Result<(), phong_figures::Error> {
         scene.material.diffuse = if specular_only { 0.0 } else { 0.5 };
         scene.material.ambient = if specular_only { 0.0 } else { 0.1 };
         scene.material.specular = 0.6;
-        Panel {
-            scene,
-            caption: caption.to_string(),
-            overlays: None,
-        }
+        Panel::new(scene, caption)
     };
     let plan = Figure {
         panels: vec![

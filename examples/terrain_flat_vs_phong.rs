@@ -9,8 +9,8 @@
 use phong_figures::figure::{self, Layout, PanelSize, RenderOptions};
 use phong_figures::geometry::terrain::TerrainPreset;
 use phong_figures::object::Object;
-use phong_figures::shading::sun::to_sun;
-use phong_figures::{DirectionalLight, Scene, ShadingMode, output};
+use phong_figures::shading::sun::sun_directional;
+use phong_figures::{Scene, ShadingMode, output};
 
 fn main() -> Result<(), phong_figures::Error> {
     let layout = Layout {
@@ -25,10 +25,7 @@ fn main() -> Result<(), phong_figures::Error> {
             preset: TerrainPreset::Crater,
             seed: 1,
         },
-        light: DirectionalLight {
-            direction: -to_sun(315.0, 45.0),
-            ..DirectionalLight::default()
-        },
+        light: sun_directional(315.0, 45.0),
         ..Scene::default()
     };
     scene.material.ambient = 0.25;

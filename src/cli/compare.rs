@@ -100,11 +100,7 @@ fn variants(config: &Config) -> Result<figure::Figure, Error> {
         layout: config.layout(scenes.len()),
         panels: scenes
             .into_iter()
-            .map(|(scene, caption)| figure::Panel {
-                scene,
-                caption,
-                overlays: None,
-            })
+            .map(|(scene, caption)| figure::Panel::new(scene, caption))
             .collect(),
         signs: Vec::new(),
         overlays: config.overlays,

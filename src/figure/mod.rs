@@ -42,6 +42,17 @@ pub struct Panel {
     pub overlays: Option<Overlays>,
 }
 
+impl Panel {
+    /// A panel of `scene` captioned `caption`, with the figure's overlays.
+    pub fn new(scene: Scene, caption: impl Into<String>) -> Self {
+        Panel {
+            scene,
+            caption: caption.into(),
+            overlays: None,
+        }
+    }
+}
+
 /// A figure to draw: panels, the signs between them, the layout and the overlays.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Figure {
@@ -85,13 +96,12 @@ pub fn normal_transform_caption(method: crate::transform::NormalTransform) -> &'
 pub fn compare(scene: &Scene, modes: &[ShadingMode], layout: Layout, overlays: Overlays) -> Figure {
     let panels = modes
         .iter()
-        .map(|&shading| Panel {
-            scene: Scene {
+        .map(|&shading| {
+            let scene = Scene {
                 shading,
                 ..scene.clone()
-            },
-            caption: mode_caption(shading).to_string(),
-            overlays: None,
+            };
+            Panel::new(scene, mode_caption(shading))
         })
         .collect();
     Figure {
@@ -128,11 +138,7 @@ pub fn terms(scene: &Scene, layout: Layout, overlays: Overlays) -> Figure {
         (scene.clone(), "Phong"),
     ]
     .into_iter()
-    .map(|(scene, caption)| Panel {
-        scene,
-        caption: caption.to_string(),
-        overlays: None,
-    })
+    .map(|(scene, caption)| Panel::new(scene, caption))
     .collect();
     Figure {
         panels,
@@ -155,11 +161,10 @@ pub fn sweep(
         .map(|&v| {
             let mut scene = scene.clone();
             param.set(&mut scene, v);
-            Panel {
+            Panel::new(
                 scene,
-                caption: format!("{} = {}", param.name(), sweep::format_value(v)),
-                overlays: None,
-            }
+                format!("{} = {}", param.name(), sweep::format_value(v)),
+            )
         })
         .collect();
     Figure {

@@ -31,6 +31,16 @@ pub fn to_sun(azimuth_deg: f32, altitude_deg: f32) -> Vec3 {
     glam::DVec3::new(az.sin() * alt.cos(), az.cos() * alt.cos(), alt.sin()).as_vec3()
 }
 
+/// The scene's single white directional light from a sun at this azimuth and altitude, as
+/// `--sun-azimuth/--sun-altitude` set it (a terrain's default: [`DEFAULT_AZIMUTH_DEG`],
+/// [`DEFAULT_ALTITUDE_DEG`]).
+pub fn sun_directional(azimuth_deg: f32, altitude_deg: f32) -> crate::DirectionalLight {
+    crate::DirectionalLight {
+        direction: -to_sun(azimuth_deg, altitude_deg),
+        ..crate::DirectionalLight::default()
+    }
+}
+
 /// A white directional light from a sun at this azimuth and altitude.
 pub fn sun_light(azimuth_deg: f32, altitude_deg: f32) -> Light {
     Light::directional(-to_sun(azimuth_deg, altitude_deg))

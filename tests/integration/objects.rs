@@ -5,7 +5,7 @@ use glam::{DVec2, DVec3, Vec3};
 use phong_figures::geometry::terrain::{Terrain, TerrainPreset};
 use phong_figures::measure::error_stats;
 use phong_figures::object::{Object, fitted, world_mesh};
-use phong_figures::shading::sun::to_sun;
+use phong_figures::shading::sun::{sun_directional, to_sun};
 use phong_figures::transform::{NormalTransform, ellipsoid_normal};
 use phong_figures::{Background, DirectionalLight, Material, Scene, ShadingMode, render};
 
@@ -183,10 +183,7 @@ fn top_down_diffuse_terrain_is_the_hillshade() {
 fn adaptive_meshes_are_closer_to_analytic_than_uniform_at_equal_vertex_count() {
     use phong_figures::measure::in_interior;
     use phong_figures::object::MeshKind;
-    let sun = DirectionalLight {
-        direction: -to_sun(315.0, 45.0),
-        ..DirectionalLight::default()
-    };
+    let sun = sun_directional(315.0, 45.0);
     let hills = Object::Terrain {
         preset: TerrainPreset::Hills,
         seed: 1,
