@@ -65,10 +65,77 @@ pub struct Canvas<'a> {
     pub drawing: &'a mut Drawing,
     /// The panel drawn into.
     pub panel: Panel,
-    /// Segments labels keep clear of, with their half-widths.
-    segments: Vec<(Vec2, Vec2, f32)>,
-    /// Boxes labels keep clear of (other labels, icons).
-    boxes: Vec<Rect>,
+    /// What labels keep clear of.
+    clear: Clearance,
+}
+
+/// What a label must keep clear of: the area it must stay inside, segments (with their
+/// half-widths) and boxes (other labels, icons, legends). Shared by the diagrams and the
+/// trade-off chart.
+#[derive(Clone, Debug)]
+pub struct Clearance {
+    /// Labels stay inside this.
+    pub bounds: Rect,
+    /// Segments to keep clear of, with their half-widths.
+    pub segments: Vec<(Vec2, Vec2, f32)>,
+    /// Boxes to keep clear of.
+    pub boxes: Vec<Rect>,
+}
+
+impl Clearance {
+    /// Nothing to avoid yet, inside `bounds`.
+    pub fn new(bounds: Rect) -> Self {
+        Clearance {
+            bounds,
+            segments: Vec::new(),
+            boxes: Vec::new(),
+        }
+    }
+
+    /// The first box of half-extent `half` near `near`, ideally in direction `towards` from it
+    /// (out along `towards`, then turning either way in 15° steps, then further out), that keeps
+    /// `gap` pixels clear of every segment and box and stays inside the bounds; `None` if there
+    /// is none.
+    pub fn spot(&self, near: Vec2, towards: Vec2, half: Vec2, gap: f32) -> Option<Rect> {
+        let towards = towards.normalize_or(Vec2::NEG_Y);
+        let turns = (1..12).flat_map(|k| [k, -k]);
+        for ring in 0..10 {
+            for turn in std::iter::once(0).chain(turns.clone()).chain([12]) {
+                let dir = Vec2::from_angle(turn as f32 * 15f32.to_radians()).rotate(towards);
+                // Distance from `near` to the box's edge along `dir`, plus the gap.
+                let reach =
+                    (half.x * dir.x.abs() + half.y * dir.y.abs()) + gap * (1.5 + ring as f32);
+                let centre = near + dir * reach;
+                let rect = Rect::from_xywh(
+                    centre.x - half.x,
+                    centre.y - half.y,
+                    2.0 * half.x,
+                    2.0 * half.y,
+                );
+                if let Some(rect) = rect.filter(|r| self.is_clear(r, gap)) {
+                    return Some(rect);
+                }
+            }
+        }
+        None
+    }
+
+    /// Whether `rect`, grown by `gap` (plus a pixel for the baseline's rounding), is inside the
+    /// bounds and touches no segment or box.
+    fn is_clear(&self, rect: &Rect, gap: f32) -> bool {
+        let grown = grow(rect, gap + 1.0);
+        let b = self.bounds;
+        let inside = grown.left() >= b.left()
+            && grown.right() <= b.right()
+            && grown.top() >= b.top()
+            && grown.bottom() <= b.bottom();
+        inside
+            && self.boxes.iter().all(|r| !overlaps(&grown, r))
+            && self
+                .segments
+                .iter()
+                .all(|&(a, b, w)| segment_rect_distance(a, b, &grown) > w)
+    }
 }
 
 impl<'a> Canvas<'a> {
@@ -77,15 +144,14 @@ impl<'a> Canvas<'a> {
         Canvas {
             drawing,
             panel,
-            segments: Vec::new(),
-            boxes: Vec::new(),
+            clear: Clearance::new(panel.rect()),
         }
     }
 
     /// A solid stroked polyline that labels keep clear of.
     pub fn line(&mut self, points: &[Vec2], colour: Rgba, width: f32) {
         for pair in points.windows(2) {
-            self.segments.push((pair[0], pair[1], 0.5 * width));
+            self.clear.segments.push((pair[0], pair[1], 0.5 * width));
         }
         let stroke = Stroke {
             colour,
@@ -102,7 +168,7 @@ impl<'a> Canvas<'a> {
 
     /// Marks a box labels must keep clear of (an icon, a legend).
     pub fn keep_clear(&mut self, rect: Rect) {
-        self.boxes.push(rect);
+        self.clear.boxes.push(rect);
     }
 
     /// An arrow from `tail` to `tip` with a filled triangular head whose apex is exactly `tip`.
@@ -145,7 +211,7 @@ impl<'a> Canvas<'a> {
         };
         self.drawing.push(head, Some(colour), None);
         let half_width = half.max(0.5 * width);
-        self.segments.push((tail, tip, half_width));
+        self.clear.segments.push((tail, tip, half_width));
         self.drawing.arrows.push(ArrowRecord {
             name: name.into(),
             tail,
@@ -167,7 +233,8 @@ impl<'a> Canvas<'a> {
             centre + radius * Vec2::new(a.cos(), a.sin())
         };
         for k in 0..steps {
-            self.segments
+            self.clear
+                .segments
                 .push((point(k), point(k + 1), 0.5 * stroke.width));
         }
         let arc = Shape::Arc {
@@ -189,7 +256,7 @@ impl<'a> Canvas<'a> {
             outline,
         };
         self.drawing.push(shape, Some(colour), None);
-        self.boxes.push(bounds);
+        self.clear.boxes.push(bounds);
         bounds
     }
 
@@ -211,27 +278,7 @@ impl<'a> Canvas<'a> {
         let half = Vec2::new(0.5 * ink.width(), 0.5 * ink.height());
         let gap = 0.18 * size;
         let towards = towards.normalize_or(Vec2::NEG_Y);
-        let mut chosen = None;
-        let turns = (1..12).flat_map(|k| [k, -k]);
-        'search: for ring in 0..10 {
-            for turn in std::iter::once(0).chain(turns.clone()).chain([12]) {
-                let dir = Vec2::from_angle(turn as f32 * 15f32.to_radians()).rotate(towards);
-                // Distance from `near` to the box's edge along `dir`, plus the gap.
-                let reach =
-                    (half.x * dir.x.abs() + half.y * dir.y.abs()) + gap * (1.5 + ring as f32);
-                let centre = near + dir * reach;
-                let rect = Rect::from_xywh(
-                    centre.x - half.x,
-                    centre.y - half.y,
-                    2.0 * half.x,
-                    2.0 * half.y,
-                );
-                if let Some(rect) = rect.filter(|r| self.is_clear(r, gap)) {
-                    chosen = Some(rect);
-                    break 'search;
-                }
-            }
-        }
+        let chosen = self.clear.spot(near, towards, half, gap);
         let rect = chosen.unwrap_or_else(|| {
             let c = near + towards * (half.length() + gap);
             Rect::from_xywh(c.x - half.x, c.y - half.y, 2.0 * half.x, 2.0 * half.y).unwrap()
@@ -241,7 +288,7 @@ impl<'a> Canvas<'a> {
         let outline =
             text_path(text, size, x, y, Anchor::BaselineLeft).expect("label is not blank");
         let bounds = outline.bounds();
-        self.boxes.push(bounds);
+        self.clear.boxes.push(bounds);
         self.drawing.labels.push(LabelRecord {
             text: text.into(),
             bounds,
@@ -251,23 +298,6 @@ impl<'a> Canvas<'a> {
             outline,
         };
         self.drawing.push(shape, Some(colour), None);
-    }
-
-    /// Whether `rect`, grown by `gap` (plus a pixel for the baseline's rounding), is inside the
-    /// panel and touches no recorded segment or box.
-    fn is_clear(&self, rect: &Rect, gap: f32) -> bool {
-        let grown = grow(rect, gap + 1.0);
-        let panel = self.panel.rect();
-        let inside = grown.left() >= panel.left()
-            && grown.right() <= panel.right()
-            && grown.top() >= panel.top()
-            && grown.bottom() <= panel.bottom();
-        inside
-            && self.boxes.iter().all(|b| !overlaps(&grown, b))
-            && self
-                .segments
-                .iter()
-                .all(|&(a, b, w)| segment_rect_distance(a, b, &grown) > w)
     }
 }
 
