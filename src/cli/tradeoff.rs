@@ -40,6 +40,10 @@ pub struct TradeoffArgs {
     /// Write a log–log chart of error against time per frame (PNG).
     #[arg(long, value_name = "FILE.png")]
     pub plot: Option<PathBuf>,
+    /// Measure nothing: read the rows from a CSV written by `--csv` and print, plot or write
+    /// them (to redraw a chart with the times of a quiet run).
+    #[arg(long, value_name = "FILE.csv", conflicts_with = "csv")]
+    pub from_csv: Option<PathBuf>,
 }
 
 /// Validates everything, measures, prints the table and the convergence orders, writes files.
@@ -57,13 +61,16 @@ pub fn run(args: &TradeoffArgs) -> Result<(), Error> {
     for path in args.csv.iter().chain(&args.plot) {
         output::check_writable(path)?;
     }
-    let rows = tradeoff::measure(
-        &scene,
-        &MODES,
-        &args.ladder,
-        args.repeats,
-        args.scene.png.into(),
-    )?;
+    let rows = match &args.from_csv {
+        Some(path) => read_csv(path)?,
+        None => tradeoff::measure(
+            &scene,
+            &MODES,
+            &args.ladder,
+            args.repeats,
+            args.scene.png.into(),
+        )?,
+    };
     print!("{}", table(&rows));
     if let Some(path) = &args.csv {
         output::write_atomic(path, tradeoff::to_csv(&rows).as_bytes())?;
@@ -80,6 +87,16 @@ pub fn run(args: &TradeoffArgs) -> Result<(), Error> {
         )?;
     }
     Ok(())
+}
+
+/// The rows of a CSV written by `--csv`; a bad file is refused naming `--from-csv`, the file and
+/// the line.
+fn read_csv(path: &std::path::Path) -> Result<Vec<Measurement>, Error> {
+    let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    tradeoff::from_csv(&text).map_err(|e| Error::invalid("from-csv", path.display(), e))
 }
 
 /// The short stdout table, then each mode's fitted convergence order.

@@ -6,7 +6,10 @@ use tiny_skia::{Color, FillRule, LineCap, Paint, PathBuilder, Pixmap, Rect, Stro
 use super::Measurement;
 use crate::Error;
 use crate::ShadingMode;
-use crate::figure::text::{Anchor, draw_text, text_path};
+use glam::Vec2;
+
+use crate::diagram::draw::{Clearance, grow};
+use crate::figure::text::{Anchor, draw_text, measure, text_path};
 
 /// Chart size in pixels: a 16:10 slide panel.
 pub const WIDTH: u32 = 1000;
@@ -19,6 +22,8 @@ const TOP: f32 = 70.0;
 const BOTTOM: f32 = 95.0;
 const TICK_TEXT: f32 = 22.0;
 const LABEL_TEXT: f32 = 24.0;
+/// The vertex-count labels beside the points.
+const POINT_TEXT: f32 = 19.0;
 
 /// A mode's colour (Okabe–Ito, safe for colour-blind readers) and marker.
 fn style(mode: ShadingMode) -> (Color, Marker) {
@@ -258,47 +263,50 @@ pub fn draw(rows: &[Measurement], title: &str) -> Result<Pixmap, Error> {
     let legend =
         Rect::from_xywh(lx - 12.0, ly - 8.0, 250.0, 34.0 * 4.0 + 4.0).expect("a positive box");
     pixmap.fill_rect(legend, &paint(Color::WHITE), Transform::identity(), None);
+    // Lines and markers first, then the labels, each placed clear of every line, marker, the
+    // legend and the labels before it.
+    let mut clear = Clearance::new(
+        Rect::from_ltrb(LEFT, TOP, w - RIGHT, h - BOTTOM).expect("a positive plot area"),
+    );
+    clear.boxes.push(legend);
+    let mut labels = Vec::new();
     for (index, mode) in super::MODES.iter().enumerate() {
         let (colour, kind) = style(*mode);
-        let points: Vec<(&Measurement, (f32, f32))> = rows
+        let points: Vec<(&Measurement, Vec2)> = rows
             .iter()
             .filter(|r| r.mode == *mode && r.rmse > 0.0)
-            .map(|r| (r, (x_axis.at(r.times.total), y_axis.at(r.rmse))))
+            .map(|r| {
+                let p = Vec2::new(x_axis.at(r.times.total), y_axis.at(r.rmse));
+                (r, p)
+            })
             .collect();
-        let xy: Vec<(f32, f32)> = points.iter().map(|p| p.1).collect();
+        let xy: Vec<(f32, f32)> = points.iter().map(|(_, p)| (p.x, p.y)).collect();
         line(&mut pixmap, &xy, colour, 3.0);
+        for pair in points.windows(2) {
+            clear.segments.push((pair[0].1, pair[1].1, 1.5));
+        }
         for (r, p) in &points {
-            marker(&mut pixmap, *p, kind, colour);
-            let label = r.vertices.to_string();
-            // Flat above right. The smooth modes' lines run close together, so each of their
-            // labels goes on the side away from the other smooth mode's point of the same mesh,
-            // and Phong's (the lower line) a little lower, Gouraud's a little higher, so labels
-            // of different meshes that meet between the lines stay apart.
+            marker(&mut pixmap, (p.x, p.y), kind, colour);
+            clear.boxes.push(grow(
+                &Rect::from_xywh(p.x - 8.0, p.y - 8.0, 16.0, 16.0).expect("a marker box"),
+                1.0,
+            ));
+            // Preferred side: flat above right; each smooth mode away from the other smooth
+            // mode's point of the same mesh (their lines run close together).
             let twin = rows.iter().find(|o| {
                 o.requested == r.requested && o.mode != r.mode && o.mode != ShadingMode::Flat
             });
             let right = twin.is_none_or(|o| r.times.total >= o.times.total);
-            let lift = if *mode == ShadingMode::Phong {
-                7.0
-            } else {
-                -7.0
+            let towards = match (mode, right) {
+                (ShadingMode::Flat, _) => Vec2::new(1.0, -0.6),
+                (ShadingMode::Phong, true) => Vec2::new(1.0, 0.3),
+                (ShadingMode::Phong, false) => Vec2::new(-1.0, 0.3),
+                (_, true) => Vec2::new(1.0, -0.3),
+                (_, false) => Vec2::new(-1.0, -0.3),
             };
-            let (dx, dy, anchor) = match (mode, right) {
-                (ShadingMode::Flat, _) => (10.0, -9.0, Anchor::BaselineLeft),
-                (_, true) => (13.0, lift, Anchor::CentreLeft),
-                (_, false) => (-13.0, lift, Anchor::CentreRight),
-            };
-            draw_text(
-                &mut pixmap,
-                &label,
-                19.0,
-                p.0 + dx,
-                p.1 + dy,
-                anchor,
-                colour,
-            );
+            labels.push((r.vertices.to_string(), *p, towards, colour));
         }
-        // Legend, top right, one row per mode.
+        // Legend, bottom left, one row per mode.
         let y = ly + 12.0 + 34.0 * index as f32;
         line(&mut pixmap, &[(lx, y), (lx + 44.0, y)], colour, 3.0);
         marker(&mut pixmap, (lx + 22.0, y), kind, colour);
@@ -311,6 +319,29 @@ pub fn draw(rows: &[Measurement], title: &str) -> Result<Pixmap, Error> {
             Anchor::CentreLeft,
             ink,
         );
+    }
+    for (label, p, towards, colour) in labels {
+        let ink_box = measure(&label, POINT_TEXT).ink.expect("a number has ink");
+        let half = Vec2::new(0.5 * ink_box.width(), 0.5 * ink_box.height());
+        let gap = 3.0;
+        // If nowhere is clear (never seen), the preferred side.
+        let rect = clear.spot(p, towards, half, gap).unwrap_or_else(|| {
+            let c = p + towards.normalize() * (half.length() + 10.0);
+            Rect::from_xywh(c.x - half.x, c.y - half.y, 2.0 * half.x, 2.0 * half.y)
+                .expect("a label box")
+        });
+        // The pen origin so that the ink fills `rect`.
+        let (x, y) = (rect.left() - ink_box.left(), rect.top() - ink_box.top());
+        draw_text(
+            &mut pixmap,
+            &label,
+            POINT_TEXT,
+            x,
+            y,
+            Anchor::BaselineLeft,
+            colour,
+        );
+        clear.boxes.push(rect);
     }
     let note = "labels: mesh vertices";
     draw_text(

@@ -299,6 +299,64 @@ pub fn convergence_order(rows: &[Measurement], error: impl Fn(&Measurement) -> f
 /// The CSV columns, in order, as `--help` documents them.
 pub const CSV_HEADER: &str = "mode,vertices,triangles,edge_length,ms_triangulate,ms_normals,ms_shade,ms_encode,ms_total,rmse,max_error,rmse_highlight,rmse_float";
 
+/// Reads measurements written by [`to_csv`] back, so a chart or table can be redrawn without
+/// measuring again (times measured on a quiet machine stay those times). The error names the line
+/// and what is wrong with it.
+pub fn from_csv(text: &str) -> Result<Vec<Measurement>, String> {
+    let mut lines = text.lines().enumerate();
+    match lines.next() {
+        Some((_, header)) if header.trim() == CSV_HEADER => {}
+        _ => return Err(format!("line 1: the header must be '{CSV_HEADER}'")),
+    }
+    lines
+        .filter(|(_, line)| !line.trim().is_empty())
+        .map(|(index, line)| {
+            let at = |what: &str| format!("line {}: {what}", index + 1);
+            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+            if fields.len() != 13 {
+                return Err(at(&format!("{} fields, expected 13", fields.len())));
+            }
+            let number = |k: usize| -> Result<f64, String> {
+                fields[k]
+                    .parse()
+                    .map_err(|_| at(&format!("'{}' is not a number", fields[k])))
+            };
+            let mode = MODES
+                .into_iter()
+                .find(|m| m.name() == fields[0])
+                .ok_or_else(|| {
+                    at(&format!(
+                        "'{}' is not one of flat, gouraud, phong",
+                        fields[0]
+                    ))
+                })?;
+            let vertices = number(1)? as usize;
+            Ok(Measurement {
+                mode,
+                requested: vertices as u32,
+                vertices,
+                triangles: number(2)? as usize,
+                edge_length: number(3)? as f32,
+                times: Timings {
+                    triangulate: number(4)?,
+                    normals: number(5)?,
+                    shade: number(6)?,
+                    encode: number(7)?,
+                    total: number(8)?,
+                },
+                rmse: number(9)?,
+                max_error: number(10)? as u8,
+                rmse_highlight: if fields[11].is_empty() {
+                    f64::NAN
+                } else {
+                    number(11)?
+                },
+                rmse_float: number(12)?,
+            })
+        })
+        .collect()
+}
+
 /// The measurements as CSV: a header row, then one row per mode × mesh size. Times in
 /// milliseconds, errors in 8-bit levels; an empty `rmse_highlight` means the scene has none.
 pub fn to_csv(rows: &[Measurement]) -> String {

@@ -140,3 +140,38 @@ fn the_command_writes_its_csv_and_chart_and_refuses_bad_input() {
         assert!(!fresh.exists());
     }
 }
+
+#[test]
+fn a_saved_csv_reads_back_to_the_same_rows_and_replots_without_measuring() {
+    let rows = tradeoff::from_csv(include_str!("../../output/tradeoff.csv")).unwrap();
+    assert_eq!(rows.len(), 18);
+    // Written again, the rows are the file (the CSV keeps every field at its printed precision).
+    assert_eq!(
+        tradeoff::to_csv(&rows),
+        include_str!("../../output/tradeoff.csv")
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let (csv, plot) = (dir.path().join("t.csv"), dir.path().join("t.png"));
+    std::fs::write(&csv, tradeoff::to_csv(&rows[..6])).unwrap();
+    let replot = |csv: &std::path::Path| {
+        let mut cmd = assert_cmd::Command::cargo_bin("phong-figures").unwrap();
+        cmd.args(["tradeoff", "--from-csv", csv.to_str().unwrap()]);
+        cmd.args(["--plot", plot.to_str().unwrap()]).assert()
+    };
+    let out = replot(&csv).success();
+    let stdout = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    assert_eq!(stdout.lines().count(), 1 + 6 + 1, "{stdout}");
+    assert!(std::fs::read(&plot).unwrap().starts_with(b"\x89PNG"));
+    std::fs::remove_file(&plot).unwrap();
+    // A damaged row: one line naming the flag, the file and the line; no chart written.
+    let text = tradeoff::to_csv(&rows[..3]).replace(",38,", ",many,");
+    std::fs::write(&csv, text).unwrap();
+    let out = replot(&csv).code(2);
+    let stderr = String::from_utf8(out.get_output().stderr.clone()).unwrap();
+    assert!(
+        stderr.contains("--from-csv") && stderr.contains("line 2") && stderr.contains("many"),
+        "{stderr}"
+    );
+    assert_eq!(stderr.lines().count(), 1);
+    assert!(!plot.exists());
+}
