@@ -8,11 +8,12 @@
 //!     --wireframe --mesh adaptive --ambient 0.25 --specular 0.2
 //! ```
 
-use phong_figures::figure::{Figure, Layout, Overlays, Panel, PanelSize, RenderOptions};
+use phong_figures::figure::{Figure, Layout, Overlays, Panel, PanelSize};
 use phong_figures::geometry::terrain::TerrainPreset;
 use phong_figures::object::{MeshKind, Object};
+use phong_figures::output::PngCompression;
 use phong_figures::shading::sun::sun_directional;
-use phong_figures::{Scene, ShadingMode, output};
+use phong_figures::{Scene, ShadingMode};
 
 fn main() -> Result<(), phong_figures::Error> {
     let layout = Layout {
@@ -43,21 +44,19 @@ fn main() -> Result<(), phong_figures::Error> {
         };
         Panel::new(scene, caption)
     };
-    let plan = Figure {
-        panels: vec![
+    let plan = Figure::new(
+        vec![
             panel(&sphere, MeshKind::Adaptive, "Sphere, adaptive"),
             panel(&crater, MeshKind::Adaptive, "Crater, adaptive"),
         ],
-        signs: Vec::new(),
         layout,
-        overlays: Overlays {
+        Overlays {
             wireframe: true,
             ..Overlays::default()
         },
-    };
-    let sheet = plan.render(&RenderOptions::default())?;
-    let png = output::encode_png(&sheet, layout.dpi, output::PngCompression::Best)?;
-    output::write_atomic("output/adaptive_mesh.png".as_ref(), &png)?;
-    println!("wrote output/adaptive_mesh.png ({} bytes)", png.len());
+    );
+    let path = "output/adaptive_mesh.png";
+    let bytes = plan.write_png(path.as_ref(), PngCompression::Best)?;
+    println!("wrote {path} ({bytes} bytes)");
     Ok(())
 }

@@ -10,10 +10,11 @@
 //! ```
 
 use glam::Vec3;
-use phong_figures::figure::{Figure, Layout, Panel, PanelSize, RenderOptions};
+use phong_figures::figure::{Figure, Layout, Panel, PanelSize};
 use phong_figures::object::Object;
+use phong_figures::output::PngCompression;
 use phong_figures::transform::NormalTransform;
-use phong_figures::{Scene, ShadingMode, output};
+use phong_figures::{Scene, ShadingMode};
 
 fn main() -> Result<(), phong_figures::Error> {
     let layout = Layout {
@@ -33,8 +34,8 @@ fn main() -> Result<(), phong_figures::Error> {
         };
         Panel::new(scene, caption)
     };
-    let plan = Figure {
-        panels: vec![
+    let plan = Figure::new(
+        vec![
             panel(NormalTransform::Naive, ShadingMode::Phong, "mat3(model)"),
             panel(
                 NormalTransform::NormalMatrix,
@@ -47,13 +48,11 @@ fn main() -> Result<(), phong_figures::Error> {
                 "Exact normal",
             ),
         ],
-        signs: Vec::new(),
         layout,
-        overlays: Default::default(),
-    };
-    let sheet = plan.render(&RenderOptions::default())?;
-    let png = output::encode_png(&sheet, layout.dpi, output::PngCompression::Best)?;
-    output::write_atomic("output/ellipsoid_normals.png".as_ref(), &png)?;
-    println!("wrote output/ellipsoid_normals.png ({} bytes)", png.len());
+        Default::default(),
+    );
+    let path = "output/ellipsoid_normals.png";
+    let bytes = plan.write_png(path.as_ref(), PngCompression::Best)?;
+    println!("wrote {path} ({bytes} bytes)");
     Ok(())
 }

@@ -2,8 +2,9 @@
 //!
 //! Same as `phong-figures compare --size 256 --dpi 150 --png best -o output/flat_vs_phong.png`.
 
-use phong_figures::figure::{self, Layout, PanelSize, RenderOptions};
-use phong_figures::{Scene, ShadingMode, output};
+use phong_figures::figure::{self, Layout, PanelSize};
+use phong_figures::output::PngCompression;
+use phong_figures::{Scene, ShadingMode};
 
 fn main() -> Result<(), phong_figures::Error> {
     let layout = Layout {
@@ -17,9 +18,8 @@ fn main() -> Result<(), phong_figures::Error> {
         ..Scene::default()
     };
     let plan = figure::compare(&scene, &modes, layout, Default::default());
-    let sheet = plan.render(&RenderOptions::default())?;
-    let png = output::encode_png(&sheet, layout.dpi, output::PngCompression::Best)?;
-    output::write_atomic("output/flat_vs_phong.png".as_ref(), &png)?;
-    println!("wrote output/flat_vs_phong.png ({} bytes)", png.len());
+    let path = "output/flat_vs_phong.png";
+    let bytes = plan.write_png(path.as_ref(), PngCompression::Best)?;
+    println!("wrote {path} ({bytes} bytes)");
     Ok(())
 }

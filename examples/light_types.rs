@@ -9,9 +9,10 @@
 //! phong-figures render --light area:pos=-1.5,1.5,1.5:normal=1,-1,-1:size=1.6,0.4 --area-samples 64
 //! ```
 
-use phong_figures::figure::{Figure, Layout, Panel, PanelSize, RenderOptions};
+use phong_figures::Scene;
+use phong_figures::figure::{Figure, Layout, Panel, PanelSize};
+use phong_figures::output::PngCompression;
 use phong_figures::shading::lights::Light;
-use phong_figures::{Scene, output};
 
 const LIGHTS: [(&str, &str); 4] = [
     ("Directional", "directional:dir=1,-1,-1"),
@@ -39,15 +40,9 @@ fn main() -> Result<(), phong_figures::Error> {
             Panel::new(scene, *caption)
         })
         .collect();
-    let plan = Figure {
-        panels,
-        signs: Vec::new(),
-        layout,
-        overlays: Default::default(),
-    };
-    let sheet = plan.render(&RenderOptions::default())?;
-    let png = output::encode_png(&sheet, layout.dpi, output::PngCompression::Best)?;
-    output::write_atomic("output/light_types.png".as_ref(), &png)?;
-    println!("wrote output/light_types.png ({} bytes)", png.len());
+    let plan = Figure::new(panels, layout, Default::default());
+    let path = "output/light_types.png";
+    let bytes = plan.write_png(path.as_ref(), PngCompression::Best)?;
+    println!("wrote {path} ({bytes} bytes)");
     Ok(())
 }

@@ -5,10 +5,9 @@
 //! --vertices 40 --size 200 --dpi 150`, except that the Phong panel shows the averaged (vertex)
 //! normals, the ones it interpolates.
 
-use phong_figures::figure::{
-    Figure, Layout, NormalKind, Overlays, Panel, PanelSize, RenderOptions,
-};
-use phong_figures::{Scene, ShadingMode, output};
+use phong_figures::figure::{Figure, Layout, NormalKind, Overlays, Panel, PanelSize};
+use phong_figures::output::PngCompression;
+use phong_figures::{Scene, ShadingMode};
 
 fn main() -> Result<(), phong_figures::Error> {
     let layout = Layout {
@@ -32,8 +31,8 @@ fn main() -> Result<(), phong_figures::Error> {
             light_arrow: true,
         }),
     };
-    let plan = Figure {
-        panels: vec![
+    let plan = Figure::new(
+        vec![
             panel(
                 ShadingMode::Flat,
                 NormalKind::Face,
@@ -47,13 +46,11 @@ fn main() -> Result<(), phong_figures::Error> {
                 "Averaged normals (Phong)",
             ),
         ],
-        signs: Vec::new(),
         layout,
-        overlays: Overlays::default(),
-    };
-    let sheet = plan.render(&RenderOptions::default())?;
-    let png = output::encode_png(&sheet, layout.dpi, output::PngCompression::Best)?;
-    output::write_atomic("output/normals_overlay.png".as_ref(), &png)?;
-    println!("wrote output/normals_overlay.png ({} bytes)", png.len());
+        Overlays::default(),
+    );
+    let path = "output/normals_overlay.png";
+    let bytes = plan.write_png(path.as_ref(), PngCompression::Best)?;
+    println!("wrote {path} ({bytes} bytes)");
     Ok(())
 }

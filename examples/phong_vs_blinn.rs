@@ -14,9 +14,10 @@
 //! ```
 
 use glam::Vec3;
-use phong_figures::figure::{Figure, Layout, Panel, PanelSize, RenderOptions};
+use phong_figures::figure::{Figure, Layout, Panel, PanelSize};
+use phong_figures::output::PngCompression;
 use phong_figures::shading::blinn::SpecularModel;
-use phong_figures::{DirectionalLight, Scene, output};
+use phong_figures::{DirectionalLight, Scene};
 
 fn main() -> Result<(), phong_figures::Error> {
     let layout = Layout {
@@ -43,20 +44,18 @@ fn main() -> Result<(), phong_figures::Error> {
         scene.material.specular = 0.6;
         Panel::new(scene, caption)
     };
-    let plan = Figure {
-        panels: vec![
+    let plan = Figure::new(
+        vec![
             panel(SpecularModel::Phong, false, "Phong"),
             panel(SpecularModel::Blinn, false, "Blinn"),
             panel(SpecularModel::Phong, true, "Phong, specular"),
             panel(SpecularModel::Blinn, true, "Blinn, specular"),
         ],
-        signs: Vec::new(),
         layout,
-        overlays: Default::default(),
-    };
-    let sheet = plan.render(&RenderOptions::default())?;
-    let png = output::encode_png(&sheet, layout.dpi, output::PngCompression::Best)?;
-    output::write_atomic("output/phong_vs_blinn.png".as_ref(), &png)?;
-    println!("wrote output/phong_vs_blinn.png ({} bytes)", png.len());
+        Default::default(),
+    );
+    let path = "output/phong_vs_blinn.png";
+    let bytes = plan.write_png(path.as_ref(), PngCompression::Best)?;
+    println!("wrote {path} ({bytes} bytes)");
     Ok(())
 }

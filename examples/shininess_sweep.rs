@@ -3,8 +3,9 @@
 //! Same as `phong-figures sweep --shininess 4..512 --columns 4 --size 160 --dpi 150
 //! --png best -o output/shininess_sweep.png`.
 
-use phong_figures::figure::{self, Layout, PanelSize, RenderOptions, SweepParam, sweep};
-use phong_figures::{Scene, output};
+use phong_figures::Scene;
+use phong_figures::figure::{self, Layout, PanelSize, SweepParam, sweep};
+use phong_figures::output::PngCompression;
 
 fn main() -> Result<(), phong_figures::Error> {
     let layout = Layout {
@@ -21,9 +22,8 @@ fn main() -> Result<(), phong_figures::Error> {
         layout,
         Default::default(),
     );
-    let sheet = plan.render(&RenderOptions::default())?;
-    let png = output::encode_png(&sheet, layout.dpi, output::PngCompression::Best)?;
-    output::write_atomic("output/shininess_sweep.png".as_ref(), &png)?;
-    println!("wrote output/shininess_sweep.png ({} bytes)", png.len());
+    let path = "output/shininess_sweep.png";
+    let bytes = plan.write_png(path.as_ref(), PngCompression::Best)?;
+    println!("wrote {path} ({bytes} bytes)");
     Ok(())
 }

@@ -2,8 +2,9 @@
 //!
 //! Same as `phong-figures terms --size 200 --dpi 150 --png best -o output/terms.png`.
 
-use phong_figures::figure::{self, Layout, PanelSize, RenderOptions};
-use phong_figures::{Scene, output};
+use phong_figures::Scene;
+use phong_figures::figure::{self, Layout, PanelSize};
+use phong_figures::output::PngCompression;
 
 fn main() -> Result<(), phong_figures::Error> {
     let layout = Layout {
@@ -12,9 +13,8 @@ fn main() -> Result<(), phong_figures::Error> {
         ..Layout::default()
     };
     let plan = figure::terms(&Scene::default(), layout, Default::default());
-    let sheet = plan.render(&RenderOptions::default())?;
-    let png = output::encode_png(&sheet, layout.dpi, output::PngCompression::Best)?;
-    output::write_atomic("output/terms.png".as_ref(), &png)?;
-    println!("wrote output/terms.png ({} bytes)", png.len());
+    let path = "output/terms.png";
+    let bytes = plan.write_png(path.as_ref(), PngCompression::Best)?;
+    println!("wrote {path} ({bytes} bytes)");
     Ok(())
 }

@@ -7,12 +7,13 @@
 //!     --shading flat,phong --elevation 30 --azimuth 200 --ambient 0.25 --specular 0.2 --vertices 900
 //! ```
 
-use phong_figures::figure::{self, Layout, PanelSize, RenderOptions};
+use phong_figures::figure::{self, Layout, PanelSize};
 use phong_figures::geometry::terrain::TerrainPreset;
 use phong_figures::object::Object;
+use phong_figures::output::PngCompression;
 use phong_figures::scene::View;
 use phong_figures::shading::sun::sun_directional;
-use phong_figures::{Scene, ShadingMode, output};
+use phong_figures::{Scene, ShadingMode};
 
 fn main() -> Result<(), phong_figures::Error> {
     let layout = Layout {
@@ -38,9 +39,8 @@ fn main() -> Result<(), phong_figures::Error> {
     scene.material.specular = 0.2;
     let modes = [ShadingMode::Flat, ShadingMode::Phong];
     let plan = figure::compare(&scene, &modes, layout, Default::default());
-    let sheet = plan.render(&RenderOptions::default())?;
-    let png = output::encode_png(&sheet, layout.dpi, output::PngCompression::Best)?;
-    output::write_atomic("output/terrain_oblique.png".as_ref(), &png)?;
-    println!("wrote output/terrain_oblique.png ({} bytes)", png.len());
+    let path = "output/terrain_oblique.png";
+    let bytes = plan.write_png(path.as_ref(), PngCompression::Best)?;
+    println!("wrote {path} ({bytes} bytes)");
     Ok(())
 }

@@ -96,13 +96,10 @@ fn variants(config: &Config) -> Result<figure::Figure, Error> {
             })
             .collect()
     };
-    Ok(figure::Figure {
-        layout: config.layout(scenes.len()),
-        panels: scenes
-            .into_iter()
-            .map(|(scene, caption)| figure::Panel::new(scene, caption))
-            .collect(),
-        signs: Vec::new(),
-        overlays: config.overlays,
-    })
+    let layout = config.layout(scenes.len());
+    let panels = scenes
+        .into_iter()
+        .map(|(scene, caption)| figure::Panel::new(scene, caption))
+        .collect();
+    Ok(figure::Figure::new(panels, layout, config.overlays))
 }

@@ -42,6 +42,18 @@ pub struct Panel {
     pub overlays: Option<Overlays>,
 }
 
+impl Figure {
+    /// A figure of `panels` with no signs between them.
+    pub fn new(panels: Vec<Panel>, layout: Layout, overlays: Overlays) -> Self {
+        Figure {
+            panels,
+            signs: Vec::new(),
+            layout,
+            overlays,
+        }
+    }
+}
+
 impl Panel {
     /// A panel of `scene` captioned `caption`, with the figure's overlays.
     pub fn new(scene: Scene, caption: impl Into<String>) -> Self {
@@ -104,12 +116,7 @@ pub fn compare(scene: &Scene, modes: &[ShadingMode], layout: Layout, overlays: O
             Panel::new(scene, mode_caption(shading))
         })
         .collect();
-    Figure {
-        panels,
-        signs: Vec::new(),
-        layout,
-        overlays,
-    }
+    Figure::new(panels, layout, overlays)
 }
 
 /// The lecture's first picture: Ambient + Diffuse + Specular = Phong.
@@ -167,10 +174,5 @@ pub fn sweep(
             )
         })
         .collect();
-    Figure {
-        panels,
-        signs: Vec::new(),
-        layout,
-        overlays,
-    }
+    Figure::new(panels, layout, overlays)
 }

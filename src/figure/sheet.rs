@@ -98,6 +98,19 @@ impl Figure {
         self.compose(&panels)
     }
 
+    /// Renders the whole figure and writes it to `path` as a PNG at the layout's dpi, atomically
+    /// (a temporary file beside it, then a rename); returns the file's size in bytes.
+    pub fn write_png(
+        &self,
+        path: &std::path::Path,
+        compression: crate::output::PngCompression,
+    ) -> Result<usize, Error> {
+        let sheet = self.render(&RenderOptions::default())?;
+        let png = crate::output::encode_png(&sheet, self.layout.dpi, compression)?;
+        crate::output::write_atomic(path, &png)?;
+        Ok(png.len())
+    }
+
     /// Lays rendered panels out on a sheet and sets the captions and signs.
     pub fn compose(&self, panels: &[Pixmap]) -> Result<Pixmap, Error> {
         let grid = self.grid()?;
