@@ -155,6 +155,19 @@ pub fn world_mesh(scene: &Scene, model: Mesh, flat: bool) -> (Mesh, Vec<Vec3>, V
     }
 }
 
+/// The scene's mesh in world space with its face normals and (unless `flat`) averaged vertex
+/// normals: what the mesh-based modes draw, for the outputs that need the mesh without a frame
+/// (SVG polygons, overlays on an analytic panel).
+pub fn shaded_mesh(scene: &Scene, flat: bool) -> Result<crate::ShadedMesh, Error> {
+    let model = model_mesh(scene, &Shader::new(scene))?;
+    let (mesh, face_normals, vertex_normals) = world_mesh(scene, model, flat);
+    Ok(crate::ShadedMesh {
+        mesh,
+        face_normals,
+        vertex_normals,
+    })
+}
+
 /// The exact surface point and unit normal seen at world (x, y), for the analytic mode. Points
 /// beyond the outline (only ever anti-aliasing coverage) take the nearest outline point's.
 pub fn exact_surface(object: &Object, terrain: Option<&Terrain>, xy: Vec2) -> (Vec3, Vec3) {

@@ -22,7 +22,7 @@ use tiny_skia::{Path, PathSegment};
 
 use crate::diagram::{Drawing, Item, Rgba, Shape, background_rgb};
 use crate::scene::{Background, Scene, ShadingMode};
-use crate::{Error, Shader, normals, output, triangulate};
+use crate::{Error, Shader, output, triangulate};
 
 /// A number as SVG text: at most three decimals, without trailing zeros.
 fn num(v: f32) -> String {
@@ -179,11 +179,13 @@ pub fn drawing(drawing: &Drawing) -> Result<String, Error> {
     Ok(out)
 }
 
-/// A rendered sphere as an SVG document: flat shading as one polygon per triangle clipped to the
+/// A rendered scene as an SVG document: flat shading as one polygon per triangle clipped to the
 /// silhouette, the per-pixel modes as their PNG raster embedded in an `<image>`.
 pub fn render(scene: &Scene) -> Result<String, Error> {
     scene.validate()?;
-    if scene.shading != ShadingMode::Flat {
+    // Polygons only where the top-down camera's projection is the picture: flat shading, seen
+    // from above (an oblique view's hidden surfaces are the renderer's; it is embedded).
+    if scene.shading != ShadingMode::Flat || crate::oblique::is_oblique(scene) {
         let pixmap = crate::render(scene)?;
         let mut out = header(scene.size, scene.size, scene.dpi, Background::Transparent);
         out += &image(&pixmap, Vec2::ZERO)?;
@@ -191,11 +193,12 @@ pub fn render(scene: &Scene) -> Result<String, Error> {
         return Ok(out);
     }
     let camera = scene.camera();
-    let mesh = triangulate::sphere_mesh(scene.vertices)?;
-    let faces = normals::face_normals(&mesh);
+    let shaded = crate::object::shaded_mesh(scene, true)?;
+    let mesh = &shaded.mesh;
     let shader = Shader::new(scene);
+    let colours = crate::raster::flat_colours(mesh, &shaded.face_normals, &shader);
     let mut out = header(scene.size, scene.size, scene.dpi, scene.background);
-    let outline: Vec<String> = silhouette_loop(&mesh)
+    let outline: Vec<String> = silhouette_loop(mesh)
         .into_iter()
         .map(|v| {
             let p = camera.project(mesh.positions[v as usize]);
@@ -208,11 +211,9 @@ pub fn render(scene: &Scene) -> Result<String, Error> {
         outline.join(" ")
     );
     out += "<g clip-path=\"url(#silhouette)\" stroke-width=\"1\" stroke-linejoin=\"round\">\n";
-    for (t, face_normal) in faces.iter().enumerate() {
-        // The colour flat shading gives the triangle: lit at its centroid with its face normal.
+    for (t, colour) in colours.iter().enumerate() {
         let corners = mesh.corners(t);
-        let centroid = (corners[0] + corners[1] + corners[2]) / 3.0;
-        let colour = hex(shader.encode(shader.shade(centroid, *face_normal)));
+        let colour = hex(shader.encode(*colour));
         let points: Vec<String> = corners
             .iter()
             .map(|&c| {

@@ -76,15 +76,10 @@ pub fn draw(pixmap: &mut Pixmap, scene: &Scene, mesh: Option<&ShadedMesh>, overl
     let mesh = match mesh {
         Some(m) => m,
         None if overlays.wireframe || overlays.normals.is_some() => {
-            let Ok(m) = crate::triangulate::sphere_mesh(scene.vertices) else {
+            let Ok(m) = crate::object::shaded_mesh(scene, true) else {
                 return;
             };
-            let face_normals = normals::face_normals(&m);
-            rebuilt = ShadedMesh {
-                mesh: m,
-                face_normals,
-                vertex_normals: Vec::new(),
-            };
+            rebuilt = m;
             &rebuilt
         }
         None => &ShadedMesh::default(),

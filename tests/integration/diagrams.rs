@@ -376,3 +376,62 @@ fn bad_diagram_input_is_refused_and_writes_nothing() {
         assert!(!out.exists());
     }
 }
+
+#[test]
+fn a_flat_terrain_or_ellipsoid_svg_is_that_objects_mesh() {
+    use phong_figures::geometry::terrain::TerrainPreset;
+    use phong_figures::object::Object;
+    use phong_figures::transform::NormalTransform;
+    for object in [
+        Object::Terrain {
+            preset: TerrainPreset::Crater,
+            seed: 1,
+        },
+        Object::Ellipsoid {
+            scale: glam::Vec3::new(2.0, 1.0, 0.5),
+            normals: NormalTransform::NormalMatrix,
+        },
+    ] {
+        let scene = Scene {
+            size: 128,
+            vertices: 60,
+            shading: ShadingMode::Flat,
+            object,
+            ..Scene::default()
+        };
+        let png = phong_figures::render(&scene).unwrap();
+        let svg = phong_figures::svg::render(&scene).unwrap();
+        let back = resvg_render(&svg, 128, 128);
+        let (max, over) = difference(&png, &back);
+        let blocks = block_difference(&png, &back, 8);
+        // As for the sphere, except that the terrain's lattice rows lie on pixel centres, where
+        // a polygon's seam stroke takes whole rows from its neighbour (blocks ≈ 21 measured).
+        // The sphere's SVG, which this used to write for every object, is far off (checked).
+        let sphere_svg = phong_figures::svg::render(&Scene {
+            object: Object::Sphere,
+            ..scene.clone()
+        })
+        .unwrap();
+        let wrong = block_difference(&png, &resvg_render(&sphere_svg, 128, 128), 8);
+        eprintln!(
+            "{}: max {max}, over {over:.4}, blocks {blocks:.1}; the sphere's SVG: blocks {wrong:.1}",
+            object.name()
+        );
+        assert!(
+            wrong > 60.0,
+            "{}: the sphere's SVG is {wrong} away",
+            object.name()
+        );
+        assert!(
+            over < 0.05,
+            "{}: max {max}, {:.3}% over 16",
+            object.name(),
+            100.0 * over
+        );
+        assert!(
+            blocks < 30.0,
+            "{}: 8×8 block means differ by {blocks}",
+            object.name()
+        );
+    }
+}

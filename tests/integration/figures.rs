@@ -537,3 +537,36 @@ fn print_scene_has_a_key_for_every_scene_flag() {
         }
     }
 }
+
+#[test]
+fn overlays_on_an_analytic_terrain_show_the_terrains_mesh() {
+    use phong_figures::figure::{Overlays, render_panel};
+    use phong_figures::geometry::terrain::TerrainPreset;
+    use phong_figures::object::Object;
+    let scene = Scene {
+        size: 128,
+        vertices: 100,
+        shading: ShadingMode::Analytic,
+        object: Object::Terrain {
+            preset: TerrainPreset::Hills,
+            seed: 1,
+        },
+        ..Scene::default()
+    };
+    let wireframe = Overlays {
+        wireframe: true,
+        ..Overlays::default()
+    };
+    let (plain, lined) = (
+        render_panel(&scene, Overlays::default()).unwrap(),
+        render_panel(&scene, wireframe).unwrap(),
+    );
+    let camera = scene.camera();
+    // Wireframe pixels beyond the unit circle, in the square's corners: a sphere's mesh (what
+    // this used to draw for every object) has none there.
+    let outside = (0..128 * 128)
+        .filter(|&k| plain.pixels()[k] != lined.pixels()[k])
+        .filter(|&k| camera.pixel_centre(k as u32 % 128, k as u32 / 128).length() > 1.1)
+        .count();
+    assert!(outside > 50, "{outside} wireframe pixels in the corners");
+}
