@@ -7,6 +7,7 @@ use std::time::Duration;
 
 use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use phong_figures::object::Object;
 use phong_figures::output::{PngCompression, encode_png};
 use phong_figures::raster;
 use phong_figures::{Scene, Shader, ShadingMode, normals, render, tradeoff, triangulate};
@@ -140,7 +141,17 @@ fn pass_group<M: Measurement>(c: &mut Criterion<M>, name: &str, all_threads: boo
             })
         });
         group.bench_function(BenchmarkId::new("analytic", size), |b| {
-            b.iter(|| pool.install(|| raster::draw_analytic(&mut pixmap, camera, &mask, &shader)))
+            b.iter(|| {
+                pool.install(|| {
+                    raster::surface::draw_analytic(
+                        &mut pixmap,
+                        camera,
+                        &mask,
+                        &shader,
+                        &Object::Sphere,
+                    )
+                })
+            })
         });
         group.bench_function(BenchmarkId::new("mask+composite", size), |b| {
             b.iter(|| {

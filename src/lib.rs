@@ -97,10 +97,10 @@ pub struct Frame {
 
 /// [`render`], keeping the mesh and the stage timings.
 pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
-    scene.validate()?;
     if oblique::is_oblique(scene) {
-        return oblique::render_frame(scene);
+        return oblique::render_frame(scene); // which validates the scene itself
     }
+    scene.validate()?;
     let camera = scene.camera();
     let shader = Shader::new(scene);
     let mut times = StageTimes::default();
@@ -109,13 +109,7 @@ pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
     if scene.shading == ShadingMode::Analytic {
         let start = Instant::now();
         let mask = raster::surface::outline_mask(camera, &scene.object)?;
-        if scene.object == object::Object::Sphere {
-            raster::draw_analytic(&mut pixmap, camera, &mask, &shader);
-        } else {
-            let terrain = object::terrain_of(&scene.object);
-            let surface = |xy| object::exact_surface(&scene.object, terrain.as_ref(), xy);
-            raster::surface::draw_exact(&mut pixmap, camera, &mask, &shader, surface);
-        }
+        raster::surface::draw_analytic(&mut pixmap, camera, &mask, &shader, &scene.object);
         raster::composite(&mut pixmap, &mask, scene.background);
         times.shade = start.elapsed();
         return Ok(Frame {
@@ -178,9 +172,9 @@ pub fn draw_mesh(
         }
         ShadingMode::Phong => raster::draw_phong(pixmap, camera, mesh, vertex_normals, shader),
         ShadingMode::Analytic => {
-            let mask = raster::disc_mask(camera)
+            let mask = raster::surface::outline_mask(camera, &scene.object)
                 .expect("invariant broken: the mask has the pixmap's size");
-            raster::draw_analytic(pixmap, camera, &mask, shader);
+            raster::surface::draw_analytic(pixmap, camera, &mask, shader, &scene.object);
         }
     }
 }

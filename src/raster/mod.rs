@@ -24,7 +24,7 @@ use tiny_skia::{FillRule, Mask, PathBuilder, Pixmap, Transform};
 
 use crate::Error;
 use crate::scene::{Background, Camera};
-use crate::shading::{Shader, analytic_sphere_normal};
+use crate::shading::Shader;
 use crate::triangulate::Mesh;
 pub use modes::{
     FlatProgram, GouraudProgram, PhongProgram, PixelProgram, flat_colours, gouraud_colours,
@@ -235,24 +235,6 @@ pub fn draw_phong(
         shader,
     };
     draw(pixmap, &regions(camera, mesh), &program);
-}
-
-/// The analytic reference's colour at pixel (i, j) before clamping: the exact sphere normal.
-#[inline(always)]
-pub fn analytic_colour(camera: Camera, shader: &Shader, i: u32, j: u32) -> Vec3 {
-    let normal = analytic_sphere_normal(camera.pixel_centre(i, j));
-    let position = normal; // on the unit sphere, the point is its own normal
-    shader.shade(position, normal)
-}
-
-/// The analytic reference: the exact sphere normal at every pixel the disc's mask touches.
-pub fn draw_analytic(pixmap: &mut Pixmap, camera: Camera, mask: &Mask, shader: &Shader) {
-    // On the unit sphere the point is its own normal.
-    let sphere = |xy: Vec2| {
-        let normal = analytic_sphere_normal(xy);
-        (normal, normal)
-    };
-    surface::draw_exact(pixmap, camera, mask, shader, sphere);
 }
 
 /// Anti-aliased coverage of the mesh's outline, the polygon of its silhouette edges.

@@ -35,6 +35,20 @@ pub fn outline_mask(camera: Camera, object: &Object) -> Result<Mask, Error> {
     mask_of(camera, builder)
 }
 
+/// The analytic reference for `object`: its exact surface
+/// ([`exact_surface`](crate::object::exact_surface)) at every pixel `mask` touches.
+pub fn draw_analytic(
+    pixmap: &mut tiny_skia::Pixmap,
+    camera: Camera,
+    mask: &Mask,
+    shader: &Shader,
+    object: &Object,
+) {
+    let terrain = crate::object::terrain_of(object);
+    let surface = |xy| crate::object::exact_surface(object, terrain.as_ref(), xy);
+    draw_exact(pixmap, camera, mask, shader, surface);
+}
+
 /// The analytic mode: at every pixel the mask touches, `surface(x, y)` gives the exact surface
 /// point and unit normal at the pixel centre's world (x, y), lit by the shader.
 pub fn draw_exact(

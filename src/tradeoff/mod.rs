@@ -15,9 +15,10 @@ use std::time::{Duration, Instant};
 use glam::Vec3;
 
 use crate::measure::{self, error_stats};
+use crate::object;
 use crate::output::{PngCompression, encode_png};
 use crate::raster::{self, FlatProgram, GouraudProgram, PhongProgram};
-use crate::shading::{Shader, analytic_sphere_normal, linear_to_srgb};
+use crate::shading::{Shader, linear_to_srgb};
 use crate::{Error, Frame, Scene, ShadingMode, render_frame};
 
 /// The modes a trade-off compares (analytic is the reference).
@@ -133,17 +134,17 @@ fn reference(scene: &Scene) -> Result<Reference, Error> {
     };
     let (camera, shader) = (scene.camera(), Shader::new(&scene));
     let size = camera.size;
+    let terrain = object::terrain_of(&scene.object);
     let (mut colours, mut highlight) = (Vec::new(), Vec::new());
     for j in 0..size {
         for i in 0..size {
-            colours.push(output_value(
-                &shader,
-                raster::analytic_colour(camera, &shader, i, j),
-            ));
-            let normal = analytic_sphere_normal(camera.pixel_centre(i, j));
+            // The analytic render's colour there, before rounding.
+            let (position, normal) =
+                object::exact_surface(&scene.object, terrain.as_ref(), camera.pixel_centre(i, j));
+            colours.push(output_value(&shader, shader.shade(position, normal)));
             let specular = shader
                 .lighting
-                .terms(normal, shader.to_viewer(normal))
+                .terms(normal, shader.to_viewer(position))
                 .specular;
             highlight.push(specular.max_element() > HIGHLIGHT_THRESHOLD);
         }

@@ -175,3 +175,31 @@ fn a_saved_csv_reads_back_to_the_same_rows_and_replots_without_measuring() {
     assert_eq!(stderr.lines().count(), 1);
     assert!(!plot.exists());
 }
+
+#[test]
+fn a_terrains_measurement_is_against_the_terrains_own_analytic_render() {
+    // The before-rounding error and the highlight mask come from the object's exact surface (they
+    // used to come from the sphere's for every object: 55–62 levels "before rounding" against
+    // 4–17 after). Rounding moves the error by well under a level.
+    use phong_figures::geometry::terrain::TerrainPreset;
+    use phong_figures::object::Object;
+    let scene = Scene {
+        size: 128,
+        object: Object::Terrain {
+            preset: TerrainPreset::Hills,
+            seed: 1,
+        },
+        ..Scene::default()
+    };
+    let rows = tradeoff::measure(&scene, &MODES, &[100, 400], 1, Default::default()).unwrap();
+    for r in &rows {
+        assert!(
+            (r.rmse_float - r.rmse).abs() < 0.5,
+            "{} {}: {} before rounding, {} after",
+            r.mode.name(),
+            r.vertices,
+            r.rmse_float,
+            r.rmse
+        );
+    }
+}
