@@ -22,7 +22,6 @@ fn main() -> Result<(), phong_figures::Error> {
         ..Layout::default()
     };
     let sphere = Scene {
-        dpi: 150.0,
         vertices: 400,
         shading: ShadingMode::Gouraud,
         ..Scene::default()

@@ -24,7 +24,6 @@ fn main() -> Result<(), phong_figures::Error> {
     };
     let panel = |normals, shading, caption: &str| {
         let scene = Scene {
-            dpi: 150.0,
             shading,
             object: Object::Ellipsoid {
                 scale: Vec3::new(2.0, 1.0, 0.5),

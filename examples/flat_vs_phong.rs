@@ -13,10 +13,7 @@ fn main() -> Result<(), phong_figures::Error> {
         ..Layout::default()
     };
     let modes = [ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong];
-    let scene = Scene {
-        dpi: 150.0,
-        ..Scene::default()
-    };
+    let scene = Scene { ..Scene::default() };
     let plan = figure::compare(&scene, &modes, layout, Default::default());
     let path = "output/flat_vs_phong.png";
     let bytes = plan.write_png(path.as_ref(), PngCompression::Best)?;

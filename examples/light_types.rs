@@ -32,7 +32,6 @@ fn main() -> Result<(), phong_figures::Error> {
         .map(|(caption, light)| {
             let light: Light = light.parse().expect("the example's lights parse");
             let scene = Scene {
-                dpi: 150.0,
                 lights: vec![light],
                 area_samples: 64,
                 ..Scene::default()

@@ -26,7 +26,6 @@ fn main() -> Result<(), phong_figures::Error> {
         ..Layout::default()
     };
     let base = Scene {
-        dpi: 150.0,
         light: DirectionalLight {
             direction: Vec3::new(1.0, -0.6, -0.4),
             ..DirectionalLight::default()

@@ -20,7 +20,6 @@ fn main() -> Result<(), phong_figures::Error> {
         ..Layout::default()
     };
     let mut scene = Scene {
-        dpi: 150.0,
         vertices: 900,
         object: Object::Terrain {
             preset: TerrainPreset::Crater,

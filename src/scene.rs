@@ -120,6 +120,22 @@ impl Default for Background {
     }
 }
 
+impl Background {
+    /// The opaque colour as 8-bit values (clamped, rounded), or `None` if transparent: the one
+    /// rounding every output (PNG compositing, figure sheets, diagrams, SVG) uses.
+    pub fn rgb8(self) -> Option<[u8; 3]> {
+        match self {
+            Background::Colour(c) => Some(
+                (255.0 * c.clamp(Vec3::ZERO, Vec3::ONE))
+                    .round()
+                    .to_array()
+                    .map(|v| v as u8),
+            ),
+            Background::Transparent => None,
+        }
+    }
+}
+
 /// Everything one rendered panel depends on. `Scene::default()` is the lecture's example.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {

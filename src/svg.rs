@@ -20,9 +20,9 @@ use base64::Engine;
 use glam::Vec2;
 use tiny_skia::{Path, PathSegment};
 
-use crate::diagram::{Drawing, Item, Rgba, Shape, background_rgb};
+use crate::diagram::{Drawing, Item, Rgba, Shape};
 use crate::scene::{Background, Scene, ShadingMode};
-use crate::{Error, Shader, output, triangulate};
+use crate::{Error, Shader, output};
 
 /// A number as SVG text: at most three decimals, without trailing zeros.
 fn num(v: f32) -> String {
@@ -60,8 +60,8 @@ fn header(width: u32, height: u32, dpi: f32, background: Background) -> String {
         inches(width),
         inches(height)
     );
-    if let Background::Colour(c) = background {
-        let fill = hex(background_rgb(c));
+    if let Some(rgb) = background.rgb8() {
+        let fill = hex(rgb);
         let _ = writeln!(
             out,
             "<rect width=\"{width}\" height=\"{height}\" fill=\"{fill}\"/>"
@@ -198,7 +198,8 @@ pub fn render(scene: &Scene) -> Result<String, Error> {
     let shader = Shader::new(scene);
     let colours = crate::raster::flat_colours(mesh, &shaded.face_normals, &shader);
     let mut out = header(scene.size, scene.size, scene.dpi, scene.background);
-    let outline: Vec<String> = silhouette_loop(mesh)
+    let outline: Vec<String> = mesh
+        .silhouette_loop()
         .into_iter()
         .map(|v| {
             let p = camera.project(mesh.positions[v as usize]);
@@ -229,25 +230,6 @@ pub fn render(scene: &Scene) -> Result<String, Error> {
     }
     out += "</g>\n</svg>\n";
     Ok(out)
-}
-
-/// The silhouette's vertices in order around the outline.
-fn silhouette_loop(mesh: &triangulate::Mesh) -> Vec<u32> {
-    let next: std::collections::HashMap<u32, u32> = mesh
-        .silhouette
-        .iter()
-        .map(|e| (e.vertices[0], e.vertices[1]))
-        .collect();
-    let Some(first) = mesh.silhouette.first().map(|e| e.vertices[0]) else {
-        return Vec::new();
-    };
-    let mut loop_ = vec![first];
-    let mut at = next.get(&first).copied();
-    while let Some(v) = at.filter(|&v| v != first && loop_.len() <= mesh.silhouette.len()) {
-        loop_.push(v);
-        at = next.get(&v).copied();
-    }
-    loop_
 }
 
 #[cfg(test)]

@@ -64,6 +64,27 @@ impl Mesh {
         total / (3 * self.num_triangles()).max(1) as f32
     }
 
+    /// The silhouette's vertices in order around the outline, from the first edge's start; it
+    /// stops where the loop closes (or, on a broken mesh, where it breaks off or has taken as
+    /// many steps as there are edges).
+    pub fn silhouette_loop(&self) -> Vec<u32> {
+        let next: HashMap<u32, u32> = self
+            .silhouette
+            .iter()
+            .map(|e| (e.vertices[0], e.vertices[1]))
+            .collect();
+        let Some(first) = self.silhouette.first().map(|e| e.vertices[0]) else {
+            return Vec::new();
+        };
+        let mut outline = vec![first];
+        let mut at = next.get(&first).copied();
+        while let Some(v) = at.filter(|&v| v != first && outline.len() <= self.silhouette.len()) {
+            outline.push(v);
+            at = next.get(&v).copied();
+        }
+        outline
+    }
+
     /// Checks the mesh invariants; returns what is broken.
     pub fn sanity_check(&self) -> Result<(), String> {
         let n = self.positions.len() as u32;

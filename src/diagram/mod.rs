@@ -254,8 +254,7 @@ impl Drawing {
         let mut pixmap = Pixmap::new(self.width, self.height).ok_or_else(|| {
             Error::invalid("size", self.height, "the image could not be allocated")
         })?;
-        if let Background::Colour(c) = self.background {
-            let [r, g, b] = background_rgb(c);
+        if let Some([r, g, b]) = self.background.rgb8() {
             pixmap.fill(tiny_skia::Color::from_rgba8(r, g, b, 255));
         }
         for item in &self.items {
@@ -263,14 +262,6 @@ impl Drawing {
         }
         Ok(pixmap)
     }
-}
-
-/// An opaque background colour as 8-bit values, rounded as the renderer's compositing does.
-pub fn background_rgb(c: glam::Vec3) -> [u8; 3] {
-    (255.0 * c.clamp(glam::Vec3::ZERO, glam::Vec3::ONE))
-        .round()
-        .to_array()
-        .map(|v| v as u8)
 }
 
 /// Formats a factor as the lecture prints it: two decimals, with −0.00 shown as 0.00.

@@ -121,13 +121,14 @@ fn stroke_twice(pixmap: &mut Pixmap, path: &tiny_skia::Path, width: f32, ink: Co
 }
 
 fn wireframe(pixmap: &mut Pixmap, camera: Camera, mesh: &Mesh, width: f32) {
+    let silhouette: std::collections::HashSet<[u32; 2]> =
+        mesh.silhouette.iter().map(|e| e.vertices).collect();
     let mut builder = PathBuilder::new();
     for tri in &mesh.triangles {
         for k in 0..3 {
             let (a, b) = (tri[k], tri[(k + 1) % 3]);
             // Each interior edge appears in two triangles, once in each direction: draw it once.
-            let on_silhouette = mesh.silhouette.iter().any(|e| e.vertices == [a, b]);
-            if a < b || on_silhouette {
+            if a < b || silhouette.contains(&[a, b]) {
                 let (p, q) = (
                     camera.project(mesh.positions[a as usize]),
                     camera.project(mesh.positions[b as usize]),
@@ -150,13 +151,6 @@ fn normal_arrows(
     width: f32,
 ) {
     let m = &mesh.mesh;
-    let computed;
-    let vertex_normals = if mesh.vertex_normals.is_empty() {
-        computed = normals::vertex_normals(m, &mesh.face_normals);
-        &computed
-    } else {
-        &mesh.vertex_normals
-    };
     // Long enough to see, short enough not to reach the neighbouring arrow's base.
     let length = m.mean_edge_length().min(0.1);
     let arrows: Vec<(Vec3, Vec3)> = match kind {
@@ -166,11 +160,16 @@ fn normal_arrows(
                 ((a + b + c) / 3.0, mesh.face_normals[t])
             })
             .collect(),
+        // Flat and analytic frames keep no vertex normals: average them here.
+        NormalKind::Vertex if mesh.vertex_normals.is_empty() => {
+            let averaged = normals::vertex_normals(m, &mesh.face_normals);
+            m.positions.iter().copied().zip(averaged).collect()
+        }
         NormalKind::Vertex => m
             .positions
             .iter()
             .copied()
-            .zip(vertex_normals.iter().copied())
+            .zip(mesh.vertex_normals.iter().copied())
             .collect(),
     };
     for (base, normal) in arrows {

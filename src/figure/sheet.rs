@@ -129,8 +129,7 @@ impl Figure {
             .first()
             .map(|p| p.scene.background)
             .unwrap_or_default();
-        if let Background::Colour(c) = background {
-            let [r, g, b] = (255.0 * c).round().to_array().map(|v| v as u8);
+        if let Some([r, g, b]) = background.rgb8() {
             sheet.fill(Color::from_rgba8(r, g, b, 255));
         }
         let paint = PixmapPaint {

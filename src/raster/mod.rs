@@ -239,22 +239,17 @@ pub fn draw_phong(
 
 /// Anti-aliased coverage of the mesh's outline, the polygon of its silhouette edges.
 pub fn silhouette_mask(camera: Camera, mesh: &Mesh) -> Result<Mask, Error> {
-    let next: std::collections::HashMap<u32, u32> = mesh
-        .silhouette
-        .iter()
-        .map(|e| (e.vertices[0], e.vertices[1]))
-        .collect();
-    let first = mesh.silhouette.first().map(|e| e.vertices[0]).unwrap_or(0);
     let mut builder = PathBuilder::new();
-    let start = camera.project(mesh.positions[first as usize]);
-    builder.move_to(start.x, start.y);
-    let mut at = next.get(&first).copied();
-    while let Some(v) = at.filter(|&v| v != first) {
-        let p = camera.project(mesh.positions[v as usize]);
-        builder.line_to(p.x, p.y);
-        at = next.get(&v).copied();
+    let outline = mesh.silhouette_loop();
+    if let Some((first, rest)) = outline.split_first() {
+        let start = camera.project(mesh.positions[*first as usize]);
+        builder.move_to(start.x, start.y);
+        for &v in rest {
+            let p = camera.project(mesh.positions[v as usize]);
+            builder.line_to(p.x, p.y);
+        }
+        builder.close();
     }
-    builder.close();
     mask_of(camera, builder)
 }
 
@@ -278,14 +273,8 @@ fn mask_of(camera: Camera, builder: PathBuilder) -> Result<Mask, Error> {
 /// Puts the opaque shaded colours over the background through the silhouette's coverage, in
 /// place: out = background·(1 − coverage) + colour·coverage (premultiplied for transparency).
 pub fn composite(pixmap: &mut Pixmap, mask: &Mask, background: Background) {
-    let bg = match background {
-        Background::Colour(c) => (255.0 * c.clamp(Vec3::ZERO, Vec3::ONE))
-            .round()
-            .to_array()
-            .map(|v| v as u32),
-        Background::Transparent => [0; 3],
-    };
-    let opaque = matches!(background, Background::Colour(_));
+    let bg = background.rgb8().unwrap_or_default().map(u32::from);
+    let opaque = background.rgb8().is_some();
     let row_bytes = 4 * pixmap.width() as usize;
     pixmap
         .data_mut()

@@ -24,9 +24,6 @@ use crate::{Error, Frame, Scene, ShadingMode, render_frame};
 /// The modes a trade-off compares (analytic is the reference).
 pub const MODES: [ShadingMode; 3] = [ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong];
 
-/// The default ladder of `--vertices`: each step halves the edge length.
-pub const DEFAULT_LADDER: [u32; 6] = [25, 100, 400, 1600, 6400, 25600];
-
 /// The analytic specular term (its largest channel) above which a pixel is in the highlight.
 pub const HIGHLIGHT_THRESHOLD: f32 = 0.1;
 
