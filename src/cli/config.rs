@@ -5,17 +5,14 @@ use clap::ValueEnum;
 use clap::parser::ValueSource;
 use phong_figures::figure::{Layout, NormalKind, Overlays, PanelSize, SweepParam, sweep};
 use phong_figures::object::Object;
-use phong_figures::shading::ToneMap;
 use phong_figures::shading::blinn::SpecularModel;
 use phong_figures::shading::lights::Light;
 use phong_figures::shading::sun;
 use phong_figures::transform::NormalTransform;
 use phong_figures::{Background, Error, Scene, ShadingMode};
 
-use super::figure_args::{LayoutArgs, OverlayArgs, RunArgs};
-use super::scene_args::{
-    MeshArg, Normals, ObjectKind, Png, SceneArgs, Specular, TerrainArg, object_of,
-};
+use super::figure_args::{LayoutArgs, Normals as OverlayNormals, OverlayArgs, RunArgs};
+use super::scene_args::{Normals, Png, SceneArgs, Shading, Specular, Tone, object_of};
 use super::scene_file::{Loaded, OneOrMany, TripleOr, narrow3};
 
 /// Everything a figure subcommand needs, merged and ready.
@@ -92,210 +89,78 @@ impl Config {
         let mut scene = a.to_scene();
         let mut shadings = a.shadings();
         let mut shininess = a.shininess_values();
+        // A file key counts only where its flag was not given on the command line.
         macro_rules! take {
-            ($id:literal, $key:ident, $apply:expr) => {
+            ($id:literal, $key:ident, $v:ident => $apply:expr) => {
                 if !on_cli($id) {
-                    if let Some(v) = keys.$key.clone() {
-                        #[allow(clippy::redundant_closure_call)]
-                        ($apply)(v)?;
+                    if let Some($v) = keys.$key.clone() {
+                        $apply;
                     }
                 }
             };
         }
-        take!(
-            "shading",
-            shading,
-            |v: OneOrMany<String>| -> Result<(), Error> {
-                shadings = v
-                    .to_vec()
-                    .iter()
-                    .map(|name| {
-                        mode_named(name).ok_or_else(|| {
-                            bad(
-                                "shading",
-                                format!("'{name}' is not one of flat, gouraud, phong, analytic"),
-                            )
-                        })
-                    })
-                    .collect::<Result<_, _>>()?;
-                Ok(())
-            }
-        );
+        take!("shading", shading, v => shadings = words::<Shading, _>("shading", &v, &bad)?);
         scene.shading = shadings.first().copied().unwrap_or_default();
-        take!("size", size, |v| -> Result<(), Error> {
-            scene.size = v;
-            Ok(())
+        take!("size", size, v => scene.size = v);
+        take!("vertices", vertices, v => scene.vertices = v);
+        take!("light_dir", light_dir, v => scene.light.direction = narrow3(v));
+        take!("light_colour", light_colour, v => scene.light.colour = narrow3(v));
+        take!("colour", colour, v => scene.material.colour = narrow3(v));
+        take!("ambient", ambient, v => scene.material.ambient = v as f32);
+        take!("diffuse", diffuse, v => scene.material.diffuse = v as f32);
+        take!("specular", specular, v => scene.material.specular = v as f32);
+        take!("shininess", shininess, v => {
+            shininess = v.to_vec().into_iter().map(|s| s as f32).collect();
         });
-        take!("vertices", vertices, |v| -> Result<(), Error> {
-            scene.vertices = v;
-            Ok(())
-        });
-        take!("light_dir", light_dir, |v| -> Result<(), Error> {
-            scene.light.direction = narrow3(v);
-            Ok(())
-        });
-        take!("light_colour", light_colour, |v| -> Result<(), Error> {
-            scene.light.colour = narrow3(v);
-            Ok(())
-        });
-        take!("colour", colour, |v| -> Result<(), Error> {
-            scene.material.colour = narrow3(v);
-            Ok(())
-        });
-        take!("ambient", ambient, |v: f64| -> Result<(), Error> {
-            scene.material.ambient = v as f32;
-            Ok(())
-        });
-        take!("diffuse", diffuse, |v: f64| -> Result<(), Error> {
-            scene.material.diffuse = v as f32;
-            Ok(())
-        });
-        take!("specular", specular, |v: f64| -> Result<(), Error> {
-            scene.material.specular = v as f32;
-            Ok(())
-        });
-        take!(
-            "shininess",
-            shininess,
-            |v: OneOrMany<f64>| -> Result<(), Error> {
-                shininess = v.to_vec().into_iter().map(|s| s as f32).collect();
-                Ok(())
-            }
-        );
         scene.material.shininess = shininess.first().copied().unwrap_or(32.0);
-        take!("viewer", viewer, |v| -> Result<(), Error> {
+        take!("viewer", viewer, v => {
             scene.viewer = match v {
                 TripleOr::Triple(t) => Some(narrow3(t)),
                 TripleOr::Word(w) if w == "infinity" => None,
                 TripleOr::Word(w) => {
-                    return Err(bad(
-                        "viewer",
-                        format!("'{w}' is neither [x, y, z] nor \"infinity\""),
-                    ));
+                    let msg = format!("'{w}' is neither [x, y, z] nor \"infinity\"");
+                    return Err(bad("viewer", msg));
                 }
-            };
-            Ok(())
+            }
         });
-        take!("background", background, |v| -> Result<(), Error> {
+        take!("background", background, v => {
             scene.background = match v {
                 TripleOr::Triple(t) => Background::Colour(narrow3(t)),
                 TripleOr::Word(w) if w == "transparent" => Background::Transparent,
                 TripleOr::Word(w) => {
-                    return Err(bad(
-                        "background",
-                        format!("'{w}' is neither [r, g, b] nor \"transparent\""),
-                    ));
+                    let msg = format!("'{w}' is neither [r, g, b] nor \"transparent\"");
+                    return Err(bad("background", msg));
                 }
-            };
-            Ok(())
+            }
         });
-        take!("dpi", dpi, |v: f64| -> Result<(), Error> {
-            scene.dpi = v as f32;
-            Ok(())
-        });
-        take!("linear", linear, |v| -> Result<(), Error> {
-            scene.linear = v;
-            Ok(())
-        });
-        take!("tone", tone, |v: String| -> Result<(), Error> {
-            scene.tone = match v.as_str() {
-                "clamp" => ToneMap::Clamp,
-                "reinhard" => ToneMap::Reinhard,
-                _ => return Err(bad("tone", format!("'{v}' is not one of clamp, reinhard"))),
-            };
-            Ok(())
-        });
+        take!("dpi", dpi, v => scene.dpi = v as f32);
+        take!("linear", linear, v => scene.linear = v);
+        take!("tone", tone, v => scene.tone = word::<Tone>("tone", &v, &bad)?.into());
         let mut specular_models: Vec<SpecularModel> =
             a.specular_model.iter().map(|&m| m.into()).collect();
-        take!(
-            "specular_model",
-            specular_model,
-            |v: OneOrMany<String>| -> Result<(), Error> {
-                specular_models = v
-                    .to_vec()
-                    .iter()
-                    .map(|name| {
-                        Specular::from_str(name, false)
-                            .map(Into::into)
-                            .map_err(|_| {
-                                bad(
-                                    "specular-model",
-                                    format!("'{name}' is not one of phong, blinn"),
-                                )
-                            })
-                    })
-                    .collect::<Result<_, _>>()?;
-                Ok(())
-            }
-        );
-        scene.specular_model = specular_models.first().copied().unwrap_or_default();
-        take!(
-            "lights",
-            light,
-            |v: OneOrMany<String>| -> Result<(), Error> {
-                scene.lights = v
-                    .to_vec()
-                    .iter()
-                    .map(|text| text.parse::<Light>().map_err(|m| bad("light", m)))
-                    .collect::<Result<_, _>>()?;
-                Ok(())
-            }
-        );
-        take!("area_samples", area_samples, |v| -> Result<(), Error> {
-            scene.area_samples = v;
-            Ok(())
+        take!("specular_model", specular_model, v => {
+            specular_models = words::<Specular, _>("specular-model", &v, &bad)?;
         });
+        scene.specular_model = specular_models.first().copied().unwrap_or_default();
+        take!("lights", light, v => {
+            scene.lights = v
+                .to_vec()
+                .iter()
+                .map(|text| text.parse::<Light>().map_err(|m| bad("light", m)))
+                .collect::<Result<_, _>>()?;
+        });
+        take!("area_samples", area_samples, v => scene.area_samples = v);
         let (mut kind, mut scale, mut terrain, mut seed) =
             (a.object, a.scale, a.terrain, a.terrain_seed);
         let mut normal_transforms: Vec<NormalTransform> =
             a.normal_transform.iter().map(|&n| n.into()).collect();
-        take!("object", object, |v: String| -> Result<(), Error> {
-            kind = ObjectKind::from_str(&v, false).map_err(|_| {
-                bad(
-                    "object",
-                    format!("'{v}' is not one of sphere, ellipsoid, terrain"),
-                )
-            })?;
-            Ok(())
+        take!("object", object, v => kind = word("object", &v, &bad)?);
+        take!("scale", scale, v => scale = narrow3(v));
+        take!("normal_transform", normal_transform, v => {
+            normal_transforms = words::<Normals, _>("normal-transform", &v, &bad)?;
         });
-        take!("scale", scale, |v| -> Result<(), Error> {
-            scale = narrow3(v);
-            Ok(())
-        });
-        take!("normal_transform", normal_transform, |v: OneOrMany<
-            String,
-        >|
-         -> Result<
-            (),
-            Error,
-        > {
-            normal_transforms = v
-                .to_vec()
-                .iter()
-                .map(|name| {
-                    Normals::from_str(name, false).map(Into::into).map_err(|_| {
-                        bad(
-                            "normal-transform",
-                            format!("'{name}' is not one of correct, naive"),
-                        )
-                    })
-                })
-                .collect::<Result<_, _>>()?;
-            Ok(())
-        });
-        take!("terrain", terrain, |v: String| -> Result<(), Error> {
-            terrain = TerrainArg::from_str(&v, false).map_err(|_| {
-                bad(
-                    "terrain",
-                    format!("'{v}' is not one of hills, waves, crater"),
-                )
-            })?;
-            Ok(())
-        });
-        take!("terrain_seed", terrain_seed, |v| -> Result<(), Error> {
-            seed = v;
-            Ok(())
-        });
+        take!("terrain", terrain, v => terrain = word("terrain", &v, &bad)?);
+        take!("terrain_seed", terrain_seed, v => seed = v);
         scene.object = object_of(
             kind,
             scale,
@@ -304,34 +169,14 @@ impl Config {
             seed,
         );
         let mut mesh = a.mesh;
-        take!("mesh", mesh, |v: String| -> Result<(), Error> {
-            mesh = MeshArg::from_str(&v, false)
-                .map_err(|_| bad("mesh", format!("'{v}' is not one of uniform, adaptive")))?;
-            Ok(())
-        });
+        take!("mesh", mesh, v => mesh = word("mesh", &v, &bad)?);
         scene.mesh = mesh.into();
-        take!("elevation", elevation, |v: f64| -> Result<(), Error> {
-            scene.view.elevation = v as f32;
-            Ok(())
-        });
-        take!("azimuth", azimuth, |v: f64| -> Result<(), Error> {
-            scene.view.azimuth = v as f32;
-            Ok(())
-        });
+        take!("elevation", elevation, v => scene.view.elevation = v as f32);
+        take!("azimuth", azimuth, v => scene.view.azimuth = v as f32);
         // The sun: given (flag or file), or the terrain's default light unless a direction was.
         let (mut azimuth, mut altitude) = (a.sun_azimuth, a.sun_altitude);
-        take!("sun_azimuth", sun_azimuth, |v: f64| -> Result<(), Error> {
-            azimuth = Some(v as f32);
-            Ok(())
-        });
-        take!(
-            "sun_altitude",
-            sun_altitude,
-            |v: f64| -> Result<(), Error> {
-                altitude = Some(v as f32);
-                Ok(())
-            }
-        );
+        take!("sun_azimuth", sun_azimuth, v => azimuth = Some(v as f32));
+        take!("sun_altitude", sun_altitude, v => altitude = Some(v as f32));
         let direction_given = on_cli("light_dir") || keys.light_dir.is_some();
         let sun_given = azimuth.is_some() || altitude.is_some();
         if sun_given && direction_given {
@@ -353,63 +198,40 @@ impl Config {
             scene.light.direction = -sun::to_sun(az, alt);
         }
         let mut png = a.png;
-        take!("png", png, |v: String| -> Result<(), Error> {
-            png = Png::from_str(&v, false)
-                .map_err(|_| bad("png", format!("'{v}' is not one of fast, balanced, best")))?;
-            Ok(())
-        });
+        take!("png", png, v => png = word("png", &v, &bad)?);
         let o = flags.overlays;
         let mut overlays = Overlays {
             wireframe: o.wireframe,
             normals: o.normals.map(NormalKind::from),
             light_arrow: o.light_arrow,
         };
-        take!("wireframe", wireframe, |v| -> Result<(), Error> {
-            overlays.wireframe = v;
-            Ok(())
-        });
-        take!("light_arrow", light_arrow, |v| -> Result<(), Error> {
-            overlays.light_arrow = v;
-            Ok(())
-        });
-        take!("normals", normals, |v: String| -> Result<(), Error> {
+        take!("wireframe", wireframe, v => overlays.wireframe = v);
+        take!("light_arrow", light_arrow, v => overlays.light_arrow = v);
+        take!("normals", normals, v => {
+            // "none" is the file's word for no --normals flag.
             overlays.normals = match v.as_str() {
                 "none" => None,
-                "face" => Some(NormalKind::Face),
-                "vertex" => Some(NormalKind::Vertex),
                 _ => {
-                    return Err(bad(
-                        "normals",
-                        format!("'{v}' is not one of none, face, vertex"),
-                    ));
+                    let kind = OverlayNormals::from_str(&v, false).map_err(|_| {
+                        let allowed = names::<OverlayNormals>();
+                        bad("normals", format!("'{v}' is not one of none, {allowed}"))
+                    })?;
+                    Some(kind.into())
                 }
-            };
-            Ok(())
+            }
         });
         let (mut width_cm, mut columns, mut caption_pt) = flags
             .layout
             .map_or((None, 0, 9.0), |l| (l.width_cm, l.columns, l.caption_pt));
-        take!("width_cm", width_cm, |v: f64| -> Result<(), Error> {
-            width_cm = Some(v as f32);
-            Ok(())
-        });
-        take!("columns", columns, |v| -> Result<(), Error> {
-            columns = v;
-            Ok(())
-        });
-        take!("caption_pt", caption_pt, |v: f64| -> Result<(), Error> {
-            caption_pt = v as f32;
-            Ok(())
-        });
+        take!("width_cm", width_cm, v => width_cm = Some(v as f32));
+        take!("columns", columns, v => columns = v);
+        take!("caption_pt", caption_pt, v => caption_pt = v as f32);
         let mut sweep = flags
             .sweep
             .map(parse_sweep)
             .transpose()
             .map_err(|m| Error::invalid("sweep", flags.sweep.unwrap_or(""), m))?;
-        take!("sweep", sweep, |v: String| -> Result<(), Error> {
-            sweep = Some(parse_sweep(&v).map_err(|m| bad("sweep", m))?);
-            Ok(())
-        });
+        take!("sweep", sweep, v => sweep = Some(parse_sweep(&v).map_err(|m| bad("sweep", m))?));
         let shininess_given = on_cli("shininess") || keys.shininess.is_some();
         let config = Config {
             scene,
@@ -513,6 +335,71 @@ impl Config {
     }
 }
 
-fn mode_named(name: &str) -> Option<ShadingMode> {
-    ShadingMode::ALL.into_iter().find(|m| m.name() == name)
+/// `E`'s words as clap lists them (`flat, gouraud, phong, analytic`).
+fn names<E: ValueEnum>() -> String {
+    let names: Vec<String> = E::value_variants()
+        .iter()
+        .filter_map(E::to_possible_value)
+        .map(|p| p.get_name().to_string())
+        .collect();
+    names.join(", ")
+}
+
+/// A scene-file word read as the flag's value, or `bad(key, "'v' is not one of …")`.
+fn word<E: ValueEnum>(
+    key: &str,
+    v: &str,
+    bad: &impl Fn(&str, String) -> Error,
+) -> Result<E, Error> {
+    E::from_str(v, false).map_err(|_| bad(key, format!("'{v}' is not one of {}", names::<E>())))
+}
+
+/// A scene-file word or list of words, each read as [`word`] and converted.
+fn words<E: ValueEnum, T: From<E>>(
+    key: &str,
+    v: &OneOrMany<String>,
+    bad: &impl Fn(&str, String) -> Error,
+) -> Result<Vec<T>, Error> {
+    v.to_vec()
+        .iter()
+        .map(|name| word::<E>(key, name, bad).map(T::from))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cli::scene_args::{MeshArg, ObjectKind, TerrainArg};
+
+    /// The scene-file errors list each flag's words in this order; a reordered or renamed
+    /// variant would change a message.
+    #[test]
+    fn word_lists_are_the_flags_values_in_order() {
+        assert_eq!(names::<Shading>(), "flat, gouraud, phong, analytic");
+        assert_eq!(names::<Tone>(), "clamp, reinhard");
+        assert_eq!(names::<Specular>(), "phong, blinn");
+        assert_eq!(names::<ObjectKind>(), "sphere, ellipsoid, terrain");
+        assert_eq!(names::<Normals>(), "correct, naive");
+        assert_eq!(names::<TerrainArg>(), "hills, waves, crater");
+        assert_eq!(names::<MeshArg>(), "uniform, adaptive");
+        assert_eq!(names::<Png>(), "fast, balanced, best");
+        assert_eq!(names::<OverlayNormals>(), "face, vertex");
+    }
+
+    #[test]
+    fn a_word_outside_the_list_is_refused_by_name() {
+        let bad = |key: &str, msg: String| Error::invalid("scene", key, msg);
+        assert_eq!(
+            word::<Tone>("tone", "reinhard", &bad).ok(),
+            Some(Tone::Reinhard)
+        );
+        let err = word::<Tone>("tone", "Clamp", &bad).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            Error::invalid("scene", "tone", "'Clamp' is not one of clamp, reinhard").to_string()
+        );
+        let list = OneOrMany::Many(vec!["flat".to_string(), "phong".to_string()]);
+        let modes: Vec<ShadingMode> = words::<Shading, _>("shading", &list, &bad).unwrap();
+        assert_eq!(modes, [ShadingMode::Flat, ShadingMode::Phong]);
+    }
 }
