@@ -4,10 +4,10 @@ use clap::ValueEnum;
 use phong_figures::Background;
 use phong_figures::figure::NormalKind;
 use phong_figures::object::Object;
-use phong_figures::shading::ToneMap;
 use phong_figures::transform::NormalTransform;
 
 use super::config::Config;
+use super::scene_args::{Normals, Png};
 use super::scene_file::{OneOrMany, SceneFile, TripleOr, widen, widen3};
 
 impl Config {
@@ -39,20 +39,8 @@ impl Config {
             }),
             dpi: Some(widen(s.dpi)),
             linear: Some(s.linear),
-            tone: Some(
-                match s.tone {
-                    ToneMap::Clamp => "clamp",
-                    ToneMap::Reinhard => "reinhard",
-                }
-                .to_string(),
-            ),
-            png: Some(
-                self.png
-                    .to_possible_value()
-                    .expect("no skipped variants")
-                    .get_name()
-                    .to_string(),
-            ),
+            tone: Some(s.tone.name().to_string()),
+            png: Some(flag_word::<Png, _>(self.png)),
             wireframe: Some(self.overlays.wireframe),
             normals: Some(
                 self.overlays
@@ -88,7 +76,7 @@ impl Config {
                 Object::Ellipsoid { .. } => Some(OneOrMany::from_vec(
                     self.normal_transforms
                         .iter()
-                        .map(|&n| normal_transform_name(n).to_string())
+                        .map(|&n| flag_word::<Normals, NormalTransform>(n))
                         .collect(),
                 )),
                 _ => None,
@@ -111,10 +99,26 @@ impl Config {
     }
 }
 
-/// `--normal-transform`'s word for a method.
-fn normal_transform_name(n: NormalTransform) -> &'static str {
-    match n {
-        NormalTransform::NormalMatrix => "correct",
-        NormalTransform::Naive => "naive",
+/// The flag's word for a value: the name clap gives the `E` variant that converts to it.
+fn flag_word<E: ValueEnum, T: From<E> + PartialEq>(value: T) -> String {
+    E::value_variants()
+        .iter()
+        .find(|e| T::from((*e).clone()) == value)
+        .and_then(E::to_possible_value)
+        .expect("every value has a flag variant")
+        .get_name()
+        .to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn flag_words_are_the_flags_values() {
+        let word = flag_word::<Normals, NormalTransform>;
+        assert_eq!(word(NormalTransform::NormalMatrix), "correct");
+        assert_eq!(word(NormalTransform::Naive), "naive");
+        assert_eq!(flag_word::<Png, _>(Png::Balanced), "balanced");
     }
 }
