@@ -24,12 +24,7 @@ pub struct CompareArgs {
 pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
     let mut config = Config::build(args.figure.flags(None, matches))?;
     // Without --shading (here or in the file), compare the three mesh-based modes.
-    let from_file = config
-        .file
-        .as_ref()
-        .is_some_and(|f| f.keys.shading.is_some());
-    if matches.value_source("shading") != Some(clap::parser::ValueSource::CommandLine) && !from_file
-    {
+    if !config.shading_given {
         use phong_figures::ShadingMode::*;
         config.shadings = vec![Flat, Gouraud, Phong];
     }

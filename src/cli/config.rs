@@ -24,6 +24,8 @@ pub struct Config {
     pub shadings: Vec<ShadingMode>,
     /// Every shininess value given.
     pub shininess: Vec<f32>,
+    /// Whether the shading came from the command line or the file (not the default).
+    pub shading_given: bool,
     /// Whether the shininess came from the command line or the file (not the default).
     pub shininess_given: bool,
     /// Overlays on every panel.
@@ -45,7 +47,31 @@ pub struct Config {
 
     /// The scene file, if one was read.
     pub file: Option<Loaded>,
-    given: Vec<String>,
+    given: CommandLine,
+}
+
+/// The flags given on the command line (not defaulted), by clap id (`light_dir`).
+#[derive(Clone, Debug)]
+struct CommandLine(Vec<String>);
+
+impl CommandLine {
+    fn of(matches: &ArgMatches) -> CommandLine {
+        let ids = matches.ids().map(|id| id.as_str().to_string());
+        CommandLine(
+            ids.filter(|id| matches.value_source(id) == Some(ValueSource::CommandLine))
+                .collect(),
+        )
+    }
+
+    /// Whether the flag with clap id `id` (`light_dir`) was given.
+    fn has(&self, id: &str) -> bool {
+        self.0.iter().any(|g| g == id)
+    }
+
+    /// Whether the flag named `name` as in messages (`light-dir`) was given.
+    fn has_flag(&self, name: &str) -> bool {
+        self.0.iter().any(|g| g.replace('_', "-") == name)
+    }
 }
 
 /// The flags of one subcommand, as parsed.
@@ -74,13 +100,8 @@ impl Config {
     pub fn build(flags: Flags) -> Result<Config, Error> {
         let file = flags.run.scene.as_deref().map(Loaded::read).transpose()?;
         let keys = file.as_ref().map(|f| f.keys.clone()).unwrap_or_default();
-        let given: Vec<String> = flags
-            .matches
-            .ids()
-            .map(|id| id.as_str().to_string())
-            .filter(|id| flags.matches.value_source(id) == Some(ValueSource::CommandLine))
-            .collect();
-        let on_cli = |id: &str| given.iter().any(|g| g == id);
+        let given = CommandLine::of(flags.matches);
+        let on_cli = |id: &str| given.has(id);
         let bad = |key: &str, msg: String| match &file {
             Some(f) => f.error(key, &msg),
             None => Error::invalid("scene", key, msg),
@@ -232,11 +253,13 @@ impl Config {
             .transpose()
             .map_err(|m| Error::invalid("sweep", flags.sweep.unwrap_or(""), m))?;
         take!("sweep", sweep, v => sweep = Some(parse_sweep(&v).map_err(|m| bad("sweep", m))?));
+        let shading_given = on_cli("shading") || keys.shading.is_some();
         let shininess_given = on_cli("shininess") || keys.shininess.is_some();
         let config = Config {
             scene,
             shadings,
             shininess,
+            shading_given,
             shininess_given,
             overlays,
             width_cm,
@@ -260,6 +283,12 @@ impl Config {
         Ok(config)
     }
 
+    /// Whether the flag with clap id `id` (`shininess`, `light_dir`) was given on the command
+    /// line, where it beats the scene file.
+    pub fn on_cli(&self, id: &str) -> bool {
+        self.given.has(id)
+    }
+
     /// Points an invalid value that came from the scene file at its line in that file.
     pub fn blame<T>(&self, result: Result<T, Error>) -> Result<T, Error> {
         match (result, &self.file) {
@@ -270,7 +299,7 @@ impl Config {
                     allowed,
                 }),
                 Some(file),
-            ) if !self.given.iter().any(|g| g.replace('_', "-") == name)
+            ) if !self.given.has_flag(name)
                 && file
                     .text
                     .lines()

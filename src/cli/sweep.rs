@@ -37,9 +37,7 @@ pub fn run(args: &SweepArgs, matches: &ArgMatches) -> Result<(), Error> {
     let mut config = Config::build(args.figure.flags(args.sweep.as_deref(), matches))?;
     config.single(true, false)?;
     // --shininess on the command line beats a shininess sweep read from the scene file.
-    let cli_shininess =
-        matches.value_source("shininess") == Some(clap::parser::ValueSource::CommandLine);
-    if cli_shininess
+    if config.on_cli("shininess")
         && args.sweep.is_none()
         && config
             .sweep
