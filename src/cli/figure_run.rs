@@ -24,7 +24,7 @@ pub fn print_scene(config: &Config, run: &RunArgs, subcommand: &str) -> Result<b
 }
 
 /// Renders every panel of `figure`, with a progress bar on stderr only when it is a terminal.
-pub fn render_panels(figure: &Figure) -> Result<Vec<Pixmap>, Error> {
+fn render_panels(figure: &Figure) -> Result<Vec<Pixmap>, Error> {
     let count = figure.panels.len() as u64;
     let bar = if std::io::stderr().is_terminal() && count > 1 {
         indicatif::ProgressBar::new(count)
@@ -44,11 +44,23 @@ pub fn render_panels(figure: &Figure) -> Result<Vec<Pixmap>, Error> {
 
 /// Renders the figure and writes it to `path`.
 pub fn write_figure(config: &Config, figure: &Figure, path: &Path) -> Result<(), Error> {
+    check(config, figure, path)?;
+    let (_, sheet) = render(figure)?;
+    write_png(config, &sheet, path)
+}
+
+/// What is refused before any rendering: an invalid panel scene (pointed at the scene file where
+/// it came from), then an output `path` that cannot be written.
+pub fn check(config: &Config, figure: &Figure, path: &Path) -> Result<(), Error> {
     config.blame(figure.panel_scenes())?;
-    output::check_writable(path)?;
+    output::check_writable(path)
+}
+
+/// Renders every panel and composes them into the sheet; returns both.
+pub fn render(figure: &Figure) -> Result<(Vec<Pixmap>, Pixmap), Error> {
     let panels = render_panels(figure)?;
     let sheet = figure.compose(&panels)?;
-    write_png(config, &sheet, path)
+    Ok((panels, sheet))
 }
 
 /// Encodes a pixmap at the configured dpi and compression and writes it atomically.

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use clap::{ArgMatches, Args};
 use phong_figures::figure::{SweepParam, sweep};
-use phong_figures::{Error, figure, output};
+use phong_figures::{Error, figure};
 
 use super::config::Config;
 use super::figure_args::FigureArgs;
@@ -70,8 +70,7 @@ pub fn run(args: &SweepArgs, matches: &ArgMatches) -> Result<(), Error> {
         config.layout(values.len()),
         config.overlays,
     );
-    config.blame(plan.panel_scenes())?;
-    output::check_writable(&args.output)?;
+    figure_run::check(&config, &plan, &args.output)?;
     let each: Vec<PathBuf> = match &args.each {
         Some(dir) => {
             let paths: Vec<PathBuf> = values
@@ -86,8 +85,7 @@ pub fn run(args: &SweepArgs, matches: &ArgMatches) -> Result<(), Error> {
         }
         None => Vec::new(),
     };
-    let panels = figure_run::render_panels(&plan)?;
-    let sheet = plan.compose(&panels)?;
+    let (panels, sheet) = figure_run::render(&plan)?;
     for (panel, path) in panels.iter().zip(&each) {
         figure_run::write_png(&config, panel, path)?;
     }
