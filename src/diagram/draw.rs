@@ -120,6 +120,32 @@ impl Clearance {
         None
     }
 
+    /// Places `text` at `size` px near `near`: its ink box at [`Clearance::spot`], or, if nowhere
+    /// is clear, at the first position tried; records the outline's bounds as a box to keep clear
+    /// of and returns the outline. (Tests check the result where it matters.)
+    pub fn place_label(
+        &mut self,
+        text: &str,
+        size: f32,
+        near: Vec2,
+        towards: Vec2,
+        gap: f32,
+    ) -> tiny_skia::Path {
+        let ink = measure(text, size).ink.expect("label is not blank");
+        let half = Vec2::new(0.5 * ink.width(), 0.5 * ink.height());
+        let towards = towards.normalize_or(Vec2::NEG_Y);
+        let rect = self.spot(near, towards, half, gap).unwrap_or_else(|| {
+            let c = near + towards * (half.length() + gap);
+            Rect::from_xywh(c.x - half.x, c.y - half.y, 2.0 * half.x, 2.0 * half.y).unwrap()
+        });
+        // Place the outline so its ink fills `rect`: the pen origin is offset by the ink box.
+        let (x, y) = (rect.left() - ink.left(), rect.top() - ink.top());
+        let outline =
+            text_path(text, size, x, y, Anchor::BaselineLeft).expect("label is not blank");
+        self.boxes.push(outline.bounds());
+        outline
+    }
+
     /// Whether `rect`, grown by `gap` (plus a pixel for the baseline's rounding), is inside the
     /// bounds and touches no segment or box.
     fn is_clear(&self, rect: &Rect, gap: f32) -> bool {
@@ -270,25 +296,13 @@ impl<'a> Canvas<'a> {
 
     /// A label near `near`, ideally in direction `towards` from it, at the first position (out
     /// along `towards`, then turning either way in 15° steps, then further out) where its box
-    /// keeps `gap` pixels clear of every arrow, line and label so far and stays in the panel.
-    /// Tests check the result; if nowhere is clear the label goes to the first position tried.
+    /// keeps 0.18·size pixels clear of every arrow, line and label so far and stays in the panel
+    /// ([`Clearance::place_label`]).
     pub fn label(&mut self, text: &str, size: f32, near: Vec2, towards: Vec2, colour: Rgba) {
-        let m = measure(text, size);
-        let ink = m.ink.expect("label is not blank");
-        let half = Vec2::new(0.5 * ink.width(), 0.5 * ink.height());
-        let gap = 0.18 * size;
-        let towards = towards.normalize_or(Vec2::NEG_Y);
-        let chosen = self.clear.spot(near, towards, half, gap);
-        let rect = chosen.unwrap_or_else(|| {
-            let c = near + towards * (half.length() + gap);
-            Rect::from_xywh(c.x - half.x, c.y - half.y, 2.0 * half.x, 2.0 * half.y).unwrap()
-        });
-        // Place the outline so its ink fills `rect`: the pen origin is offset by the ink box.
-        let (x, y) = (rect.left() - ink.left(), rect.top() - ink.top());
-        let outline =
-            text_path(text, size, x, y, Anchor::BaselineLeft).expect("label is not blank");
+        let outline = self
+            .clear
+            .place_label(text, size, near, towards, 0.18 * size);
         let bounds = outline.bounds();
-        self.clear.boxes.push(bounds);
         self.drawing.labels.push(LabelRecord {
             text: text.into(),
             bounds,

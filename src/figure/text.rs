@@ -112,15 +112,22 @@ pub fn measure(text: &str, size_px: f32) -> TextMetrics {
         .filter_map(glyph_ink)
         .reduce(|a, b| a.join(&b).unwrap_or(a));
     let ink = ink.and_then(|r| r.transform(Transform::from_scale(scale, scale)));
+    TextMetrics {
+        ink,
+        ..box_metrics(face, advance, scale)
+    }
+}
+
+/// The layout box of a line `advance` font units long at `scale` pixels per font unit (no ink).
+fn box_metrics(face: &Face, advance: f32, scale: f32) -> TextMetrics {
     let ascent = f32::from(face.ascender()) * scale;
     let descent = -f32::from(face.descender()) * scale;
-    let (width, height) = (advance * scale, ascent + descent);
     TextMetrics {
-        width,
+        width: advance * scale,
         ascent,
         descent,
-        height,
-        ink,
+        height: ascent + descent,
+        ink: None,
     }
 }
 
@@ -172,9 +179,10 @@ impl OutlineBuilder for Outline {
 pub fn text_path(text: &str, size_px: f32, x: f32, y: f32, anchor: Anchor) -> Option<Path> {
     let face = &*FACE;
     let scale = size_px / f32::from(face.units_per_em());
-    let (ox, oy) = origin(&measure(text, size_px), x, y, anchor);
+    let (glyphs, advance) = layout(face, text);
+    let (ox, oy) = origin(&box_metrics(face, advance, scale), x, y, anchor);
     let mut out = Outline(PathBuilder::new(), 0.0);
-    for (gid, pen) in layout(face, text).0 {
+    for (gid, pen) in glyphs {
         out.1 = pen;
         face.outline_glyph(gid, &mut out);
     }

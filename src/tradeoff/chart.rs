@@ -9,7 +9,7 @@ use crate::ShadingMode;
 use glam::Vec2;
 
 use crate::diagram::draw::{Clearance, grow};
-use crate::figure::text::{Anchor, draw_text, measure, text_path};
+use crate::figure::text::{Anchor, draw_text, text_path};
 
 /// Chart size in pixels: a 16:10 slide panel.
 pub const WIDTH: u32 = 1000;
@@ -321,27 +321,14 @@ pub fn draw(rows: &[Measurement], title: &str) -> Result<Pixmap, Error> {
         );
     }
     for (label, p, towards, colour) in labels {
-        let ink_box = measure(&label, POINT_TEXT).ink.expect("a number has ink");
-        let half = Vec2::new(0.5 * ink_box.width(), 0.5 * ink_box.height());
-        let gap = 3.0;
-        // If nowhere is clear (never seen), the preferred side.
-        let rect = clear.spot(p, towards, half, gap).unwrap_or_else(|| {
-            let c = p + towards.normalize() * (half.length() + 10.0);
-            Rect::from_xywh(c.x - half.x, c.y - half.y, 2.0 * half.x, 2.0 * half.y)
-                .expect("a label box")
-        });
-        // The pen origin so that the ink fills `rect`.
-        let (x, y) = (rect.left() - ink_box.left(), rect.top() - ink_box.top());
-        draw_text(
-            &mut pixmap,
-            &label,
-            POINT_TEXT,
-            x,
-            y,
-            Anchor::BaselineLeft,
-            colour,
+        let outline = clear.place_label(&label, POINT_TEXT, p, towards, 3.0);
+        pixmap.fill_path(
+            &outline,
+            &paint(colour),
+            FillRule::Winding,
+            Transform::identity(),
+            None,
         );
-        clear.boxes.push(rect);
     }
     let note = "labels: mesh vertices";
     draw_text(
