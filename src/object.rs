@@ -108,11 +108,7 @@ pub fn model_mesh(scene: &Scene, shader: &Shader) -> Result<Mesh, Error> {
             adaptive::adaptive_mesh(&SphereMap, scene.vertices, tolerance, interpolation, colour)
         }
         Object::Sphere => triangulate::sphere_mesh(scene.vertices),
-        Object::Ellipsoid { .. } if adaptive => Err(Error::invalid(
-            "mesh",
-            "adaptive",
-            "adaptive meshes are for the sphere and the terrain; use --mesh uniform for the ellipsoid",
-        )),
+        // (Scene::validate refuses an adaptive ellipsoid.)
         Object::Ellipsoid { .. } => triangulate::sphere_mesh(scene.vertices),
         Object::Terrain { preset, seed } => {
             let t = Terrain::new(preset, seed);

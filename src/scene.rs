@@ -290,6 +290,13 @@ impl Scene {
             ));
         }
         self.object.validate()?;
+        if self.mesh == MeshKind::Adaptive && matches!(self.object, Object::Ellipsoid { .. }) {
+            return Err(Error::invalid(
+                "mesh",
+                "adaptive",
+                "adaptive meshes are for the sphere and the terrain; use --mesh uniform for the ellipsoid",
+            ));
+        }
         self.view.validate()?;
         if !self.view.is_top_down() {
             if !matches!(self.object, Object::Terrain { .. }) {
