@@ -1,11 +1,7 @@
 //! The binary: flags, files, errors.
 
-use assert_cmd::Command;
+use crate::support::{phong_figures, refused};
 use std::path::Path;
-
-fn phong_figures() -> Command {
-    Command::cargo_bin("phong-figures").unwrap()
-}
 
 #[test]
 fn render_writes_a_png_with_the_dpi() {
@@ -52,32 +48,6 @@ fn the_same_command_writes_the_same_bytes() {
         std::fs::read(out).unwrap()
     };
     assert_eq!(render_to("a.png"), render_to("b.png"));
-}
-
-fn refused(args: &[&str], flag: &str) {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("figure.png");
-    std::fs::write(&out, b"an older, good figure").unwrap();
-    let assert = phong_figures()
-        .arg("render")
-        .args(args)
-        .arg("-o")
-        .arg(&out)
-        .assert()
-        .code(2);
-    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
-    assert_eq!(
-        stderr.trim_end().lines().count(),
-        1,
-        "{args:?}: not one line: {stderr}"
-    );
-    assert!(
-        stderr.contains(flag),
-        "{args:?}: message does not name {flag}: {stderr}"
-    );
-    // Nothing written, nothing clobbered, no temporary left behind.
-    assert_eq!(std::fs::read(&out).unwrap(), b"an older, good figure");
-    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
 }
 
 #[test]

@@ -1,29 +1,6 @@
 //! The binary's issue-6 flags: lights, specular model, objects, sun, mesh; scene-file keys.
 
-use assert_cmd::Command;
-
-fn phong_figures() -> Command {
-    Command::cargo_bin("phong-figures").unwrap()
-}
-
-fn refused(args: &[&str], flag: &str) {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("figure.png");
-    let assert = phong_figures()
-        .arg("render")
-        .args(args)
-        .arg("-o")
-        .arg(&out)
-        .assert()
-        .code(2);
-    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
-    assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
-    assert!(
-        stderr.contains(flag),
-        "{args:?} does not name {flag}: {stderr}"
-    );
-    assert!(!out.exists(), "{args:?}: something was written");
-}
+use crate::support::{phong_figures, refused};
 
 #[test]
 fn bad_lights_objects_and_suns_are_refused_naming_the_flag() {

@@ -1,7 +1,7 @@
 //! Diagrams: the drawn geometry is the computed geometry, labels stay off the arrows, and the
 //! SVG renders (with resvg) like the PNG.
 
-use assert_cmd::Command;
+use crate::support::phong_figures;
 use glam::{Vec2, Vec3};
 use phong_figures::diagram::draw::{BLUE, VERMILLION, segment_rect_distance};
 use phong_figures::diagram::{self, Drawing, Options, Shape};
@@ -314,10 +314,6 @@ fn svg_renders_match_the_png_renders() {
             assert!(max <= 1, "the embedded raster is the PNG: max {max}");
         }
     }
-}
-
-fn phong_figures() -> Command {
-    Command::cargo_bin("phong-figures").unwrap()
 }
 
 #[test]

@@ -2,14 +2,10 @@
 
 use std::path::{Path, PathBuf};
 
-use assert_cmd::Command;
+use crate::support::phong_figures;
 use image::RgbaImage;
 use phong_figures::figure::{self, Layout, PanelSize, RenderOptions, layout};
 use phong_figures::{Scene, ShadingMode};
-
-fn phong_figures() -> Command {
-    Command::cargo_bin("phong-figures").unwrap()
-}
 
 fn run_ok(args: &[&str]) -> Vec<u8> {
     let out = phong_figures().args(args).assert().success();

@@ -14,4 +14,5 @@ mod oblique;
 mod properties;
 mod raster;
 mod reference;
+mod support;
 mod tradeoff;

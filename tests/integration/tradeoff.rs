@@ -98,7 +98,7 @@ fn the_command_writes_its_csv_and_chart_and_refuses_bad_input() {
     let dir = tempfile::tempdir().unwrap();
     let (csv, plot) = (dir.path().join("t.csv"), dir.path().join("t.png"));
     let run = |extra: &[&str]| {
-        let mut cmd = assert_cmd::Command::cargo_bin("phong-figures").unwrap();
+        let mut cmd = crate::support::phong_figures();
         cmd.args([
             "tradeoff",
             "--size",
@@ -154,7 +154,7 @@ fn a_saved_csv_reads_back_to_the_same_rows_and_replots_without_measuring() {
     let (csv, plot) = (dir.path().join("t.csv"), dir.path().join("t.png"));
     std::fs::write(&csv, tradeoff::to_csv(&rows[..6])).unwrap();
     let replot = |csv: &std::path::Path| {
-        let mut cmd = assert_cmd::Command::cargo_bin("phong-figures").unwrap();
+        let mut cmd = crate::support::phong_figures();
         cmd.args(["tradeoff", "--from-csv", csv.to_str().unwrap()]);
         cmd.args(["--plot", plot.to_str().unwrap()]).assert()
     };

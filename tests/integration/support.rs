@@ -1,0 +1,36 @@
+//! What several test modules share: the binary, and the check that bad input is refused.
+
+use assert_cmd::Command;
+
+/// The `phong-figures` binary built for the tests.
+pub fn phong_figures() -> Command {
+    Command::cargo_bin("phong-figures").unwrap()
+}
+
+/// `render ARGS -o FILE` over an existing file exits 2 with one line naming `flag`, and leaves
+/// the file as it was and no temporary beside it.
+pub fn refused(args: &[&str], flag: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("figure.png");
+    std::fs::write(&out, b"an older, good figure").unwrap();
+    let assert = phong_figures()
+        .arg("render")
+        .args(args)
+        .arg("-o")
+        .arg(&out)
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert_eq!(
+        stderr.trim_end().lines().count(),
+        1,
+        "{args:?}: not one line: {stderr}"
+    );
+    assert!(
+        stderr.contains(flag),
+        "{args:?}: message does not name {flag}: {stderr}"
+    );
+    // Nothing written, nothing clobbered, no temporary left behind.
+    assert_eq!(std::fs::read(&out).unwrap(), b"an older, good figure");
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+}
