@@ -9,7 +9,9 @@ use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use phong_figures::output::{PngCompression, encode_png};
 use phong_figures::raster;
-use phong_figures::{Scene, Shader, ShadingMode, normals, render, tradeoff, triangulate};
+use phong_figures::{
+    Scene, Shader, ShadingMode, normals, render, render_frame, tradeoff, triangulate,
+};
 
 /// A pool of one thread: the passes' parallel loops run on it sequentially.
 fn one_thread() -> rayon::ThreadPool {
@@ -213,6 +215,62 @@ fn tradeoff_frames(c: &mut Criterion) {
     group.finish();
 }
 
+/// The oblique terrain view (hills at elevation 30, 512 px, one thread): its shading stage alone
+/// (`Frame::times.shade`: view regions, depth pass, outline and composite; wall time), and whole
+/// frames in process CPU time (see [`oblique_cpu_time`]).
+fn oblique_stages(c: &mut Criterion) {
+    let mut group = c.benchmark_group("oblique-shade-stage/512");
+    for shading in [
+        ShadingMode::Gouraud,
+        ShadingMode::Phong,
+        ShadingMode::Analytic,
+    ] {
+        let scene = oblique_scene(shading);
+        let pool = one_thread();
+        group.bench_function(shading.name(), |b| {
+            b.iter_custom(|iterations| {
+                (0..iterations)
+                    .map(|_| pool.install(|| render_frame(&scene).unwrap().times.shade))
+                    .sum()
+            })
+        });
+    }
+    group.finish();
+}
+
+/// Whole oblique frames (mesh, depth pass, composite) on one thread, in process CPU time.
+fn oblique_cpu_time(c: &mut Criterion<CpuTime>) {
+    let mut group = c.benchmark_group("oblique-cpu-time/512");
+    for shading in [
+        ShadingMode::Gouraud,
+        ShadingMode::Phong,
+        ShadingMode::Analytic,
+    ] {
+        let scene = oblique_scene(shading);
+        let pool = one_thread();
+        group.bench_function(shading.name(), |b| {
+            b.iter(|| pool.install(|| render_frame(black_box(&scene)).unwrap()))
+        });
+    }
+    group.finish();
+}
+
+/// The CLI's default hills terrain (seed 1) seen from elevation 30 at 512 px, 6,400 vertices.
+fn oblique_scene(shading: ShadingMode) -> Scene {
+    let mut scene = Scene {
+        size: 512,
+        vertices: 6400,
+        shading,
+        object: phong_figures::object::Object::Terrain {
+            preset: phong_figures::geometry::terrain::TerrainPreset::Hills,
+            seed: 1,
+        },
+        ..Scene::default()
+    };
+    scene.view.elevation = 30.0;
+    scene
+}
+
 fn config() -> Criterion {
     Criterion::default()
         .sample_size(20)
@@ -220,10 +278,10 @@ fn config() -> Criterion {
         .measurement_time(Duration::from_secs(2))
 }
 
-criterion_group! { name = stages; config = config(); targets = mesh_stages, raster_stages, encode_and_render, tradeoff_frames }
+criterion_group! { name = stages; config = config(); targets = mesh_stages, raster_stages, encode_and_render, tradeoff_frames, oblique_stages }
 criterion_group! {
     name = cpu_time;
     config = config().with_measurement(CpuTime(WallTime));
-    targets = raster_cpu_time
+    targets = raster_cpu_time, oblique_cpu_time
 }
 criterion_main!(stages, cpu_time);
