@@ -175,7 +175,7 @@ pub fn exact_surface(object: &Object, terrain: Option<&Terrain>, xy: Vec2) -> (V
         (Object::Ellipsoid { scale, .. }, _) => exact_ellipsoid(fitted(*scale), xy),
         (Object::Terrain { .. }, Some(t)) => {
             let p = xy.clamp(Vec2::NEG_ONE, Vec2::ONE).as_dvec2();
-            (t.point(p), t.normal(p))
+            t.surface(p)
         }
         _ => {
             let n = crate::shading::analytic_sphere_normal(xy);

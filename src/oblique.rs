@@ -144,8 +144,8 @@ impl PixelProgram for ExactTerrain<'_> {
     fn colour(&self, planes: &Planes<3>, i: u32, j: u32) -> Vec3 {
         let p = self.seen.colour(planes, i, j).truncate().as_dvec2();
         let p = p.clamp(DVec2::NEG_ONE, DVec2::ONE);
-        self.shader
-            .shade(self.terrain.point(p), self.terrain.normal(p))
+        let (point, normal) = self.terrain.surface(p);
+        self.shader.shade(point, normal)
     }
     fn pixel(&self, planes: &Planes<3>, i: u32, j: u32) -> [u8; 3] {
         self.shader.encode(self.colour(planes, i, j))

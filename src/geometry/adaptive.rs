@@ -41,6 +41,11 @@ pub trait MapSurface {
     fn lift(&self, map: DVec2) -> Vec3;
     /// The exact unit normal at map point `map`.
     fn normal(&self, map: DVec2) -> Vec3;
+    /// ([`lift`](MapSurface::lift)(map), [`normal`](MapSurface::normal)(map)); a surface may
+    /// compute the pair faster, with the same bits.
+    fn surface(&self, map: DVec2) -> (Vec3, Vec3) {
+        (self.lift(map), self.normal(map))
+    }
     /// About `vertices` uniform samples of the map, covering its outline.
     fn uniform_samples(&self, vertices: u32) -> Vec<DVec2>;
     /// The point of the exact outline halfway between outline points `a` and `b`.
@@ -62,6 +67,11 @@ impl MapSurface for SphereMap {
     }
     fn normal(&self, map: DVec2) -> Vec3 {
         sphere::normal(sphere::lift_from_map(map))
+    }
+    /// The lift once for both.
+    fn surface(&self, map: DVec2) -> (Vec3, Vec3) {
+        let point = sphere::lift_from_map(map);
+        (point, sphere::normal(point))
     }
     fn uniform_samples(&self, vertices: u32) -> Vec<DVec2> {
         sphere::hemisphere_samples(vertices)
@@ -90,6 +100,10 @@ impl MapSurface for Terrain {
     }
     fn normal(&self, map: DVec2) -> Vec3 {
         Terrain::normal(self, map)
+    }
+    /// Each Gaussian (or sine) once for both ([`Terrain::surface`]).
+    fn surface(&self, map: DVec2) -> (Vec3, Vec3) {
+        Terrain::surface(self, map)
     }
     fn uniform_samples(&self, vertices: u32) -> Vec<DVec2> {
         terrain::grid_samples(vertices)
@@ -143,7 +157,7 @@ pub fn adaptive_samples(
     colour: impl Fn(Vec3, Vec3) -> Vec3,
 ) -> Vec<DVec2> {
     let exact = |map: DVec2| {
-        let (position, normal) = (surface.lift(map), surface.normal(map));
+        let (position, normal) = surface.surface(map);
         Vertex {
             position,
             normal,
@@ -301,7 +315,7 @@ impl<S: MapSurface, C: Fn(Vec3, Vec3) -> Vec3> Sampler<'_, S, C> {
             }
         };
         let map = self.surface.map_at_image(flat.truncate().as_dvec2());
-        let (position, normal) = (self.surface.lift(map), self.surface.normal(map));
+        let (position, normal) = self.surface.surface(map);
         let d = ((self.colour)(position, normal) - drawn)
             .abs()
             .max_element();

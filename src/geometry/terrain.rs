@@ -183,6 +183,51 @@ impl Terrain {
     pub fn point(&self, p: DVec2) -> Vec3 {
         Vec3::new(p.x as f32, p.y as f32, self.height(p) as f32)
     }
+
+    /// ([`point`](Terrain::point)(p), [`normal`](Terrain::normal)(p)), bit for bit, with each
+    /// exponential (or sine) that h and its gradient share evaluated once: the analytic mode
+    /// needs both at every pixel.
+    pub fn surface(&self, p: DVec2) -> (Vec3, Vec3) {
+        let (height, gradient) = self.height_and_gradient(p);
+        let point = Vec3::new(p.x as f32, p.y as f32, height as f32);
+        let normal = glam::DVec3::new(-gradient.x, -gradient.y, 1.0).normalize();
+        (point, normal.as_vec3())
+    }
+
+    /// ([`height`](Terrain::height)(p), [`gradient`](Terrain::gradient)(p)): the same terms,
+    /// summed in the same order from the same starting values (−0 for `f64`'s `Sum`, +0 for
+    /// `DVec2`'s), so the same bits.
+    fn height_and_gradient(&self, p: DVec2) -> (f64, DVec2) {
+        match self.preset {
+            TerrainPreset::Hills => {
+                let (mut height, mut gradient) = (-0.0, DVec2::ZERO);
+                for hill in &self.hills {
+                    let d = p - hill.centre;
+                    let g = gaussian(d, hill.sigma);
+                    height += hill.height * g;
+                    gradient += -hill.height * g / (hill.sigma * hill.sigma) * d;
+                }
+                (height, gradient)
+            }
+            TerrainPreset::Waves => {
+                let (sx, cx) = (WAVE_K * p.x).sin_cos();
+                let (sy, cy) = (WAVE_K * p.y).sin_cos();
+                (
+                    WAVE_AMPLITUDE * sx * sy,
+                    WAVE_AMPLITUDE * WAVE_K * DVec2::new(cx * sy, sx * cy),
+                )
+            }
+            TerrainPreset::Crater => {
+                let r2 = p.length_squared();
+                let t = (r2 - CRATER_RIM_R2) / CRATER_RIM_WIDTH;
+                let (rim, bowl) = (CRATER_RIM * (-t * t).exp(), (-r2 / CRATER_BOWL_S2).exp());
+                let height = rim - CRATER_DEPTH * bowl;
+                let slope =
+                    rim * (-2.0 * t / CRATER_RIM_WIDTH) + CRATER_DEPTH / CRATER_BOWL_S2 * bowl;
+                (height, 2.0 * slope * p)
+            }
+        }
+    }
 }
 
 /// exp(−|d|²/(2σ²)).
@@ -301,6 +346,50 @@ mod tests {
                     n.dot(tx).abs() < 2e-3 && n.dot(ty).abs() < 2e-3,
                     "{preset} {p}"
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn surface_is_point_and_normal_bit_for_bit() {
+        // A dense grid over the square and a little beyond, the corners and centre, and points
+        // far enough from every hill that the Gaussians underflow to 0.
+        let mut points: Vec<DVec2> = (0..=200)
+            .flat_map(|j| (0..=200).map(move |i| DVec2::new(i as f64, j as f64) / 90.0 - 1.1))
+            .collect();
+        points.extend([
+            DVec2::ZERO,
+            DVec2::ONE,
+            DVec2::NEG_ONE,
+            DVec2::new(40.0, -40.0),
+        ]);
+        let mut terrains: Vec<Terrain> = [0, 1, 7, 42]
+            .into_iter()
+            .flat_map(|seed| TerrainPreset::ALL.map(|preset| Terrain::new(preset, seed)))
+            .collect();
+        terrains.push(Terrain {
+            hills: Vec::new(),
+            ..Terrain::new(TerrainPreset::Hills, 0)
+        });
+        for terrain in &terrains {
+            for &p in &points {
+                let (point, normal) = terrain.surface(p);
+                let (want_point, want_normal) = (terrain.point(p), terrain.normal(p));
+                // Bits, so that −0 and +0 differ and NaN would fail.
+                assert_eq!(
+                    (
+                        point.to_array().map(f32::to_bits),
+                        normal.to_array().map(f32::to_bits)
+                    ),
+                    (
+                        want_point.to_array().map(f32::to_bits),
+                        want_normal.to_array().map(f32::to_bits)
+                    ),
+                    "{} seed {} at {p}",
+                    terrain.preset,
+                    terrain.seed
+                );
+                assert!(point == want_point && normal == want_normal);
             }
         }
     }
