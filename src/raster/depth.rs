@@ -30,74 +30,8 @@ fn depth_plane(region: &Region, depth: &[f32]) -> Option<Planes<1>> {
     Planes::new(region.corners, region.carriers.map(|v| [depth[v as usize]]))
 }
 
-/// No region covers the pixel (see [`Nearest::winner`]).
-const NONE: u32 = u32::MAX;
-
-/// The outcome of the depth test over some rows: which region is nearest at each pixel, with
-/// the setups of the regions, so each pixel is shaded once, after every region has been tested,
-/// and never for a region drawn over later.
-struct Nearest<S> {
-    /// The setups of the regions that took part, in region order.
-    setups: Vec<S>,
-    /// Per pixel of the rows (row-major from the first row): the index in `setups` of the
-    /// nearest region, [`NONE`] where none covers the pixel.
-    winner: Vec<u32>,
-}
-
-impl<S> Nearest<S> {
-    /// The depth test of `regions`, in their order, over the pixels of `rows` (`width` pixels
-    /// each) at the pixel centres: a region takes a pixel only where it is strictly nearer than
-    /// every region before it (so the first of two equal depths keeps it). Regions without a
-    /// depth plane or a setup take no part.
-    fn of<'a, P: PixelProgram<Setup = S>>(
-        regions: impl Iterator<Item = &'a Region>,
-        depth: &[f32],
-        program: &P,
-        width: u32,
-        rows: std::ops::Range<u32>,
-    ) -> Self {
-        let first = rows.start;
-        let pixels = (width * rows.len() as u32) as usize;
-        let mut nearest = vec![f32::NEG_INFINITY; pixels];
-        let mut winner = vec![NONE; pixels];
-        let mut setups = Vec::new();
-        for region in regions {
-            let (Some(plane), Some(setup)) = (depth_plane(region, depth), program.setup(region))
-            else {
-                continue;
-            };
-            let index = setups.len() as u32;
-            setups.push(setup);
-            covered_pixels(region.corners, width, rows.clone(), |i, j| {
-                let at = ((j - first) * width + i) as usize;
-                let z = plane.at(centre(i, j))[0];
-                if z > nearest[at] {
-                    nearest[at] = z;
-                    winner[at] = index;
-                }
-            });
-        }
-        Nearest { setups, winner }
-    }
-
-    /// Calls `visit(setup, i, j, at)` for each pixel some region won, row by row: its winner's
-    /// setup, its column and row in the whole image, and its index in the rows.
-    fn for_each_won(&self, width: u32, first_row: u32, mut visit: impl FnMut(&S, u32, u32, usize)) {
-        for (row, winners) in self.winner.chunks_exact(width as usize).enumerate() {
-            let j = first_row + row as u32;
-            for (i, &w) in winners.iter().enumerate() {
-                if w != NONE {
-                    let at = row * width as usize + i;
-                    visit(&self.setups[w as usize], i as u32, j, at);
-                }
-            }
-        }
-    }
-}
-
-/// Fills the regions with a mode's colours where each is the nearest: a depth buffer per band of
-/// rows, in parallel. Each band finds its winners first and then shades each pixel once, with
-/// its winner's setup. `depth`: one view-space z per mesh vertex, larger nearer.
+/// Fills the regions with a mode's colours where each is the nearest so far: a depth buffer per
+/// band of rows, in parallel. `depth`: one view-space z per mesh vertex, larger nearer.
 pub fn draw_depth<P: PixelProgram>(
     pixmap: &mut Pixmap,
     regions: &[Region],
@@ -107,13 +41,25 @@ pub fn draw_depth<P: PixelProgram>(
     let bins = bin_by_band(regions, pixmap.height(), BAND_ROWS);
     let width = pixmap.width();
     for_each_band(pixmap, BAND_ROWS, |band, target| {
-        let banded = bins[band].iter().map(|&index| &regions[index as usize]);
-        let nearest = Nearest::of(banded, depth, program, width, target.rows.clone());
-        let data = &mut *target.data;
-        nearest.for_each_won(width, target.rows.start, |setup, i, j, at| {
-            let [r, g, b] = program.pixel(setup, i, j);
-            data[4 * at..4 * at + 4].copy_from_slice(&[r, g, b, 255]);
-        });
+        let first = target.rows.start;
+        let mut nearest = vec![f32::NEG_INFINITY; (width * target.rows.len() as u32) as usize];
+        for &index in &bins[band] {
+            let region = &regions[index as usize];
+            let (Some(plane), Some(setup)) = (depth_plane(region, depth), program.setup(region))
+            else {
+                continue;
+            };
+            let data = &mut *target.data;
+            covered_pixels(region.corners, width, target.rows.clone(), |i, j| {
+                let at = ((j - first) * width + i) as usize;
+                let z = plane.at(centre(i, j))[0];
+                if z > nearest[at] {
+                    nearest[at] = z;
+                    let [r, g, b] = program.pixel(&setup, i, j);
+                    data[4 * at..4 * at + 4].copy_from_slice(&[r, g, b, 255]);
+                }
+            });
+        }
     });
 }
 
@@ -127,10 +73,20 @@ pub fn shade_float_depth<P: PixelProgram>(
 ) -> Vec<Vec3> {
     let size = camera.size;
     let mut out = vec![Vec3::NAN; (size * size) as usize];
-    let nearest = Nearest::of(regions.iter(), depth, program, size, 0..size);
-    nearest.for_each_won(size, 0, |setup, i, j, at| {
-        out[at] = program.colour(setup, i, j);
-    });
+    let mut nearest = vec![f32::NEG_INFINITY; out.len()];
+    for region in regions {
+        let (Some(plane), Some(setup)) = (depth_plane(region, depth), program.setup(region)) else {
+            continue;
+        };
+        covered_pixels(region.corners, size, 0..size, |i, j| {
+            let at = (j * size + i) as usize;
+            let z = plane.at(centre(i, j))[0];
+            if z > nearest[at] {
+                nearest[at] = z;
+                out[at] = program.colour(&setup, i, j);
+            }
+        });
+    }
     out
 }
 
