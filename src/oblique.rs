@@ -35,18 +35,42 @@ pub const MIN_ANALYTIC_VERTICES: u32 = 4096;
 /// The mesh a scene's oblique view draws, in world space, with face and (unless flat) vertex
 /// normals: the scene's own mesh, or for the analytic mode the dense depth mesh.
 pub fn oblique_mesh(scene: &Scene, shader: &Shader) -> Result<(Mesh, Vec<Vec3>, Vec<Vec3>), Error> {
+    timed_oblique_mesh(scene, shader, &mut StageTimes::default())
+}
+
+/// [`oblique_mesh`], timing its stages into `times` (the dense mesh of the analytic mode counts
+/// as triangulation; it has no normals).
+fn timed_oblique_mesh(
+    scene: &Scene,
+    shader: &Shader,
+    times: &mut StageTimes,
+) -> Result<(Mesh, Vec<Vec3>, Vec<Vec3>), Error> {
     if scene.shading == ShadingMode::Analytic {
+        let start = Instant::now();
         let t = terrain_of(scene)?;
         let n = (scene.size * scene.size / 4).max(MIN_ANALYTIC_VERTICES);
         let mesh = triangulate::triangulate(&terrain::grid_samples(n), |p| t.point(p))?;
+        times.triangulate = start.elapsed();
         return Ok((mesh, Vec::new(), Vec::new()));
     }
+    timed_world_mesh(scene, shader, times)
+}
+
+/// The scene's mesh in world space with its face and (unless flat) vertex normals:
+/// [`object::model_mesh`] timed as `times.triangulate`, then [`object::world_mesh`] as
+/// `times.normals`, the stages [`crate::render_frame`] times for the top-down view.
+pub fn timed_world_mesh(
+    scene: &Scene,
+    shader: &Shader,
+    times: &mut StageTimes,
+) -> Result<(Mesh, Vec<Vec3>, Vec<Vec3>), Error> {
+    let start = Instant::now();
     let mesh = object::model_mesh(scene, shader)?;
-    Ok(object::world_mesh(
-        scene,
-        mesh,
-        scene.shading == ShadingMode::Flat,
-    ))
+    times.triangulate = start.elapsed();
+    let start = Instant::now();
+    let world = object::world_mesh(scene, mesh, scene.shading == ShadingMode::Flat);
+    times.normals = start.elapsed();
+    Ok(world)
 }
 
 fn terrain_of(scene: &Scene) -> Result<Terrain, Error> {
@@ -179,9 +203,7 @@ pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
     let mut times = StageTimes::default();
     let mut pixmap = raster::new_pixmap(camera)?;
 
-    let start = Instant::now();
-    let (mesh, face_normals, vertex_normals) = oblique_mesh(scene, &shader)?;
-    times.triangulate = start.elapsed();
+    let (mesh, face_normals, vertex_normals) = timed_oblique_mesh(scene, &shader, &mut times)?;
 
     let start = Instant::now();
     let (regions, depths) = view_regions(scene, &mesh)?;
