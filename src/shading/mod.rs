@@ -120,21 +120,12 @@ impl Shader {
     /// [`NEGLIGIBLE_SPECULAR_LEVELS`]. A cheap test that spares the power where it cannot matter.
     #[inline]
     pub fn highlight_may_show(&self, normal: Vec3, to_viewer: Vec3) -> bool {
-        self.visible_reflection(normal, to_viewer).is_some()
-    }
-
-    /// R = reflect(−L, N) and x = 1 − V·R ([`phong::one_minus_cos`]) where
-    /// [`Shader::highlight_may_show`], so [`Shader::shade`] computes them once for the test and
-    /// the lobe; `None` where the highlight cannot show.
-    #[inline(always)]
-    fn visible_reflection(&self, normal: Vec3, to_viewer: Vec3) -> Option<(Vec3, f32)> {
         let to_light = self.lighting.to_light;
         if normal.dot(to_light) <= 0.0 {
-            return None;
+            return false;
         }
         let reflection = phong::reflect(-to_light, normal);
-        let x = phong::one_minus_cos(to_viewer, reflection);
-        (x < self.highlight_cutoff).then_some((reflection, x))
+        0.5 * (to_viewer - reflection).length_squared() < self.highlight_cutoff
     }
 
     /// V: the unit vector from `position` towards the viewer.
@@ -158,14 +149,11 @@ impl Shader {
         }
         let (l, terms) = (self.lighting.to_light, &self.frame);
         let diffuse = phong::diffuse_factor(normal, l) * terms.diffuse_colour;
-        // specular_factor(N, L, V, shininess), with R and x shared with the cutoff test.
-        let specular = match self.visible_reflection(normal, to_viewer) {
-            Some((reflection, x)) => {
-                let shininess = self.lighting.shininess;
-                phong::lit_specular_factor(reflection, to_viewer, x, shininess)
-                    * terms.specular_colour
-            }
-            None => Vec3::ZERO,
+        let specular = if self.highlight_may_show(normal, to_viewer) {
+            let shininess = self.lighting.shininess;
+            phong::specular_factor(normal, l, to_viewer, shininess) * terms.specular_colour
+        } else {
+            Vec3::ZERO
         };
         self.lighting.object_colour * (terms.ambient + diffuse + specular)
     }

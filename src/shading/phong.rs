@@ -40,31 +40,15 @@ pub fn specular_factor(normal: Vec3, to_light: Vec3, to_viewer: Vec3, shininess:
     if normal.dot(to_light) <= 0.0 {
         return 0.0;
     }
-    let reflection = reflect(-to_light, normal);
-    let x = one_minus_cos(to_viewer, reflection);
-    lit_specular_factor(reflection, to_viewer, x, shininess)
-}
-
-/// x = 1 − V·R for unit V and R, computed as |V − R|²/2, without the cancellation of 1 − V·R
-/// near the highlight.
-#[inline]
-pub fn one_minus_cos(to_viewer: Vec3, reflection: Vec3) -> f32 {
-    0.5 * (to_viewer - reflection).length_squared()
-}
-
-/// The rest of [`specular_factor`] at a lit point (N·L > 0), from R = reflect(−L, N) and
-/// x = 1 − V·R ([`one_minus_cos`]) already computed: 1 at shininess 0, 0 where V·R ≤ 0, else
-/// the [`lobe`] at x. For a caller that tests x before paying for the power
-/// ([`Shader::shade`](super::Shader::shade)), so R and x are computed once.
-#[inline]
-pub fn lit_specular_factor(reflection: Vec3, to_viewer: Vec3, x: f32, shininess: f32) -> f32 {
     if shininess == 0.0 {
         return 1.0;
     }
+    let reflection = reflect(-to_light, normal);
     if to_viewer.dot(reflection) <= 0.0 {
         return 0.0;
     }
-    lobe(x, shininess)
+    // x = 1 − V·R without cancellation.
+    lobe(0.5 * (to_viewer - reflection).length_squared(), shininess)
 }
 
 /// (1 − x)^shininess for x = 1 − cos in [0, 1], as exp(shininess · ln(1 − x)): `ln_1p` keeps x's
