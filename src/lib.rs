@@ -119,14 +119,8 @@ pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
         });
     }
 
-    let start = Instant::now();
-    let mesh = object::model_mesh(scene, &shader)?;
-    times.triangulate = start.elapsed();
-
-    let start = Instant::now();
-    let flat = scene.shading == ShadingMode::Flat;
-    let (mesh, face_normals, vertex_normals) = object::world_mesh(scene, mesh, flat);
-    times.normals = start.elapsed();
+    let (mesh, face_normals, vertex_normals) =
+        object::timed_world_mesh(scene, &shader, &mut times)?;
 
     let start = Instant::now();
     draw_mesh(

@@ -151,6 +151,24 @@ pub fn world_mesh(scene: &Scene, model: Mesh, flat: bool) -> (Mesh, Vec<Vec3>, V
     }
 }
 
+/// The scene's mesh in world space with its face and (unless flat) vertex normals:
+/// [`model_mesh`] timed as `times.triangulate`, then [`world_mesh`] as
+/// `times.normals` (the stages of
+/// [`crate::render_frame`] and the oblique view).
+pub fn timed_world_mesh(
+    scene: &Scene,
+    shader: &Shader,
+    times: &mut crate::StageTimes,
+) -> Result<(Mesh, Vec<Vec3>, Vec<Vec3>), Error> {
+    let start = std::time::Instant::now();
+    let mesh = model_mesh(scene, shader)?;
+    times.triangulate = start.elapsed();
+    let start = std::time::Instant::now();
+    let world = world_mesh(scene, mesh, scene.shading == crate::ShadingMode::Flat);
+    times.normals = start.elapsed();
+    Ok(world)
+}
+
 /// The scene's mesh in world space with its face normals and (unless `flat`) averaged vertex
 /// normals: what the mesh-based modes draw, for the outputs that need the mesh without a frame
 /// (SVG polygons, overlays on an analytic panel).

@@ -53,24 +53,7 @@ fn timed_oblique_mesh(
         times.triangulate = start.elapsed();
         return Ok((mesh, Vec::new(), Vec::new()));
     }
-    timed_world_mesh(scene, shader, times)
-}
-
-/// The scene's mesh in world space with its face and (unless flat) vertex normals:
-/// [`object::model_mesh`] timed as `times.triangulate`, then [`object::world_mesh`] as
-/// `times.normals`, the stages [`crate::render_frame`] times for the top-down view.
-pub fn timed_world_mesh(
-    scene: &Scene,
-    shader: &Shader,
-    times: &mut StageTimes,
-) -> Result<(Mesh, Vec<Vec3>, Vec<Vec3>), Error> {
-    let start = Instant::now();
-    let mesh = object::model_mesh(scene, shader)?;
-    times.triangulate = start.elapsed();
-    let start = Instant::now();
-    let world = object::world_mesh(scene, mesh, scene.shading == ShadingMode::Flat);
-    times.normals = start.elapsed();
-    Ok(world)
+    object::timed_world_mesh(scene, shader, times)
 }
 
 fn terrain_of(scene: &Scene) -> Result<Terrain, Error> {
