@@ -14,15 +14,9 @@ fn main() -> ExitCode {
         Ok(parsed) => parsed,
         Err(e) if !e.use_stderr() => e.exit(), // --help and --version
         Err(e) => {
-            // clap's first line names the flag, the value and what is allowed.
-            let rendered = e.render().to_string();
-            eprintln!(
-                "{}",
-                rendered
-                    .lines()
-                    .next()
-                    .unwrap_or("error: invalid arguments")
-            );
+            // clap's whole message: the error, the usage line, the possible values or "a similar
+            // argument exists", and the pointer to --help. Usage errors exit with status 2.
+            eprint!("{}", e.render());
             return ExitCode::from(2);
         }
     };

@@ -9,10 +9,20 @@ use super::config::Config;
 use super::figure_args::FigureArgs;
 use super::figure_run;
 
-/// `phong-figures compare`.
+/// `phong-figures compare`: its own help and default for the flags that take a list here.
 #[derive(Args, Debug)]
+#[command(mut_arg("shading", |a| a
+    .default_value("flat,gouraud,phong")
+    .help("How colour is computed across each triangle: a list, one panel per mode")))]
+#[command(mut_arg("specular_model", |a| a.help(
+    "The specular term: phong (max(V·R, 0)^s) or blinn (max(N·H, 0)^s, H = normalize(L + V)); \
+     a list (phong,blinn) gives one panel per model, in one --shading mode")))]
+#[command(mut_arg("normal_transform", |a| a.help(
+    "How the ellipsoid's normals are transformed: correct (the normal matrix) or naive (the \
+     model matrix); a list (naive,correct) gives one panel per transform, in one --shading mode \
+     [default there: phong]")))]
 pub struct CompareArgs {
-    /// The scene, overlays, layout and scene file; --shading takes a list [compare's default: flat,gouraud,phong].
+    /// The scene, overlays, layout and scene file.
     #[command(flatten)]
     pub figure: FigureArgs,
     /// The PNG file to write.

@@ -46,6 +46,9 @@ pub struct DiagramArgs {
     /// Resolution recorded in the PNG (pHYs) and the SVG's physical size, in dots per inch.
     #[arg(long, default_value_t = 300.0, allow_hyphen_values = true)]
     pub dpi: f32,
+    /// Make the whole diagram this wide, in centimetres at --dpi (overrides --size).
+    #[arg(long, allow_hyphen_values = true)]
+    pub width_cm: Option<f32>,
     /// The file to write: PNG, or SVG if it ends in .svg.
     #[arg(short, long, default_value = "diagram.png")]
     pub output: PathBuf,
@@ -70,10 +73,31 @@ pub fn is_svg(path: &Path) -> bool {
         .is_some_and(|e| e.eq_ignore_ascii_case("svg"))
 }
 
-/// Builds the diagram the flags describe (validating them).
+/// Builds the diagram the flags describe (validating them); with `--width-cm`, the panel size
+/// is chosen so the whole drawing has that width at `--dpi`.
 pub fn build(args: &DiagramArgs) -> Result<Drawing, Error> {
+    let drawing = build_at(args, args.size)?;
+    let Some(cm) = args.width_cm else {
+        return Ok(drawing);
+    };
+    let target = super::render::width_cm_to_px(cm, args.dpi)?;
+    let size = (args.size as f32 * target as f32 / drawing.width as f32).round() as u32;
+    let allowed = diagram::PANEL_SIZES;
+    if !allowed.contains(&size) {
+        let rule = format!(
+            "each panel would be {size} px; {} to {} px are allowed",
+            allowed.start(),
+            allowed.end()
+        );
+        return Err(Error::invalid("width-cm", cm, rule));
+    }
+    build_at(args, size)
+}
+
+/// The diagram with panels of `size` pixels.
+fn build_at(args: &DiagramArgs, size: u32) -> Result<Drawing, Error> {
     let options = Options {
-        size: args.size,
+        size,
         background: args.background,
         dpi: args.dpi,
     };

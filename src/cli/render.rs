@@ -22,6 +22,9 @@ pub struct RenderArgs {
     /// Scene file.
     #[command(flatten)]
     pub run: RunArgs,
+    /// Make the image this wide, in centimetres at --dpi (overrides --size).
+    #[arg(long, allow_hyphen_values = true)]
+    pub width_cm: Option<f32>,
     /// The file to write: PNG, or SVG if it ends in .svg (written atomically: a failed run
     /// leaves any old file intact).
     #[arg(short, long, default_value = "figure.png")]
@@ -30,7 +33,7 @@ pub struct RenderArgs {
 
 /// Validates everything, then renders and writes the PNG.
 pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
-    let config = Config::build(Flags {
+    let mut config = Config::build(Flags {
         scene: &args.scene,
         overlays: &args.overlays,
         layout: None,
@@ -38,6 +41,10 @@ pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
         sweep: None,
         matches,
     })?;
+    if let Some(cm) = args.width_cm.or(config.width_cm) {
+        config.scene.size = width_cm_to_px(cm, config.scene.dpi)?;
+        config.width_cm = Some(cm);
+    }
     config.single(true, true)?;
     if figure_run::print_scene(&config, &args.run, "render")? {
         return Ok(());
@@ -49,4 +56,20 @@ pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
     }
     let pixmap = render_panel(&config.scene, config.overlays)?;
     figure_run::write_png(&config, &pixmap, &args.output)
+}
+
+/// `--width-cm` at `dpi` in whole pixels, refused by name when it is not a positive number or
+/// gives an image too small or too large to draw.
+pub fn width_cm_to_px(cm: f32, dpi: f32) -> Result<u32, Error> {
+    if !(cm.is_finite() && cm > 0.0) {
+        return Err(Error::invalid("width-cm", cm, "must be a number > 0"));
+    }
+    let px = (cm / 2.54 * dpi).round();
+    let max = phong_figures::scene::max_size();
+    if !(16.0..=max as f32).contains(&px) {
+        let rule =
+            format!("the image would be {px} px wide at --dpi {dpi}; 16 to {max} px are allowed");
+        return Err(Error::invalid("width-cm", cm, rule));
+    }
+    Ok(px as u32)
 }

@@ -14,7 +14,7 @@ use phong_figures::{Background, DirectionalLight, Material, Scene, ShadingMode};
 /// The scene and lighting flags shared by every figure.
 #[derive(Args, Debug, Clone)]
 pub struct SceneArgs {
-    /// How colour is computed across each triangle (`compare` takes a list: flat,phong).
+    /// How colour is computed across each triangle.
     #[arg(long, value_enum, value_delimiter = ',', default_value = "phong")]
     pub shading: Vec<Shading>,
     /// Image width and height in pixels; the sphere's silhouette has radius 0.45·size.
@@ -41,8 +41,8 @@ pub struct SceneArgs {
     /// specularStrength.
     #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
     pub specular: f32,
-    /// The specular exponent (0 gives a uniform specular term wherever the surface is lit);
-    /// `sweep` takes a list (1,8,64) or a doubling range (1..1024).
+    /// The specular exponent: higher is a smaller, sharper highlight (0 gives a uniform specular
+    /// term wherever the surface is lit).
     #[arg(long, value_delimiter = ',', default_value = "32", value_parser = parse_values, allow_hyphen_values = true)]
     pub shininess: Vec<Values>,
     /// The viewer's position x,y,z (outside the sphere) [default: at infinity along +z].
@@ -75,7 +75,7 @@ pub struct SceneArgs {
     #[arg(long, default_value_t = phong_figures::scene::DEFAULT_AREA_SAMPLES, allow_hyphen_values = true)]
     pub area_samples: u32,
     /// The specular term: phong (max(V·R, 0)^s) or blinn (max(N·H, 0)^s, H = normalize(L + V);
-    /// an exponent about 4× Phong's gives a similar highlight); `compare` takes a list.
+    /// an exponent about 4× Phong's gives a similar highlight).
     #[arg(long, value_enum, value_delimiter = ',', default_value = "phong")]
     pub specular_model: Vec<Specular>,
     /// What to draw: the unit sphere, an ellipsoid (the sphere scaled by --scale) or a terrain.
@@ -85,7 +85,7 @@ pub struct SceneArgs {
     #[arg(long, value_name = "SX,SY,SZ", default_value = "2,1,0.5", value_parser = parse_triple, allow_hyphen_values = true)]
     pub scale: Vec3,
     /// How the ellipsoid's normals are transformed: correct (the normal matrix,
-    /// mat3(transpose(inverse(model)))) or naive (the model matrix); `compare` takes a list.
+    /// mat3(transpose(inverse(model)))) or naive (the model matrix).
     #[arg(long, value_enum, value_delimiter = ',', default_value = "correct")]
     pub normal_transform: Vec<Normals>,
     /// The terrain: hills (h = Σ aₖ·exp(−|p − cₖ|²/(2σₖ²)), 6 Gaussians placed by the seed),

@@ -13,11 +13,12 @@ use super::figure_run;
 /// The shininess values swept when none are given: 1, 2, 4, … 256.
 pub const DEFAULT_SHININESS: &str = "1..256";
 
-/// `phong-figures sweep`.
+/// `phong-figures sweep`: `--shininess` is the list swept, with its own help and default.
 #[derive(Args, Debug)]
+#[command(mut_arg("shininess", |a| a.default_value(DEFAULT_SHININESS).help(
+    "The specular exponents swept, one panel each: a list (1,8,64) or a doubling range (1..1024)")))]
 pub struct SweepArgs {
-    /// The scene, overlays, layout and scene file; --shininess takes a list (1,8,64) or a doubling
-    /// range (1..1024) [sweep's default: 1..256].
+    /// The scene, overlays, layout and scene file.
     #[command(flatten)]
     pub figure: FigureArgs,
     /// Sweep another parameter instead: ambient, diffuse, specular or shininess, with a list or

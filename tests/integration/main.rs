@@ -8,6 +8,7 @@ mod edges;
 mod figures;
 mod grazing;
 mod highlight;
+mod lecturer;
 mod light_types;
 mod objects;
 mod oblique;

@@ -7,6 +7,18 @@ pub fn phong_figures() -> Command {
     Command::cargo_bin("phong-figures").unwrap()
 }
 
+/// The line that must name the flag: the whole message of a refusal by the program, or the
+/// first line of clap's usage error (clap goes on with the possible values or a tip, then its
+/// pointer to `--help`, as users know it).
+pub fn one_line(stderr: &str) -> &str {
+    let stderr = stderr.trim_end();
+    if stderr.ends_with("For more information, try '--help'.") {
+        stderr.lines().next().unwrap_or_default()
+    } else {
+        stderr
+    }
+}
+
 /// `render ARGS -o FILE` over an existing file exits 2 with one line naming `flag`, and leaves
 /// the file as it was and no temporary beside it.
 pub fn refused(args: &[&str], flag: &str) {
@@ -22,7 +34,7 @@ pub fn refused(args: &[&str], flag: &str) {
         .code(2);
     let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
     assert_eq!(
-        stderr.trim_end().lines().count(),
+        one_line(&stderr).lines().count(),
         1,
         "{args:?}: not one line: {stderr}"
     );

@@ -1,0 +1,380 @@
+//! What a lecturer hit (issue 11): one test per item, each failing on the code before the fix.
+
+use std::path::Path;
+
+use image::RgbaImage;
+
+use crate::support::phong_figures;
+
+/// Runs the binary with `args -o DIR/name`, expects success, returns the image.
+fn draw(dir: &Path, name: &str, args: &[&str]) -> RgbaImage {
+    let out = dir.join(name);
+    phong_figures()
+        .args(args)
+        .arg("-o")
+        .arg(&out)
+        .assert()
+        .success();
+    image::open(&out).unwrap().to_rgba8()
+}
+
+/// The light arrow's ink: the warm yellow of `figure::overlay` (255, 214, 10), anti-aliased
+/// edges excluded.
+fn is_light_ink(p: &image::Rgba<u8>) -> bool {
+    let [r, g, b, _] = p.0;
+    r > 230 && (190..=235).contains(&g) && b < 60
+}
+
+/// The centroid (x, y) of the light-ink pixels, and how many there are.
+fn ink_centroid(img: &RgbaImage) -> (f32, f32, usize) {
+    let (mut sx, mut sy, mut n) = (0.0, 0.0, 0usize);
+    for (x, y, p) in img.enumerate_pixels() {
+        if is_light_ink(p) {
+            sx += x as f32;
+            sy += y as f32;
+            n += 1;
+        }
+    }
+    (sx / n.max(1) as f32, sy / n.max(1) as f32, n)
+}
+
+/// Item 1: the arrow follows the light that shades the panel, for `--light` of every kind.
+#[test]
+fn item1_light_arrow_and_markers_come_from_the_panels_own_lights() {
+    let dir = tempfile::tempdir().unwrap();
+    let half = 64.0;
+    // Lit from the top right: the highlight is there, so the arrow must be too.
+    for (name, light) in [
+        ("dir.png", "directional:dir=-1,-1,-1"),
+        ("point.png", "point:pos=2,2,3"),
+        ("spot.png", "spot:pos=0.8,0.8,3:dir=-0.2,-0.2,-1"),
+    ] {
+        let img = draw(
+            dir.path(),
+            name,
+            &["render", "--size", "128", "--light", light, "--light-arrow"],
+        );
+        let (x, y, n) = ink_centroid(&img);
+        assert!(n > 20, "{light}: no light overlay drawn");
+        assert!(
+            x > half && y < half,
+            "{light}: overlay centred at ({x}, {y}), not top right"
+        );
+    }
+    // Two lights: one overlay per light, on both sides.
+    let img = draw(
+        dir.path(),
+        "two.png",
+        &[
+            "render",
+            "--size",
+            "128",
+            "--light",
+            "directional:dir=-1,-1,-1",
+            "--light",
+            "directional:dir=1,-1,-1",
+            "--light-arrow",
+        ],
+    );
+    let left = img
+        .enumerate_pixels()
+        .filter(|(x, _, p)| *x < 64 && is_light_ink(p))
+        .count();
+    let right = img
+        .enumerate_pixels()
+        .filter(|(x, _, p)| *x >= 64 && is_light_ink(p))
+        .count();
+    assert!(left > 20 && right > 20, "left {left}, right {right}");
+}
+
+/// Pixels of `a` and of `b` mirrored left to right that differ by more than one level, as a
+/// bounding box (x0, y0, x1, y1) and a count.
+fn mirror_differences(a: &RgbaImage, b: &RgbaImage) -> (usize, [u32; 4]) {
+    let w = a.width();
+    let mut count = 0;
+    let mut bbox = [u32::MAX, u32::MAX, 0, 0];
+    for (x, y, p) in a.enumerate_pixels() {
+        let q = b.get_pixel(w - 1 - x, y);
+        if p.0.iter().zip(q.0).any(|(&u, v)| u.abs_diff(v) > 1) {
+            count += 1;
+            bbox = [
+                bbox[0].min(x),
+                bbox[1].min(y),
+                bbox[2].max(x),
+                bbox[3].max(y),
+            ];
+        }
+    }
+    (count, bbox)
+}
+
+/// The mirror test: analytic shading with the light arrow, lit from the left and from the
+/// right, is the same picture mirrored, except for the letter "L" (which does not mirror).
+#[test]
+fn mirrored_light_gives_the_mirrored_figure() {
+    let dir = tempfile::tempdir().unwrap();
+    for (left, right) in [
+        ("directional:dir=1,-1,-1", "directional:dir=-1,-1,-1"),
+        ("point:pos=-2,2,3", "point:pos=2,2,3"),
+    ] {
+        let args = |light: &'static str| {
+            [
+                "render",
+                "--size",
+                "160",
+                "--shading",
+                "analytic",
+                "--light-arrow",
+                "--light",
+                light,
+            ]
+        };
+        let a = draw(dir.path(), "a.png", &args(left));
+        let b = draw(dir.path(), "b.png", &args(right));
+        assert!(ink_centroid(&a).2 > 20, "{left}: no overlay");
+        let (count, [x0, y0, x1, y1]) = mirror_differences(&a, &b);
+        // Only the label's letter may differ: a box about its size (7 % of 160 px, outlined).
+        let label = 24;
+        assert!(
+            count == 0 || (x1 - x0 <= label && y1 - y0 <= label),
+            "{left} vs {right}: {count} pixels differ over ({x0},{y0})–({x1},{y1})"
+        );
+    }
+}
+
+/// Item 3: the README's ellipsoid command works (one mode: Phong) and its panels differ.
+#[test]
+fn item3_normal_transform_list_needs_no_shading_flag() {
+    let dir = tempfile::tempdir().unwrap();
+    let img = draw(
+        dir.path(),
+        "e.png",
+        &[
+            "compare",
+            "--object",
+            "ellipsoid",
+            "--scale",
+            "2,1,0.5",
+            "--normal-transform",
+            "naive,correct",
+            "--size",
+            "64",
+        ],
+    );
+    assert!(img.width() > 2 * 64 && img.width() < 3 * 64, "two panels");
+}
+
+/// Item 4: analytic shading ignores the normal transform, so "naive" would caption a lie:
+/// refused, naming both flags, exit 2.
+#[test]
+fn item4_analytic_with_naive_normals_is_refused_naming_both_flags() {
+    for sub in [
+        &[
+            "compare",
+            "--object",
+            "ellipsoid",
+            "--shading",
+            "analytic",
+            "--normal-transform",
+            "naive,correct",
+        ][..],
+        &[
+            "render",
+            "--object",
+            "ellipsoid",
+            "--shading",
+            "analytic",
+            "--normal-transform",
+            "naive",
+        ][..],
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("x.png");
+        let assert = phong_figures()
+            .args(sub)
+            .arg("-o")
+            .arg(&out)
+            .assert()
+            .code(2);
+        let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
+        assert!(
+            stderr.contains("--shading") && stderr.contains("--normal-transform"),
+            "{stderr}"
+        );
+        assert!(!out.exists());
+    }
+}
+
+/// Item 6: `terms --columns 2` keeps the `+` where the sum wraps onto the next row.
+#[test]
+fn item6_terms_in_two_rows_keep_the_sign_at_the_break() {
+    let dir = tempfile::tempdir().unwrap();
+    let one_row = draw(
+        dir.path(),
+        "a.png",
+        &["terms", "--size", "96", "--dpi", "96"],
+    );
+    let two = draw(
+        dir.path(),
+        "b.png",
+        &["terms", "--size", "96", "--dpi", "96", "--columns", "2"],
+    );
+    let dark = |p: &image::Rgba<u8>| p.0[0] < 80 && p.0[3] == 255;
+    // The signs are text of one ink; count it outside the panels (the rows' bands beside them).
+    let ink = |img: &RgbaImage, x0: u32, x1: u32| {
+        img.enumerate_pixels()
+            .filter(|(x, y, p)| *x >= x0 && *x < x1 && *y < 96 + 8 && dark(p))
+            .count()
+    };
+    // One row: three signs in the gaps. Two rows: the "+" after Diffuse sits right of row 1.
+    assert!(ink(&one_row, 0, one_row.width()) > 0);
+    let right_edge = 4 + 2 * 96 + 21; // margin + two panels + the sign gap
+    assert!(
+        two.width() >= right_edge + 21,
+        "no room for the sign at the break: width {}",
+        two.width()
+    );
+    assert!(
+        ink(&two, 4 + 2 * 96 + 21, two.width()) > 10,
+        "no sign after the first row"
+    );
+}
+
+/// Item 9: an image too big to allocate says so, not "invalid value for --size".
+#[test]
+fn item9_allocation_failure_says_not_enough_memory() {
+    let camera = phong_figures::Camera { size: 1 << 30 };
+    let err = phong_figures::raster::new_pixmap(camera)
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        err, "not enough memory for a 1073741824×1073741824 image",
+        "{err}"
+    );
+}
+
+/// Item 10: clap's whole message for usage errors, exit 2.
+#[test]
+fn item10_usage_errors_keep_claps_whole_message() {
+    for (args, expect) in [
+        (&["diagram"][..], "<KIND>"),
+        (&["rendr"][..], "similar"),
+        (&["render", "--shading", "phnog"][..], "possible values"),
+    ] {
+        let assert = phong_figures().args(args).assert().code(2);
+        let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+        assert!(
+            stderr.contains(expect),
+            "{args:?}: lacks {expect}: {stderr}"
+        );
+        assert!(
+            stderr.contains("For more information, try '--help'"),
+            "{args:?}: {stderr}"
+        );
+    }
+}
+
+/// Item 10: each subcommand's help shows its own default and speaks of itself.
+#[test]
+fn item10_each_subcommands_help_shows_its_own_default() {
+    let help = |sub: &str| {
+        let out = phong_figures().args([sub, "--help"]).assert().success();
+        String::from_utf8(out.get_output().stdout.clone()).unwrap()
+    };
+    let flag_help = |text: &str, flag: &str| {
+        let start = text.find(&format!("--{flag} <")).expect(flag);
+        let rest = &text[start..];
+        let end = rest[2..].find("\n      --").map_or(rest.len(), |e| e + 2);
+        rest[..end].to_string()
+    };
+    let compare = help("compare");
+    assert!(
+        flag_help(&compare, "shading").contains("[default: flat,gouraud,phong]"),
+        "{}",
+        flag_help(&compare, "shading")
+    );
+    let sweep = help("sweep");
+    assert!(
+        flag_help(&sweep, "shininess").contains("[default: 1..256]"),
+        "{}",
+        flag_help(&sweep, "shininess")
+    );
+    for sub in ["render", "terms"] {
+        let text = help(sub);
+        for flag in ["shininess", "shading", "specular-model", "normal-transform"] {
+            let h = flag_help(&text, flag);
+            assert!(
+                !h.contains("`sweep`") && !h.contains("`compare`"),
+                "{sub} --{flag} speaks of another subcommand: {h}"
+            );
+        }
+    }
+}
+
+/// Item 10: `--width-cm` sizes `render` and `diagram` too.
+#[test]
+fn item10_width_cm_works_for_render_and_diagram() {
+    let dir = tempfile::tempdir().unwrap();
+    let render = draw(
+        dir.path(),
+        "r.png",
+        &["render", "--width-cm", "4", "--dpi", "127"],
+    );
+    assert_eq!(render.width(), 200); // 4 cm at 127 dpi = 200 px
+    let diagram = draw(
+        dir.path(),
+        "d.png",
+        &["diagram", "diffuse", "--width-cm", "4", "--dpi", "127"],
+    );
+    assert!(
+        diagram.width().abs_diff(200) <= 2,
+        "diagram width {}",
+        diagram.width()
+    );
+}
+
+/// Item 11: a horizontal wireframe edge is one crisp line, not a two-pixel grey bar.
+#[test]
+fn item11_horizontal_wireframe_edges_are_crisp() {
+    use phong_figures::figure::{Overlays, render_panel};
+    let scene = phong_figures::Scene {
+        size: 256,
+        vertices: 60,
+        ..Default::default()
+    };
+    let wire = Overlays {
+        wireframe: true,
+        ..Overlays::default()
+    };
+    let with = render_panel(&scene, wire).unwrap();
+    let mesh = phong_figures::object::shaded_mesh(&scene, false)
+        .unwrap()
+        .mesh;
+    let camera = scene.camera();
+    let mut checked = 0;
+    for tri in &mesh.triangles {
+        for k in 0..3 {
+            let (p, q) = (
+                camera.project(mesh.positions[tri[k] as usize]),
+                camera.project(mesh.positions[tri[(k + 1) % 3] as usize]),
+            );
+            if (p.y - q.y).abs() > 0.05 || (p.x - q.x).abs() < 12.0 {
+                continue;
+            }
+            // Mid-edge column: the brightest pixel of the line is nearly the white ink.
+            let x = (0.5 * (p.x + q.x)) as u32;
+            let y = (0.5 * (p.y + q.y)).round() as i32;
+            let peak = (y - 2..=y + 2)
+                .map(|j| {
+                    let c = with.pixel(x, j as u32).unwrap();
+                    c.red().min(c.green()).min(c.blue())
+                })
+                .max()
+                .unwrap();
+            assert!(peak >= 235, "edge at y = {}: peak {peak}", p.y);
+            checked += 1;
+        }
+    }
+    assert!(checked > 0, "no horizontal edge in this mesh");
+}
