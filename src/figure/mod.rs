@@ -19,6 +19,7 @@
 //! ```
 
 pub mod layout;
+mod light_overlay;
 pub mod overlay;
 mod sheet;
 pub mod sweep;

@@ -12,7 +12,6 @@ use tiny_skia::{
 };
 
 use crate::ShadedMesh;
-use crate::figure::text::{self, Anchor};
 use crate::normals;
 use crate::scene::{Camera, Scene};
 use crate::triangulate::Mesh;
@@ -57,12 +56,8 @@ impl Overlays {
 /// The light stroke over the dark outline.
 const INK: Color = Color::WHITE;
 /// The dark outline under every stroke.
-fn outline() -> Color {
+pub(crate) fn outline() -> Color {
     Color::from_rgba8(20, 20, 20, 230)
-}
-/// The light arrow's colour: a warm yellow, like the lecture's sun.
-fn light_ink() -> Color {
-    Color::from_rgba8(255, 214, 10, 255)
 }
 
 /// Draws `overlays` over a panel rendered from `scene`. `mesh` is the frame's mesh; the analytic
@@ -92,7 +87,7 @@ pub fn draw(pixmap: &mut Pixmap, scene: &Scene, mesh: Option<&ShadedMesh>, overl
         normal_arrows(pixmap, camera, mesh, kind, width);
     }
     if overlays.light_arrow {
-        light_arrow(pixmap, camera, scene, width * 1.8);
+        crate::figure::light_overlay::draw(pixmap, camera, scene, width * 1.8);
     }
 }
 
@@ -102,7 +97,7 @@ fn line_width(camera: Camera) -> f32 {
 }
 
 /// Strokes `path` with the dark outline, then the light line on top.
-fn stroke_twice(pixmap: &mut Pixmap, path: &tiny_skia::Path, width: f32, ink: Color) {
+pub(crate) fn stroke_twice(pixmap: &mut Pixmap, path: &tiny_skia::Path, width: f32, ink: Color) {
     let mut paint = Paint {
         anti_alias: true,
         ..Paint::default()
@@ -175,69 +170,6 @@ fn normal_arrows(
     for (base, normal) in arrows {
         let (from, to) = (camera.project(base), camera.project(base + length * normal));
         arrow(pixmap, from, to, width, INK);
-    }
-}
-
-/// The light arrow: along the direction the light travels, ending on the surface point whose
-/// normal faces the light (N = L, the brightest diffuse point), labelled "L" at its tail.
-fn light_arrow(pixmap: &mut Pixmap, camera: Camera, scene: &Scene, width: f32) {
-    let to_light = scene.light.to_light();
-    // Where N = L, if that point is visible; otherwise the rim point nearest to it.
-    let tip = if to_light.z >= 0.0 {
-        to_light
-    } else {
-        to_light.truncate().normalize_or(Vec2::Y).extend(0.0)
-    };
-    // Long enough to read even when the light comes nearly from the viewer; if the tail would
-    // leave the frame (|x|, |y| > 0.98), the whole arrow slides back along the light's path, so
-    // it stays parallel to the light but ends short of the N = L point.
-    let across = to_light.truncate().length();
-    let reach = (0.45 / across.max(1e-3)).clamp(0.6, 3.0);
-    let mut tail = tip + reach * to_light;
-    let mut slide = 0.0f32;
-    for (l, t) in [(to_light.x, tail.x), (to_light.y, tail.y)] {
-        if l.abs() > 1e-6 && t.abs() > 0.98 {
-            slide = slide.max((t.abs() - 0.98) / l.abs());
-        }
-    }
-    let tip = tip - slide * to_light;
-    tail -= slide * to_light;
-    let (from, to) = (camera.project(tail), camera.project(tip));
-    arrow(pixmap, from, to, width, light_ink());
-    let label_px = (camera.size as f32 * 0.07).max(9.0);
-    // The label sits beside the arrow's tail, on the side away from the sphere's centre.
-    let dir = (to - from).normalize_or(Vec2::X);
-    let centre = Vec2::splat(0.5 * camera.size as f32);
-    let side = if dir.perp().dot(from - centre) >= 0.0 {
-        dir.perp()
-    } else {
-        -dir.perp()
-    };
-    let at = from + side * label_px * 0.9 + dir * label_px * 0.4;
-    let at = at.clamp(
-        Vec2::splat(0.6 * label_px),
-        Vec2::splat(camera.size as f32 - 0.6 * label_px),
-    );
-    if let Some(path) = text::text_path("L", label_px, at.x, at.y, Anchor::Centre) {
-        let mut paint = Paint {
-            anti_alias: true,
-            ..Paint::default()
-        };
-        let stroke = Stroke {
-            width: 2.5,
-            line_join: LineJoin::Round,
-            ..Stroke::default()
-        };
-        paint.set_color(outline());
-        pixmap.stroke_path(&path, &paint, &stroke, Transform::identity(), None);
-        paint.set_color(light_ink());
-        pixmap.fill_path(
-            &path,
-            &paint,
-            FillRule::Winding,
-            Transform::identity(),
-            None,
-        );
     }
 }
 

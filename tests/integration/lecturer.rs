@@ -87,25 +87,44 @@ fn item1_light_arrow_and_markers_come_from_the_panels_own_lights() {
     assert!(left > 20 && right > 20, "left {left}, right {right}");
 }
 
-/// Pixels of `a` and of `b` mirrored left to right that differ by more than one level, as a
-/// bounding box (x0, y0, x1, y1) and a count.
-fn mirror_differences(a: &RgbaImage, b: &RgbaImage) -> (usize, [u32; 4]) {
-    let w = a.width();
-    let mut count = 0;
+/// Pixels of `a` and of `b` mirrored left to right that differ by more than one level: the
+/// bounding box (x0, y0, x1, y1) of those in clusters (with a differing neighbour) and how many
+/// stand alone. Left out: the silhouette's anti-aliased ring (within 1.5 px of radius
+/// 0.45·size). tiny-skia's anti-aliased coverage is not mirror-symmetric, by up to 14 levels on
+/// that ring (measured on the code before the overlays changed) and on a few single pixels of a
+/// stroke's edge; those are the "alone" pixels.
+fn mirror_differences(a: &RgbaImage, b: &RgbaImage) -> ([u32; 4], usize) {
+    let (w, h) = a.dimensions();
+    let (centre, radius) = (0.5 * w as f32, 0.45 * w as f32);
+    let differs = |x: u32, y: u32| {
+        let r = (x as f32 + 0.5 - centre).hypot(y as f32 + 0.5 - centre);
+        let (p, q) = (a.get_pixel(x, y), b.get_pixel(w - 1 - x, y));
+        (r - radius).abs() >= 1.5 && p.0.iter().zip(q.0).any(|(&u, v)| u.abs_diff(v) > 1)
+    };
     let mut bbox = [u32::MAX, u32::MAX, 0, 0];
-    for (x, y, p) in a.enumerate_pixels() {
-        let q = b.get_pixel(w - 1 - x, y);
-        if p.0.iter().zip(q.0).any(|(&u, v)| u.abs_diff(v) > 1) {
-            count += 1;
-            bbox = [
-                bbox[0].min(x),
-                bbox[1].min(y),
-                bbox[2].max(x),
-                bbox[3].max(y),
-            ];
+    let mut alone = 0;
+    for y in 1..h - 1 {
+        for x in 1..w - 1 {
+            if !differs(x, y) {
+                continue;
+            }
+            let neighbours = (y - 1..=y + 1)
+                .flat_map(|j| (x - 1..=x + 1).map(move |i| (i, j)))
+                .filter(|&(i, j)| (i, j) != (x, y) && differs(i, j))
+                .count();
+            if neighbours == 0 {
+                alone += 1;
+            } else {
+                bbox = [
+                    bbox[0].min(x),
+                    bbox[1].min(y),
+                    bbox[2].max(x),
+                    bbox[3].max(y),
+                ];
+            }
         }
     }
-    (count, bbox)
+    (bbox, alone)
 }
 
 /// The mirror test: analytic shading with the light arrow, lit from the left and from the
@@ -132,12 +151,20 @@ fn mirrored_light_gives_the_mirrored_figure() {
         let a = draw(dir.path(), "a.png", &args(left));
         let b = draw(dir.path(), "b.png", &args(right));
         assert!(ink_centroid(&a).2 > 20, "{left}: no overlay");
-        let (count, [x0, y0, x1, y1]) = mirror_differences(&a, &b);
-        // Only the label's letter may differ: a box about its size (7 % of 160 px, outlined).
+        let ([x0, y0, x1, y1], alone) = mirror_differences(&a, &b);
+        // Only the label's letter may differ as a whole: a box about its size (7 % of 160 px,
+        // outlined); elsewhere a few lone edge pixels of the anti-aliased strokes.
         let label = 24;
         assert!(
-            count == 0 || (x1 - x0 <= label && y1 - y0 <= label),
-            "{left} vs {right}: {count} pixels differ over ({x0},{y0})–({x1},{y1})"
+            x0 > x1 || (x1 - x0 <= label && y1 - y0 <= label),
+            "{left} vs {right}: pixels differ over ({x0},{y0})–({x1},{y1})"
+        );
+        assert!(alone <= 12, "{left} vs {right}: {alone} lone pixels differ");
+        // And the light's overlay itself mirrors: its ink centroid, within a pixel.
+        let ((ax, ay, _), (bx, by, _)) = (ink_centroid(&a), ink_centroid(&b));
+        assert!(
+            (ax - (159.0 - bx)).abs() < 1.0 && (ay - by).abs() < 1.0,
+            "{left}: overlay at ({ax}, {ay}), {right}: at ({bx}, {by})"
         );
     }
 }
