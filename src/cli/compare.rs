@@ -33,16 +33,23 @@ pub struct CompareArgs {
 /// Plans, then renders and writes the comparison.
 pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
     let mut config = Config::build(args.figure.flags(None, matches))?;
-    // Without --shading (here or in the file), compare the three mesh-based modes.
+    let varies = config.specular_models.len() > 1 || config.normal_transforms.len() > 1;
+    // Without --shading (here or in the file), compare the three mesh-based modes, or draw a
+    // list of specular models or normal transforms in Phong shading.
     if !config.shading_given {
         use phong_figures::ShadingMode::*;
-        config.shadings = vec![Flat, Gouraud, Phong];
+        config.shadings = if varies {
+            vec![Phong]
+        } else {
+            vec![Flat, Gouraud, Phong]
+        };
+        config.scene.shading = config.shadings[0];
     }
     config.single(false, true)?;
     if figure_run::print_scene(&config, &args.figure.run, "compare")? {
         return Ok(());
     }
-    let plan = if config.specular_models.len() > 1 || config.normal_transforms.len() > 1 {
+    let plan = if varies {
         variants(&config)?
     } else {
         let layout = config.layout(config.shadings.len());

@@ -46,6 +46,7 @@ pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
         config.width_cm = Some(cm);
     }
     config.single(true, true)?;
+    phong_figures::figure::check_truthful(&config.scene)?;
     if figure_run::print_scene(&config, &args.run, "render")? {
         return Ok(());
     }

@@ -79,6 +79,31 @@ pub struct Figure {
     pub overlays: Overlays,
 }
 
+/// Refuses a scene whose picture would not show what its flags say: analytic shading lights the
+/// exact surface normal, so an ellipsoid with the naive (model-matrix) normals would be drawn
+/// exactly like the correct one, under a caption that says otherwise.
+pub fn check_truthful(scene: &Scene) -> Result<(), crate::Error> {
+    use crate::object::Object;
+    use crate::transform::NormalTransform;
+    if scene.shading == ShadingMode::Analytic
+        && matches!(
+            scene.object,
+            Object::Ellipsoid {
+                normals: NormalTransform::Naive,
+                ..
+            }
+        )
+    {
+        return Err(crate::Error::invalid(
+            "normal-transform",
+            "naive",
+            "--shading analytic lights the exact ellipsoid normal, so no transformed normal is \
+             drawn; give --normal-transform correct, or a mesh-based --shading (flat, gouraud, phong)",
+        ));
+    }
+    Ok(())
+}
+
 /// The caption of a shading mode's panel.
 pub fn mode_caption(mode: ShadingMode) -> &'static str {
     match mode {

@@ -29,6 +29,7 @@ impl std::fmt::Debug for RenderOptions<'_> {
 
 /// Renders one panel with its overlays.
 pub fn render_panel(scene: &Scene, overlays: overlay::Overlays) -> Result<Pixmap, Error> {
+    super::check_truthful(scene)?;
     let mut frame = crate::render_frame(scene)?;
     overlay::draw(&mut frame.pixmap, scene, frame.mesh.as_ref(), overlays);
     Ok(frame.pixmap)
@@ -65,7 +66,8 @@ impl Figure {
                     dpi: self.layout.dpi,
                     ..p.scene.clone()
                 };
-                scene.validate().map(|()| scene)
+                scene.validate()?;
+                super::check_truthful(&scene).map(|()| scene)
             })
             .collect()
     }
