@@ -27,9 +27,23 @@ pub enum Error {
     },
     /// The PNG encoder refused the image (a broken invariant rather than bad input).
     Encode(String),
+    /// An image (or its mask) of this many pixels could not be allocated.
+    OutOfMemory {
+        /// Width in pixels.
+        width: u32,
+        /// Height in pixels.
+        height: u32,
+    },
+    /// The effective scene could not be written as TOML (a broken invariant, not bad input).
+    SceneText(String),
 }
 
 impl Error {
+    /// Shorthand for [`Error::OutOfMemory`], for a failed `Pixmap::new` or `Mask::new`.
+    pub fn out_of_memory(width: u32, height: u32) -> Self {
+        Error::OutOfMemory { width, height }
+    }
+
     /// Shorthand for [`Error::InvalidParameter`].
     pub fn invalid(
         name: &'static str,
@@ -54,6 +68,10 @@ impl fmt::Display for Error {
             } => write!(f, "invalid value '{value}' for --{name}: {allowed}"),
             Error::Io { path, source } => write!(f, "{}: {source}", path.display()),
             Error::Encode(message) => write!(f, "PNG encoding failed: {message}"),
+            Error::OutOfMemory { width, height } => {
+                write!(f, "not enough memory for a {width}×{height} image")
+            }
+            Error::SceneText(message) => write!(f, "writing the scene as TOML failed: {message}"),
         }
     }
 }

@@ -16,7 +16,7 @@ pub fn print_scene(config: &Config, run: &RunArgs, subcommand: &str) -> Result<b
     if !run.print_scene {
         return Ok(false);
     }
-    let text = toml::to_string(&config.to_file()).map_err(|e| Error::Encode(e.to_string()))?;
+    let text = toml::to_string(&config.to_file()).map_err(|e| Error::SceneText(e.to_string()))?;
     println!("# phong-figures {subcommand}: the full effective scene.");
     println!("# Regenerate with: phong-figures {subcommand} --scene THIS_FILE.toml -o FIGURE.png");
     print!("{text}");

@@ -251,9 +251,8 @@ impl Drawing {
 
     /// Renders the drawing with tiny-skia (anti-aliased) over its background.
     pub fn to_pixmap(&self) -> Result<Pixmap, Error> {
-        let mut pixmap = Pixmap::new(self.width, self.height).ok_or_else(|| {
-            Error::invalid("size", self.height, "the image could not be allocated")
-        })?;
+        let mut pixmap = Pixmap::new(self.width, self.height)
+            .ok_or_else(|| Error::out_of_memory(self.width, self.height))?;
         if let Some([r, g, b]) = self.background.rgb8() {
             pixmap.fill(tiny_skia::Color::from_rgba8(r, g, b, 255));
         }

@@ -42,7 +42,7 @@ pub const BAND_ROWS: u32 = 16;
 /// A new, fully transparent image of the camera's size.
 pub fn new_pixmap(camera: Camera) -> Result<Pixmap, Error> {
     Pixmap::new(camera.size, camera.size)
-        .ok_or_else(|| Error::invalid("size", camera.size, "the image could not be allocated"))
+        .ok_or_else(|| Error::out_of_memory(camera.size, camera.size))
 }
 
 /// One screen triangle the per-pixel pass fills: a mesh triangle, or half a skirt beyond a
@@ -263,7 +263,7 @@ pub fn disc_mask(camera: Camera) -> Result<Mask, Error> {
 
 fn mask_of(camera: Camera, builder: PathBuilder) -> Result<Mask, Error> {
     let mut mask = Mask::new(camera.size, camera.size)
-        .ok_or_else(|| Error::invalid("size", camera.size, "the mask could not be allocated"))?;
+        .ok_or_else(|| Error::out_of_memory(camera.size, camera.size))?;
     if let Some(path) = builder.finish() {
         mask.fill_path(&path, FillRule::Winding, true, Transform::identity());
     }
