@@ -86,6 +86,19 @@ impl Layout {
 
     /// Resolves the layout for `count` panels with gaps of `gap_ratio` panel sides.
     pub fn grid(&self, count: u32, gap_ratio: f32, captions: bool) -> Result<Grid, Error> {
+        self.grid_with_trailing_gap(count, gap_ratio, captions, false)
+    }
+
+    /// [`grid`](Layout::grid), with one more gap after each row's last panel when
+    /// `trailing_gap`: room for the sign where a sum wraps onto the next row (`Diffuse +`).
+    pub fn grid_with_trailing_gap(
+        &self,
+        count: u32,
+        gap_ratio: f32,
+        captions: bool,
+        trailing_gap: bool,
+    ) -> Result<Grid, Error> {
+        let trailing = if trailing_gap { 1.0 } else { 0.0 };
         let count = count.max(1);
         let columns = self.columns.unwrap_or(count).clamp(1, count);
         let rows = count.div_ceil(columns);
@@ -97,7 +110,7 @@ impl Layout {
                 }
                 let width_px = cm / 2.54 * self.dpi;
                 let c = columns as f32;
-                let units = c + (c - 1.0) * gap_ratio + 2.0 * MARGIN;
+                let units = c + (c - 1.0 + trailing) * gap_ratio + 2.0 * MARGIN;
                 (width_px / units).floor() as u32
             }
         };
@@ -121,7 +134,7 @@ impl Layout {
         } else {
             0
         };
-        let width = 2 * margin + columns * panel + (columns - 1) * gap;
+        let width = 2 * margin + columns * panel + (columns - 1 + trailing as u32) * gap;
         let height = 2 * margin + rows * (panel + caption) + (rows - 1) * row_gap;
         Ok(Grid {
             count,

@@ -45,7 +45,17 @@ impl Figure {
     pub fn grid(&self) -> Result<Grid, Error> {
         let gap = if self.has_signs() { SIGN_GAP } else { GAP };
         let captions = self.panels.iter().any(|p| !p.caption.is_empty());
-        self.layout.grid(self.panels.len() as u32, gap, captions)
+        let count = self.panels.len() as u32;
+        let columns = self.layout.columns.unwrap_or(count).clamp(1, count.max(1));
+        // A sign after a row's last panel (the sum wraps) needs a gap at the row's end.
+        let wraps = self
+            .signs
+            .iter()
+            .enumerate()
+            .take(self.panels.len().saturating_sub(1))
+            .any(|(k, sign)| !sign.trim().is_empty() && (k as u32 + 1).is_multiple_of(columns));
+        self.layout
+            .grid_with_trailing_gap(count, gap, captions, wraps)
     }
 
     /// The panels' scenes at the layout's panel size and dpi, each validated.
@@ -160,12 +170,11 @@ impl Figure {
             .enumerate()
             .take(self.panels.len().saturating_sub(1))
         {
-            // A sign sits between two panels of one row, never at a row's end.
-            if !(k as u32 + 1).is_multiple_of(grid.columns) {
-                let (x, y) = grid.gap_centre(k as u32);
-                let size = fit(sign, sign_px, 0.9 * grid.gap as f32);
-                text::draw_text(&mut sheet, sign, size, x, y, Anchor::Centre, ink);
-            }
+            // Between two panels of one row, or in the gap after a row's end where the sum
+            // wraps onto the next row.
+            let (x, y) = grid.gap_centre(k as u32);
+            let size = fit(sign, sign_px, 0.9 * grid.gap as f32);
+            text::draw_text(&mut sheet, sign, size, x, y, Anchor::Centre, ink);
         }
         Ok(sheet)
     }
