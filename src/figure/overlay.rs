@@ -124,7 +124,7 @@ fn wireframe(pixmap: &mut Pixmap, camera: Camera, mesh: &Mesh, width: f32) {
             let (a, b) = (tri[k], tri[(k + 1) % 3]);
             // Each interior edge appears in two triangles, once in each direction: draw it once.
             if a < b || silhouette.contains(&[a, b]) {
-                let (p, q) = (
+                let (p, q) = snap_axis_aligned(
                     camera.project(mesh.positions[a as usize]),
                     camera.project(mesh.positions[b as usize]),
                 );
@@ -136,6 +136,21 @@ fn wireframe(pixmap: &mut Pixmap, camera: Camera, mesh: &Mesh, width: f32) {
     if let Some(path) = builder.finish() {
         stroke_twice(pixmap, &path, width, INK);
     }
+}
+
+/// An edge within half a pixel of horizontal (or vertical) moved onto the nearest row (column)
+/// of pixel centres: a thin line on a pixel boundary would otherwise be spread over two rows at
+/// half strength, a grey two-pixel bar among crisp edges. It moves by at most half a pixel.
+fn snap_axis_aligned(mut p: Vec2, mut q: Vec2) -> (Vec2, Vec2) {
+    if (p.y - q.y).abs() < 0.5 {
+        let y = (0.5 * (p.y + q.y)).floor() + 0.5;
+        (p.y, q.y) = (y, y);
+    }
+    if (p.x - q.x).abs() < 0.5 {
+        let x = (0.5 * (p.x + q.x)).floor() + 0.5;
+        (p.x, q.x) = (x, x);
+    }
+    (p, q)
 }
 
 fn normal_arrows(

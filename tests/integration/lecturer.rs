@@ -386,20 +386,28 @@ fn item11_horizontal_wireframe_edges_are_crisp() {
                 camera.project(mesh.positions[tri[k] as usize]),
                 camera.project(mesh.positions[tri[(k + 1) % 3] as usize]),
             );
-            if (p.y - q.y).abs() > 0.05 || (p.x - q.x).abs() < 12.0 {
+            // Horizontal edges inside the disc (not the rim, where the background shows).
+            let mid = 0.5 * (p + q) - glam::Vec2::splat(128.0);
+            if (p.y - q.y).abs() > 0.05 || (p.x - q.x).abs() < 12.0 || mid.length() > 70.0 {
                 continue;
             }
-            // Mid-edge column: the brightest pixel of the line is nearly the white ink.
+            // Mid-edge column: one row carries the whole 0.6 px white line over the dark outline
+            // (0.6·255 + 0.4·20 ≈ 161), not two rows at half strength (≈ 90 each).
             let x = (0.5 * (p.x + q.x)) as u32;
             let y = (0.5 * (p.y + q.y)).round() as i32;
-            let peak = (y - 2..=y + 2)
+            let column: Vec<u8> = (y - 3..=y + 3)
                 .map(|j| {
                     let c = with.pixel(x, j as u32).unwrap();
                     c.red().min(c.green()).min(c.blue())
                 })
-                .max()
-                .unwrap();
-            assert!(peak >= 235, "edge at y = {}: peak {peak}", p.y);
+                .collect();
+            let peak = *column.iter().max().unwrap();
+            let lit_rows = column.iter().filter(|&&v| v > 120).count();
+            assert!(
+                peak >= 150 && lit_rows == 1,
+                "edge at y = {}: column {column:?}",
+                p.y
+            );
             checked += 1;
         }
     }
