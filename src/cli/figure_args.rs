@@ -9,7 +9,7 @@ use super::SceneArgs;
 use super::config::Flags;
 
 /// `--wireframe`, `--normals`, `--light-arrow`: drawn over every panel.
-#[derive(Args, Debug, Clone)]
+#[derive(Args, Debug, Clone, Default)]
 pub struct OverlayArgs {
     /// Draw the triangle edges over each panel.
     #[arg(long)]
@@ -55,7 +55,7 @@ pub struct LayoutArgs {
 }
 
 /// `--scene`, `--print-scene`: where the values come from.
-#[derive(Args, Debug, Clone)]
+#[derive(Args, Debug, Clone, Default)]
 pub struct RunArgs {
     /// Read every flag from a TOML file (keys named like the flags); flags given here win.
     #[arg(long, value_name = "FILE.toml")]

@@ -73,7 +73,7 @@ pub fn run(cli: Cli, matches: &ArgMatches) -> Result<(), Error> {
         Command::Terms(args) => terms::run(args, sub),
         Command::Sweep(args) => sweep::run(args, sub),
         Command::Diagram(args) => diagram::run(args),
-        Command::Tradeoff(args) => tradeoff::run(args),
+        Command::Tradeoff(args) => tradeoff::run(args, sub),
     })
 }
 

@@ -2,12 +2,14 @@
 
 use std::path::PathBuf;
 
-use clap::Args;
+use clap::{ArgMatches, Args};
 use phong_figures::scene::{MAX_VERTICES, MIN_VERTICES};
 use phong_figures::tradeoff::{self, MODES, Measurement};
 use phong_figures::{Error, output};
 
 use super::SceneArgs;
+use super::config::{Config, Flags};
+use super::figure_args::{OverlayArgs, RunArgs};
 
 /// `phong-figures tradeoff`.
 #[derive(Args, Debug)]
@@ -47,9 +49,19 @@ pub struct TradeoffArgs {
 }
 
 /// Validates everything, measures, prints the table and the convergence orders, writes files.
-pub fn run(args: &TradeoffArgs) -> Result<(), Error> {
-    let scene = args.scene.to_scene();
-    scene.validate()?;
+pub fn run(args: &TradeoffArgs, matches: &ArgMatches) -> Result<(), Error> {
+    // The scene as every figure reads it (the sun, the terrain's default light), so every flag
+    // tradeoff accepts takes effect.
+    let (overlays, run) = (OverlayArgs::default(), RunArgs::default());
+    let config = Config::build(Flags {
+        scene: &args.scene,
+        overlays: &overlays,
+        layout: None,
+        run: &run,
+        sweep: None,
+        matches,
+    })?;
+    let scene = config.scene;
     let allowed = MIN_VERTICES..=MAX_VERTICES;
     if let Some(&bad) = args.ladder.iter().find(|v| !allowed.contains(v)) {
         let rule = format!("each mesh size must be between {MIN_VERTICES} and {MAX_VERTICES}");

@@ -18,7 +18,9 @@ use crate::measure::{self, error_stats};
 use crate::object;
 use crate::output::{PngCompression, encode_png};
 use crate::raster::{self, FlatProgram, GouraudProgram, PhongProgram};
-use crate::shading::{Shader, linear_to_srgb};
+use crate::shading::lights::sum_terms;
+use crate::shading::scene_lights::effective_lights;
+use crate::shading::{Shader, linear_to_srgb, srgb_to_linear};
 use crate::{Error, Frame, Scene, ShadingMode, render_frame};
 
 /// The modes a trade-off compares (analytic is the reference).
@@ -132,6 +134,17 @@ fn reference(scene: &Scene) -> Result<Reference, Error> {
     let (camera, shader) = (scene.camera(), Shader::new(&scene));
     let size = camera.size;
     let terrain = object::terrain_of(&scene.object);
+    // The highlight is the specular term of every light that shades the scene (its colours
+    // decoded as the shader decodes them), in the scene's specular model.
+    let lights: Vec<_> = effective_lights(&scene)
+        .into_iter()
+        .map(|mut light| {
+            if scene.linear {
+                light.colour = light.colour.map(srgb_to_linear);
+            }
+            light.prepare(scene.area_samples)
+        })
+        .collect();
     let (mut colours, mut highlight) = (Vec::new(), Vec::new());
     for j in 0..size {
         for i in 0..size {
@@ -139,11 +152,16 @@ fn reference(scene: &Scene) -> Result<Reference, Error> {
             let (position, normal) =
                 object::exact_surface(&scene.object, terrain.as_ref(), camera.pixel_centre(i, j));
             colours.push(output_value(&shader, shader.shade(position, normal)));
-            let specular = shader
-                .lighting
-                .terms(normal, shader.to_viewer(position))
-                .specular;
-            highlight.push(specular.max_element() > HIGHLIGHT_THRESHOLD);
+            let to_viewer = shader.to_viewer(position);
+            let terms = sum_terms(
+                &lights,
+                &scene.material,
+                scene.specular_model,
+                position,
+                normal,
+                to_viewer,
+            );
+            highlight.push(terms.specular.max_element() > HIGHLIGHT_THRESHOLD);
         }
     }
     Ok(Reference {
@@ -153,9 +171,10 @@ fn reference(scene: &Scene) -> Result<Reference, Error> {
     })
 }
 
-/// A colour as it is written, before rounding: clamped, and sRGB-encoded in linear mode.
+/// A colour as it is written, before rounding: tone-mapped (clamped by default) and
+/// sRGB-encoded in linear mode, as [`Shader::encode`] does before it rounds.
 fn output_value(shader: &Shader, colour: Vec3) -> Vec3 {
-    let c = colour.clamp(Vec3::ZERO, Vec3::ONE);
+    let c = shader.tone.apply(colour, shader.white);
     if shader.linear {
         c.map(linear_to_srgb)
     } else {

@@ -413,3 +413,85 @@ fn item11_horizontal_wireframe_edges_are_crisp() {
     }
     assert!(checked > 0, "no horizontal edge in this mesh");
 }
+
+/// Item 8: `tradeoff` takes the sun flags like every other subcommand.
+#[test]
+fn item8_tradeoff_takes_the_sun() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = |name: &str, extra: &[&str]| {
+        let path = dir.path().join(name);
+        phong_figures()
+            .args([
+                "tradeoff",
+                "--size",
+                "64",
+                "--vertices",
+                "25",
+                "--repeats",
+                "1",
+            ])
+            .args(extra)
+            .arg("--csv")
+            .arg(&path)
+            .assert()
+            .success();
+        let text = std::fs::read_to_string(path).unwrap();
+        // The error columns only (times vary from run to run).
+        text.lines()
+            .skip(1)
+            .map(|l| l.split(',').skip(9).collect::<Vec<_>>().join(","))
+            .collect::<Vec<_>>()
+    };
+    let default = csv("a.csv", &[]);
+    let sun = csv("b.csv", &["--sun-azimuth", "45", "--sun-altitude", "20"]);
+    assert_ne!(default, sun, "--sun-azimuth/--sun-altitude changed nothing");
+}
+
+/// Item 8: the highlight mask is the scene's own lights' specular term, not the shorthand's.
+#[test]
+fn item8_tradeoff_highlight_follows_the_lights_shading() {
+    use phong_figures::shading::lights::Light;
+    use phong_figures::tradeoff::measure;
+    use phong_figures::{Scene, ShadingMode};
+    let base = Scene {
+        size: 96,
+        ..Scene::default()
+    };
+    // The same light given as --light, with the shorthand pointing elsewhere (and ignored).
+    let given = Scene {
+        lights: vec![Light::directional(base.light.direction)],
+        light: phong_figures::DirectionalLight {
+            direction: glam::Vec3::new(-1.0, 1.0, -1.0),
+            ..base.light
+        },
+        ..base.clone()
+    };
+    let modes = [ShadingMode::Gouraud];
+    let a = measure(&base, &modes, &[25], 1, Default::default()).unwrap();
+    let b = measure(&given, &modes, &[25], 1, Default::default()).unwrap();
+    let (ha, hb) = (a[0].rmse_highlight, b[0].rmse_highlight);
+    assert!(ha.is_finite() && hb.is_finite(), "{ha} {hb}");
+    assert!((ha - hb).abs() < 0.05 * ha, "highlight RMSE {ha} vs {hb}");
+}
+
+/// Item 8: the error before rounding is taken after the tone map, like the 8-bit error.
+#[test]
+fn item8_tradeoff_float_error_follows_the_tone_map() {
+    use phong_figures::shading::ToneMap;
+    use phong_figures::tradeoff::measure;
+    use phong_figures::{Scene, ShadingMode};
+    let scene = Scene {
+        size: 128,
+        tone: ToneMap::Reinhard,
+        ..Scene::default()
+    };
+    let row = measure(&scene, &[ShadingMode::Flat], &[25], 1, Default::default()).unwrap()[0];
+    // A coarse flat mesh: errors of many levels, far above the ≈ 0.3 levels of rounding.
+    assert!(row.rmse > 5.0, "{row:?}");
+    assert!(
+        (row.rmse_float - row.rmse).abs() < 0.1 * row.rmse,
+        "before rounding {} vs after {}",
+        row.rmse_float,
+        row.rmse
+    );
+}

@@ -128,10 +128,12 @@ fn the_command_writes_its_csv_and_chart_and_refuses_bad_input() {
         (vec!["--vertices", "4,100"], "vertices"),
         (vec!["--repeats", "0"], "repeats"),
     ] {
+        // Each bad flag given once (a repeated --repeats would be clap's usage error instead).
         let fresh = dir.path().join("fresh.csv");
-        let mut args = bad.clone();
-        args.extend(["--csv", fresh.to_str().unwrap()]);
-        let out = run(&args).code(2);
+        let mut cmd = crate::support::phong_figures();
+        cmd.args(["tradeoff", "--size", "64"]).args(&bad);
+        cmd.args(["--csv", fresh.to_str().unwrap()]);
+        let out = cmd.assert().code(2);
         let stderr = String::from_utf8(out.get_output().stderr.clone()).unwrap();
         assert!(
             stderr.contains(flag) && stderr.lines().count() == 1,
