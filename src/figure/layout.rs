@@ -62,8 +62,10 @@ pub struct Grid {
     pub columns: u32,
     /// Number of rows.
     pub rows: u32,
-    /// Panel side in pixels.
+    /// Panel side in pixels (the panels' width).
     pub panel: u32,
+    /// Panel height in pixels: the side, or less where the shapes are wider than tall.
+    pub panel_height: u32,
     /// Horizontal gap between panels.
     pub gap: u32,
     /// Vertical gap between one row's caption strip and the next row's panels.
@@ -141,6 +143,7 @@ impl Layout {
             columns,
             rows,
             panel,
+            panel_height: panel,
             gap,
             row_gap,
             margin,
@@ -152,11 +155,25 @@ impl Layout {
 }
 
 impl Grid {
+    /// This grid with panels `height` pixels tall (at most the side): the sheet shrinks with
+    /// them; widths, gaps, margins and captions stay.
+    pub fn with_panel_height(self, height: u32) -> Grid {
+        let panel_height = height.clamp(1, self.panel);
+        let rows = self.rows;
+        Grid {
+            panel_height,
+            height: 2 * self.margin
+                + rows * (panel_height + self.caption)
+                + (rows - 1) * self.row_gap,
+            ..self
+        }
+    }
+
     /// Top-left corner of panel `k` (row-major).
     pub fn panel_origin(&self, k: u32) -> (u32, u32) {
         let (col, row) = (k % self.columns, k / self.columns);
         let x = self.margin + col * (self.panel + self.gap);
-        let y = self.margin + row * (self.panel + self.caption + self.row_gap);
+        let y = self.margin + row * (self.panel_height + self.caption + self.row_gap);
         (x, y)
     }
 
@@ -166,14 +183,14 @@ impl Grid {
         let half = 0.5 * self.panel as f32;
         (
             x as f32 + half,
-            (y + self.panel) as f32 + 0.5 * self.caption as f32,
+            (y + self.panel_height) as f32 + 0.5 * self.caption as f32,
         )
     }
 
     /// Centre of the gap to the right of panel `k`, level with the panel's middle.
     pub fn gap_centre(&self, k: u32) -> (f32, f32) {
         let (x, y) = self.panel_origin(k);
-        let half = 0.5 * self.panel as f32;
+        let half = 0.5 * self.panel_height as f32;
         (
             (x + self.panel) as f32 + 0.5 * self.gap as f32,
             y as f32 + half,

@@ -18,6 +18,7 @@
 //! # Ok(()) }
 //! ```
 
+pub mod fit;
 pub mod layout;
 mod light_overlay;
 pub mod overlay;

@@ -54,8 +54,20 @@ impl Figure {
             .enumerate()
             .take(self.panels.len().saturating_sub(1))
             .any(|(k, sign)| !sign.trim().is_empty() && (k as u32 + 1).is_multiple_of(columns));
-        self.layout
-            .grid_with_trailing_gap(count, gap, captions, wraps)
+        let grid = self
+            .layout
+            .grid_with_trailing_gap(count, gap, captions, wraps)?;
+        let (_, height) = self.panel_rows(grid.panel);
+        Ok(grid.with_panel_height(height))
+    }
+
+    /// The rows (first, count) of each square panel that the sheet shows ([`super::fit`]).
+    pub fn panel_rows(&self, side: u32) -> (u32, u32) {
+        let arrow = self
+            .panels
+            .iter()
+            .any(|p| p.overlays.unwrap_or(self.overlays).light_arrow);
+        super::fit::panel_rows(&self.panels, arrow, side)
     }
 
     /// The panels' scenes at the layout's panel size and dpi, each validated.
@@ -90,8 +102,9 @@ impl Figure {
             .zip(&self.panels)
             .map(|(scene, p)| (scene, p.overlays.unwrap_or(self.overlays)))
             .collect();
+        let (top, height) = self.panel_rows(scenes.first().map_or(0, |s| s.size));
         let one = |&(scene, overlays): &(&Scene, overlay::Overlays)| {
-            let pixmap = render_panel(scene, overlays);
+            let pixmap = render_panel(scene, overlays).and_then(|p| crop_rows(p, top, height));
             if let Some(tick) = options.progress {
                 tick();
             }
@@ -178,6 +191,18 @@ impl Figure {
         }
         Ok(sheet)
     }
+}
+
+/// The rows `top .. top + height` of `pixmap` (all of it when that is every row).
+fn crop_rows(pixmap: Pixmap, top: u32, height: u32) -> Result<Pixmap, Error> {
+    if top == 0 && height == pixmap.height() {
+        return Ok(pixmap);
+    }
+    let rect = tiny_skia::IntRect::from_xywh(0, top as i32, pixmap.width(), height)
+        .expect("invariant broken: the rows lie inside the panel");
+    pixmap
+        .clone_rect(rect)
+        .ok_or_else(|| Error::out_of_memory(pixmap.width(), height))
 }
 
 /// `size_px`, or smaller if `caption` would otherwise be wider than `width` pixels.

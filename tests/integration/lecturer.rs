@@ -495,3 +495,89 @@ fn item8_tradeoff_float_error_follows_the_tone_map() {
         row.rmse
     );
 }
+
+/// The rows of `img` holding anything but the background (white), first and last.
+fn content_rows(img: &RgbaImage, x0: u32, x1: u32) -> (u32, u32) {
+    let rows: Vec<u32> = (0..img.height())
+        .filter(|&y| (x0..x1).any(|x| img.get_pixel(x, y).0 != [255, 255, 255, 255]))
+        .collect();
+    (rows[0], *rows.last().unwrap())
+}
+
+/// Item 12: a wide shape's panel is as tall as the shape plus the sphere's margins, so the
+/// caption sits under the shape, not 40 % of the panel below it.
+#[test]
+fn item12_panels_fit_the_projected_shape() {
+    let dir = tempfile::tempdir().unwrap();
+    let size = 200u32;
+    let s = size.to_string();
+    let sphere = draw(
+        dir.path(),
+        "s.png",
+        &["compare", "--shading", "phong", "--size", &s, "--dpi", "96"],
+    );
+    let ellipsoid = draw(
+        dir.path(),
+        "e.png",
+        &[
+            "compare",
+            "--shading",
+            "phong",
+            "--size",
+            &s,
+            "--dpi",
+            "96",
+            "--object",
+            "ellipsoid",
+            "--scale",
+            "2,1,0.5",
+        ],
+    );
+    let oblique = draw(
+        dir.path(),
+        "o.png",
+        &[
+            "compare",
+            "--shading",
+            "phong",
+            "--size",
+            &s,
+            "--dpi",
+            "96",
+            "--object",
+            "terrain",
+            "--elevation",
+            "30",
+            "--vertices",
+            "900",
+        ],
+    );
+    // The sphere's panel: the disc is 0.9 of the panel, 0.05 margins. The ellipsoid (semi-axes
+    // 1 and 0.5 as drawn) needs 0.45 + 0.1 of it; the figure is that much shorter.
+    assert_eq!(sphere.width(), ellipsoid.width());
+    let saved = sphere.height() - ellipsoid.height();
+    assert!(
+        saved.abs_diff(90) <= 2,
+        "ellipsoid figure {} px tall, sphere's {}",
+        ellipsoid.height(),
+        sphere.height()
+    );
+    // The gap from the shape to the caption is the sphere's in all three figures.
+    let gap = |img: &RgbaImage| {
+        // The shape's rows, then the caption's: the first non-background row after a blank one.
+        let (top, _) = content_rows(img, 0, img.width());
+        let rows: Vec<bool> = (0..img.height())
+            .map(|y| (0..img.width()).any(|x| img.get_pixel(x, y).0 != [255, 255, 255, 255]))
+            .collect();
+        let shape_end = (top..img.height()).find(|&y| !rows[y as usize]).unwrap();
+        let caption = (shape_end..img.height())
+            .find(|&y| rows[y as usize])
+            .unwrap();
+        caption - shape_end
+    };
+    let (gs, ge, go) = (gap(&sphere), gap(&ellipsoid), gap(&oblique));
+    assert!(
+        ge.abs_diff(gs) <= 3 && go.abs_diff(gs) <= 3,
+        "shape-to-caption gaps: sphere {gs}, ellipsoid {ge}, oblique terrain {go}"
+    );
+}
