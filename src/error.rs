@@ -36,6 +36,17 @@ pub enum Error {
     },
     /// The effective scene could not be written as TOML (a broken invariant, not bad input).
     SceneText(String),
+    /// One panel of a figure (`--panel`, `[[panel]]`) cannot be drawn as given.
+    Panel {
+        /// The panel's number, from 1.
+        number: usize,
+        /// Its caption (empty if it has none).
+        caption: String,
+        /// The key that is wrong, if one is.
+        key: Option<String>,
+        /// What is wrong and what is allowed.
+        message: String,
+    },
 }
 
 impl Error {
@@ -72,6 +83,21 @@ impl fmt::Display for Error {
                 write!(f, "not enough memory for a {width}×{height} image")
             }
             Error::SceneText(message) => write!(f, "writing the scene as TOML failed: {message}"),
+            Error::Panel {
+                number,
+                caption,
+                key,
+                message,
+            } => {
+                write!(f, "panel {number}")?;
+                if !caption.is_empty() {
+                    write!(f, " (\"{caption}\")")?;
+                }
+                match key {
+                    Some(key) => write!(f, ", key '{key}': {message}"),
+                    None => write!(f, ": {message}"),
+                }
+            }
         }
     }
 }

@@ -5,9 +5,12 @@ use std::path::PathBuf;
 use clap::{ArgMatches, Args};
 use phong_figures::{Error, figure};
 
+use serde::Deserialize;
+
 use super::config::Config;
 use super::figure_args::FigureArgs;
 use super::figure_run;
+use super::scene_file::SceneFile;
 
 /// `phong-figures compare`: its own help and default for the flags that take a list here.
 #[derive(Args, Debug)]
@@ -25,6 +28,11 @@ pub struct CompareArgs {
     /// The scene, overlays, layout and scene file.
     #[command(flatten)]
     pub figure: FigureArgs,
+    /// One panel, repeatable, instead of one per mode: 'KEY=VALUE; KEY=VALUE; …' with the scene
+    /// file's keys over the figure's scene (light= may repeat), and caption=TEXT, e.g.
+    /// --panel 'caption=Face normals; shading=flat; normals=face'.
+    #[arg(long, value_name = "KEY=VALUE; …", allow_hyphen_values = true)]
+    pub panel: Vec<String>,
     /// The PNG file to write.
     #[arg(short, long, default_value = "compare.png")]
     pub output: PathBuf,
@@ -33,6 +41,17 @@ pub struct CompareArgs {
 /// Plans, then renders and writes the comparison.
 pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
     let mut config = Config::build(args.figure.flags(None, matches))?;
+    if !args.panel.is_empty() {
+        config.panels = args
+            .panel
+            .iter()
+            .enumerate()
+            .map(|(k, text)| parse_panel(text).map_err(|e| numbered(e, k, text)))
+            .collect::<Result<_, _>>()?;
+    }
+    if !config.panels.is_empty() {
+        return paneled(args, matches, config);
+    }
     let varies = config.specular_models.len() > 1 || config.normal_transforms.len() > 1;
     // Without --shading (here or in the file), compare the three mesh-based modes, or draw a
     // list of specular models or normal transforms in Phong shading.
@@ -49,12 +68,188 @@ pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
     if figure_run::print_scene(&config, &args.figure.run, "compare")? {
         return Ok(());
     }
-    let plan = if varies {
+    let mut plan = if varies {
         variants(&config)?
     } else {
         let layout = config.layout(config.shadings.len());
         figure::compare(&config.scene, &config.shadings, layout, config.overlays)
     };
+    plan.title = config.title.clone().unwrap_or_default();
+    figure_run::write_figure(&config, &plan, &args.output)
+}
+
+/// The scene-file keys that belong to the whole figure, never to one panel.
+const FIGURE_KEYS: [&str; 8] = [
+    "size",
+    "dpi",
+    "width-cm",
+    "columns",
+    "caption-pt",
+    "png",
+    "sweep",
+    "title",
+];
+
+/// One `--panel` text as the scene-file keys it sets: `KEY=VALUE` items split at `;`, each value
+/// read as TOML would read it (a number, a boolean, `1,-1,-1` as a list), else as text;
+/// `caption` and `light` are always text, and `light` may repeat.
+pub fn parse_panel(text: &str) -> Result<SceneFile, Error> {
+    let bad = |key: &str, message: String| Error::Panel {
+        number: 0,
+        caption: String::new(),
+        key: Some(key.to_string()),
+        message,
+    };
+    let mut table = toml::Table::new();
+    let mut lights = Vec::new();
+    for item in text.split(';').map(str::trim).filter(|i| !i.is_empty()) {
+        let Some((key, value)) = item.split_once('=') else {
+            return Err(bad(item, format!("'{item}' is not KEY=VALUE")));
+        };
+        let (key, value) = (key.trim(), value.trim());
+        if FIGURE_KEYS.contains(&key) || key == "panel" {
+            return Err(bad(
+                key,
+                "is the figure's, not a panel's: give it once, outside --panel".into(),
+            ));
+        }
+        let value = match key {
+            "light" => {
+                lights.push(toml::Value::String(value.to_string()));
+                continue;
+            }
+            "caption" => toml::Value::String(value.to_string()),
+            _ => toml_value(value),
+        };
+        if table.insert(key.to_string(), value).is_some() {
+            return Err(bad(key, "is given twice".into()));
+        }
+    }
+    if !lights.is_empty() {
+        table.insert("light".into(), toml::Value::Array(lights));
+    }
+    // Each key alone first, so an error names it.
+    for (key, value) in &table {
+        let mut one = toml::Table::new();
+        one.insert(key.clone(), value.clone());
+        if let Err(e) = SceneFile::deserialize(one) {
+            let message = e.message().lines().next().unwrap_or("").to_string();
+            return Err(bad(key, message));
+        }
+    }
+    let keys = SceneFile::deserialize(table).map_err(|e| bad("", e.to_string()))?;
+    // A panel draws one mode, one shininess, one model, one transform.
+    let lists = [
+        ("shading", keys.shading.as_ref().map(|v| v.to_vec().len())),
+        (
+            "shininess",
+            keys.shininess.as_ref().map(|v| v.to_vec().len()),
+        ),
+        (
+            "specular-model",
+            keys.specular_model.as_ref().map(|v| v.to_vec().len()),
+        ),
+        (
+            "normal-transform",
+            keys.normal_transform.as_ref().map(|v| v.to_vec().len()),
+        ),
+    ];
+    if let Some((key, _)) = lists.iter().find(|(_, n)| n.is_some_and(|n| n != 1)) {
+        return Err(bad(key, "a panel takes one value".into()));
+    }
+    Ok(keys)
+}
+
+/// A `--panel` value as TOML reads it: a number, boolean or list if it parses as one, else text.
+fn toml_value(text: &str) -> toml::Value {
+    let parse = |t: String| {
+        toml::from_str::<toml::Table>(&format!("v = {t}"))
+            .ok()
+            .and_then(|mut t| t.remove("v"))
+    };
+    parse(text.to_string())
+        .or_else(|| {
+            text.contains(',')
+                .then(|| parse(format!("[{text}]")))
+                .flatten()
+        })
+        .filter(|v| !v.is_str())
+        .unwrap_or_else(|| toml::Value::String(text.to_string()))
+}
+
+/// `e` as panel `k`'s error (numbered from 1), with the caption of `keys` when it has one.
+fn numbered_with(e: Error, k: usize, caption: &str) -> Error {
+    match e {
+        Error::Panel { key, message, .. } => Error::Panel {
+            number: k + 1,
+            caption: caption.to_string(),
+            key,
+            message,
+        },
+        Error::InvalidParameter {
+            name,
+            value,
+            allowed,
+        } => Error::Panel {
+            number: k + 1,
+            caption: caption.to_string(),
+            key: Some(name.to_string()),
+            message: format!("invalid value '{value}': {allowed}"),
+        },
+        other => Error::Panel {
+            number: k + 1,
+            caption: caption.to_string(),
+            key: None,
+            message: other.to_string(),
+        },
+    }
+}
+
+/// A `--panel` text's error, numbered, with the caption the text gives (if any).
+fn numbered(e: Error, k: usize, text: &str) -> Error {
+    let caption = text
+        .split(';')
+        .filter_map(|i| i.split_once('='))
+        .find(|(key, _)| key.trim() == "caption")
+        .map_or("", |(_, v)| v.trim());
+    numbered_with(e, k, caption)
+}
+
+/// The figure of `config.panels`: each panel's keys over the figure's scene (flags and file).
+fn paneled(args: &CompareArgs, matches: &ArgMatches, mut config: Config) -> Result<(), Error> {
+    use phong_figures::ShadingMode;
+    // Without --shading (here or in the file), a panel that names none is Phong-shaded.
+    if !config.shading_given {
+        config.shadings = vec![ShadingMode::Phong];
+        config.scene.shading = ShadingMode::Phong;
+    }
+    config.single(true, true)?;
+    if figure_run::print_scene(&config, &args.figure.run, "compare")? {
+        return Ok(());
+    }
+    let mut panels = Vec::new();
+    for (k, keys) in config.panels.iter().enumerate() {
+        let caption = keys.caption.clone().unwrap_or_default();
+        let one = || -> Result<figure::Panel, Error> {
+            let mut own = Config::build_over(args.figure.flags(None, matches), Some(keys))?;
+            if keys.shading.is_none() {
+                own.scene.shading = config.scene.shading;
+            }
+            figure::check_truthful(&own.scene)?;
+            let caption = keys
+                .caption
+                .clone()
+                .unwrap_or_else(|| figure::mode_caption(own.scene.shading).to_string());
+            Ok(figure::Panel {
+                scene: own.scene,
+                caption,
+                overlays: Some(own.overlays),
+            })
+        };
+        panels.push(one().map_err(|e| numbered_with(e, k, &caption))?);
+    }
+    let mut plan = figure::Figure::new(panels, config.layout(config.panels.len()), config.overlays);
+    plan.title = config.title.clone().unwrap_or_default();
     figure_run::write_figure(&config, &plan, &args.output)
 }
 

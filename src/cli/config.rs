@@ -13,7 +13,7 @@ use phong_figures::{Background, Error, Scene, ShadingMode};
 
 use super::figure_args::{LayoutArgs, Normals as OverlayNormals, OverlayArgs, RunArgs};
 use super::scene_args::{Normals, Png, SceneArgs, Shading, Specular, Tone, object_of};
-use super::scene_file::{Loaded, OneOrMany, TripleOr, narrow3};
+use super::scene_file::{Loaded, OneOrMany, SceneFile, TripleOr, narrow3};
 
 /// Everything a figure subcommand needs, merged and ready.
 #[derive(Clone, Debug)]
@@ -44,6 +44,13 @@ pub struct Config {
     pub specular_models: Vec<SpecularModel>,
     /// Every `--normal-transform` given (the scene's ellipsoid has the first).
     pub normal_transforms: Vec<NormalTransform>,
+
+    /// `--title`: over the whole figure.
+    pub title: Option<String>,
+    /// `--caption`: under a one-panel figure.
+    pub caption: Option<String>,
+    /// Each panel's own keys (`--panel`, or the file's `[[panel]]` tables), as given.
+    pub panels: Vec<SceneFile>,
 
     /// The scene file, if one was read.
     pub file: Option<Loaded>,
@@ -98,11 +105,23 @@ pub fn parse_sweep(text: &str) -> Result<(SweepParam, Vec<f32>), String> {
 impl Config {
     /// Merges the flags given on the command line over the scene file over the defaults.
     pub fn build(flags: Flags) -> Result<Config, Error> {
+        Config::build_over(flags, None)
+    }
+
+    /// [`build`](Config::build) with one panel's keys over everything else (flags included);
+    /// an error in them is the panel's, naming the key.
+    pub fn build_over(flags: Flags, over: Option<&SceneFile>) -> Result<Config, Error> {
         let file = flags.run.scene.as_deref().map(Loaded::read).transpose()?;
         let keys = file.as_ref().map(|f| f.keys.clone()).unwrap_or_default();
         let given = CommandLine::of(flags.matches);
         let on_cli = |id: &str| given.has(id);
         let bad = |key: &str, msg: String| match &file {
+            _ if over.is_some() => Error::Panel {
+                number: 0,
+                caption: String::new(),
+                key: Some(key.to_string()),
+                message: msg,
+            },
             Some(f) => f.error(key, &msg),
             None => Error::invalid("scene", key, msg),
         };
@@ -110,13 +129,17 @@ impl Config {
         let mut scene = a.to_scene();
         let mut shadings = a.shadings();
         let mut shininess = a.shininess_values();
-        // A file key counts only where its flag was not given on the command line.
+        // A panel's key counts first; a file key only where its flag was not given on the
+        // command line.
         macro_rules! take {
             ($id:literal, $key:ident, $v:ident => $apply:expr) => {
-                if !on_cli($id) {
-                    if let Some($v) = keys.$key.clone() {
-                        $apply;
-                    }
+                let value = match over.and_then(|o| o.$key.clone()) {
+                    Some(v) => Some(v),
+                    None if !on_cli($id) => keys.$key.clone(),
+                    None => None,
+                };
+                if let Some($v) = value {
+                    $apply;
                 }
             };
         }
@@ -198,7 +221,9 @@ impl Config {
         let (mut azimuth, mut altitude) = (a.sun_azimuth, a.sun_altitude);
         take!("sun_azimuth", sun_azimuth, v => azimuth = Some(v as f32));
         take!("sun_altitude", sun_altitude, v => altitude = Some(v as f32));
-        let direction_given = on_cli("light_dir") || keys.light_dir.is_some();
+        let direction_given = on_cli("light_dir")
+            || keys.light_dir.is_some()
+            || over.is_some_and(|o| o.light_dir.is_some());
         let sun_given = azimuth.is_some() || altitude.is_some();
         if sun_given && direction_given {
             return Err(Error::invalid(
@@ -253,6 +278,15 @@ impl Config {
             .transpose()
             .map_err(|m| Error::invalid("sweep", flags.sweep.unwrap_or(""), m))?;
         take!("sweep", sweep, v => sweep = Some(parse_sweep(&v).map_err(|m| bad("sweep", m))?));
+        let mut title = flags.layout.and_then(|l| l.title.clone());
+        take!("title", title, v => title = Some(v));
+        let mut caption = None;
+        take!("caption", caption, v => caption = Some(v));
+        // An empty title or caption (as --print-scene writes "none") is none.
+        let (title, caption) = (
+            title.filter(|t| !t.trim().is_empty()),
+            caption.filter(|c| !c.trim().is_empty()),
+        );
         let shading_given = on_cli("shading") || keys.shading.is_some();
         let shininess_given = on_cli("shininess") || keys.shininess.is_some();
         let config = Config {
@@ -269,6 +303,9 @@ impl Config {
             sweep,
             specular_models,
             normal_transforms,
+            title,
+            caption,
+            panels: keys.panel.clone().unwrap_or_default(),
             file,
             given,
         };

@@ -52,6 +52,9 @@ pub struct LayoutArgs {
     /// Caption size in points (shrunk only where a caption would not fit its panel).
     #[arg(long, default_value_t = 9.0, allow_hyphen_values = true)]
     pub caption_pt: f32,
+    /// A title over the whole figure.
+    #[arg(long, allow_hyphen_values = true)]
+    pub title: Option<String>,
 }
 
 /// `--scene`, `--print-scene`: where the values come from.

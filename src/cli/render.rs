@@ -25,6 +25,12 @@ pub struct RenderArgs {
     /// Make the image this wide, in centimetres at --dpi (overrides --size).
     #[arg(long, allow_hyphen_values = true)]
     pub width_cm: Option<f32>,
+    /// A title over the picture (the sphere then sits on a sheet with margins, like a figure).
+    #[arg(long, allow_hyphen_values = true)]
+    pub title: Option<String>,
+    /// A caption under the picture (as --title: on a sheet with margins).
+    #[arg(long, allow_hyphen_values = true)]
+    pub caption: Option<String>,
     /// The file to write: PNG, or SVG if it ends in .svg (written atomically: a failed run
     /// leaves any old file intact).
     #[arg(short, long, default_value = "figure.png")]
@@ -45,10 +51,36 @@ pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
         config.scene.size = width_cm_to_px(cm, config.scene.dpi)?;
         config.width_cm = Some(cm);
     }
+    config.title = args.title.clone().or(config.title.take());
+    config.caption = args.caption.clone().or(config.caption.take());
     config.single(true, true)?;
     phong_figures::figure::check_truthful(&config.scene)?;
     if figure_run::print_scene(&config, &args.run, "render")? {
         return Ok(());
+    }
+    let (title, caption) = (config.title.clone(), config.caption.clone());
+    if title.is_some() || caption.is_some() {
+        // A one-panel figure: the panel, its caption, the title, the sheet's margins.
+        if super::diagram::is_svg(&args.output) {
+            let flag = if title.is_some() { "title" } else { "caption" };
+            return Err(Error::invalid(
+                flag,
+                title.or(caption).unwrap_or_default(),
+                "a rendered SVG has no text yet; write a PNG, or leave out --title and --caption",
+            ));
+        }
+        let panel = phong_figures::figure::Panel {
+            scene: config.scene.clone(),
+            caption: config.caption.clone().unwrap_or_default(),
+            overlays: Some(config.overlays),
+        };
+        let layout = phong_figures::figure::Layout {
+            columns: Some(1),
+            ..config.layout(1)
+        };
+        let mut plan = phong_figures::figure::Figure::new(vec![panel], layout, config.overlays);
+        plan.title = config.title.clone().unwrap_or_default();
+        return figure_run::write_figure(&config, &plan, &args.output);
     }
     output::check_writable(&args.output)?;
     if super::diagram::is_svg(&args.output) {

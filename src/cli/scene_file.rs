@@ -88,6 +88,10 @@ pub struct SceneFile {
     pub mesh: Option<String>,
     pub elevation: Option<f64>,
     pub azimuth: Option<f64>,
+    pub title: Option<String>,
+    pub caption: Option<String>,
+    /// `[[panel]]` tables: each panel's own keys over the figure's (`compare`).
+    pub panel: Option<Vec<SceneFile>>,
 }
 
 /// A scene file as read: its keys and its text (for locating keys in later errors).

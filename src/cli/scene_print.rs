@@ -95,6 +95,10 @@ impl Config {
             mesh: Some(s.mesh.name().to_string()),
             elevation: Some(s.view.elevation as f64),
             azimuth: Some(s.view.azimuth as f64),
+            // Empty for none, so every flag has its key.
+            title: Some(self.title.clone().unwrap_or_default()),
+            caption: Some(self.caption.clone().unwrap_or_default()),
+            panel: (!self.panels.is_empty()).then(|| self.panels.clone()),
         }
     }
 }

@@ -64,13 +64,14 @@ pub fn run(args: &SweepArgs, matches: &ArgMatches) -> Result<(), Error> {
     if figure_run::print_scene(&config, &args.figure.run, "sweep")? {
         return Ok(());
     }
-    let plan = figure::sweep(
+    let mut plan = figure::sweep(
         &config.scene,
         param,
         &values,
         config.layout(values.len()),
         config.overlays,
     );
+    plan.title = config.title.clone().unwrap_or_default();
     figure_run::check(&config, &plan, &args.output)?;
     let each: Vec<PathBuf> = match &args.each {
         Some(dir) => {

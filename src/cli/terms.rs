@@ -27,6 +27,7 @@ pub fn run(args: &TermsArgs, matches: &ArgMatches) -> Result<(), Error> {
     if figure_run::print_scene(&config, &args.figure.run, "terms")? {
         return Ok(());
     }
-    let plan = figure::terms(&config.scene, config.layout(4), config.overlays);
+    let mut plan = figure::terms(&config.scene, config.layout(4), config.overlays);
+    plan.title = config.title.clone().unwrap_or_default();
     figure_run::write_figure(&config, &plan, &args.output)
 }

@@ -75,7 +75,10 @@ mod tests {
     #[test]
     fn the_sphere_keeps_its_square_and_the_ellipsoid_loses_its_empty_rows() {
         let sphere = Panel::new(Scene::default(), "");
-        assert_eq!(panel_rows(std::slice::from_ref(&sphere), false, 200), (0, 200));
+        assert_eq!(
+            panel_rows(std::slice::from_ref(&sphere), false, 200),
+            (0, 200)
+        );
         let ellipsoid = Panel::new(
             Scene {
                 object: Object::Ellipsoid {
@@ -87,9 +90,15 @@ mod tests {
             "",
         );
         // Semi-axis 0.5 as drawn: 0.45·200·0.5 = 45 px each side of the centre, plus 10.
-        assert_eq!(panel_rows(std::slice::from_ref(&ellipsoid), false, 200), (45, 110));
+        assert_eq!(
+            panel_rows(std::slice::from_ref(&ellipsoid), false, 200),
+            (45, 110)
+        );
         // The arrow keeps the square; a sphere beside the ellipsoid keeps the sphere's rows.
-        assert_eq!(panel_rows(std::slice::from_ref(&ellipsoid), true, 200), (0, 200));
+        assert_eq!(
+            panel_rows(std::slice::from_ref(&ellipsoid), true, 200),
+            (0, 200)
+        );
         assert_eq!(panel_rows(&[ellipsoid, sphere], false, 200), (0, 200));
     }
 }

@@ -50,6 +50,8 @@ pub const GAP: f32 = 0.06;
 pub const SIGN_GAP: f32 = 0.22;
 /// The caption strip is this many times the caption's pixel size tall.
 pub const CAPTION_LEADING: f32 = 1.6;
+/// The title's size relative to the captions'.
+pub const TITLE_SCALE: f32 = 1.3;
 /// The smallest panel a layout accepts, in pixels.
 pub const MIN_PANEL: u32 = 16;
 
@@ -74,6 +76,8 @@ pub struct Grid {
     pub margin: u32,
     /// Height of the caption strip under each panel (0 without captions).
     pub caption: u32,
+    /// Height of the title strip over the panels (0 without a title).
+    pub title: u32,
     /// Sheet width.
     pub width: u32,
     /// Sheet height.
@@ -148,6 +152,7 @@ impl Layout {
             row_gap,
             margin,
             caption,
+            title: 0,
             width,
             height,
         })
@@ -163,17 +168,35 @@ impl Grid {
         Grid {
             panel_height,
             height: 2 * self.margin
+                + self.title
                 + rows * (panel_height + self.caption)
                 + (rows - 1) * self.row_gap,
             ..self
         }
     }
 
+    /// This grid with a title strip `height` pixels tall over the panels.
+    pub fn with_title(self, height: u32) -> Grid {
+        Grid {
+            title: height,
+            height: self.height - self.title + height,
+            ..self
+        }
+    }
+
+    /// Centre of the title strip.
+    pub fn title_centre(&self) -> (f32, f32) {
+        (
+            0.5 * self.width as f32,
+            self.margin as f32 + 0.5 * self.title as f32,
+        )
+    }
+
     /// Top-left corner of panel `k` (row-major).
     pub fn panel_origin(&self, k: u32) -> (u32, u32) {
         let (col, row) = (k % self.columns, k / self.columns);
         let x = self.margin + col * (self.panel + self.gap);
-        let y = self.margin + row * (self.panel_height + self.caption + self.row_gap);
+        let y = self.margin + self.title + row * (self.panel_height + self.caption + self.row_gap);
         (x, y)
     }
 

@@ -52,6 +52,7 @@ impl Figure {
             signs: Vec::new(),
             layout,
             overlays,
+            title: String::new(),
         }
     }
 }
@@ -78,6 +79,8 @@ pub struct Figure {
     pub layout: Layout,
     /// What is drawn over every panel.
     pub overlays: Overlays,
+    /// The title over the whole figure; empty for none.
+    pub title: String,
 }
 
 /// Refuses a scene whose picture would not show what its flags say: analytic shading lights the
@@ -179,6 +182,7 @@ pub fn terms(scene: &Scene, layout: Layout, overlays: Overlays) -> Figure {
         signs: ["+", "+", "="].map(String::from).to_vec(),
         layout,
         overlays,
+        title: String::new(),
     }
 }
 

@@ -3,7 +3,7 @@
 use rayon::prelude::*;
 use tiny_skia::{Color, Pixmap, PixmapPaint, Transform};
 
-use crate::figure::layout::{GAP, Grid, SIGN_GAP};
+use crate::figure::layout::{CAPTION_LEADING, GAP, Grid, SIGN_GAP, TITLE_SCALE};
 use crate::figure::text::{self, Anchor};
 use crate::figure::{Figure, overlay};
 use crate::{Background, Error, Scene};
@@ -58,7 +58,12 @@ impl Figure {
             .layout
             .grid_with_trailing_gap(count, gap, captions, wraps)?;
         let (_, height) = self.panel_rows(grid.panel);
-        Ok(grid.with_panel_height(height))
+        let grid = grid.with_panel_height(height);
+        if self.title.trim().is_empty() {
+            return Ok(grid);
+        }
+        let strip = self.layout.caption_px() * TITLE_SCALE * CAPTION_LEADING;
+        Ok(grid.with_title(strip.ceil() as u32))
     }
 
     /// The rows (first, count) of each square panel that the sheet shows ([`super::fit`]).
@@ -175,6 +180,12 @@ impl Figure {
         for (k, panel) in self.panels.iter().enumerate() {
             let (x, y) = grid.caption_centre(k as u32);
             text::draw_text(&mut sheet, &panel.caption, size, x, y, Anchor::Centre, ink);
+        }
+        if grid.title > 0 {
+            let (x, y) = grid.title_centre();
+            let width = grid.width as f32 - 2.0 * grid.margin as f32;
+            let size = fit(&self.title, caption_px * TITLE_SCALE, width);
+            text::draw_text(&mut sheet, &self.title, size, x, y, Anchor::Centre, ink);
         }
         let sign_px = (2.0 * caption_px).min(1.2 * grid.gap as f32);
         for (k, sign) in self

@@ -12,6 +12,7 @@ mod lecturer;
 mod light_types;
 mod objects;
 mod oblique;
+mod panels;
 mod properties;
 mod raster;
 mod reference;
