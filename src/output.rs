@@ -1,7 +1,9 @@
 //! PNG encoding (8-bit RGBA with the resolution in a pHYs chunk) and atomic file writes.
 
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use tiny_skia::Pixmap;
 
@@ -82,9 +84,39 @@ pub fn encode_png_with(
     Ok(bytes)
 }
 
-/// Checks, before any rendering, that `path` can be written: its directory exists.
+/// Checks, before any rendering, that `path` can be written: `-` (standard output), or a path
+/// that does not end in `/`, whose directory exists, and that is (after following symbolic
+/// links) a regular file or nothing yet. A directory, device, FIFO or socket is refused, never
+/// replaced; the check opens nothing, so a FIFO cannot block it.
 pub fn check_writable(path: &Path) -> Result<(), Error> {
-    let dir = parent_dir(path);
+    if is_stdout(path) {
+        return Ok(());
+    }
+    let refuse = |reason: String| Error::Io {
+        path: path.to_path_buf(),
+        source: std::io::Error::new(std::io::ErrorKind::InvalidInput, reason),
+    };
+    if path.as_os_str().as_encoded_bytes().last() == Some(&b'/') {
+        return Err(refuse("names a directory; give a file name".into()));
+    }
+    let target = resolve_symlinks(path)?;
+    match std::fs::metadata(&target) {
+        Ok(m) if m.is_file() => {}
+        Ok(m) if m.is_dir() => return Err(refuse("is a directory; give a file name".into())),
+        Ok(_) => {
+            return Err(refuse(
+                "is not a regular file (a device, FIFO or socket); figures are written to regular files, or to standard output with -o -".into(),
+            ));
+        }
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+        Err(source) => {
+            return Err(Error::Io {
+                path: path.to_path_buf(),
+                source,
+            });
+        }
+    }
+    let dir = parent_dir(&target);
     if dir.is_dir() {
         Ok(())
     } else {
@@ -98,31 +130,188 @@ pub fn check_writable(path: &Path) -> Result<(), Error> {
     }
 }
 
+/// Whether `path` is `-`, the usual name for standard output.
+pub fn is_stdout(path: &Path) -> bool {
+    path.as_os_str() == "-"
+}
+
+/// The file a path finally names, following symbolic links (also dangling ones, so a new figure
+/// is created where the link points, as `cp` does).
+fn resolve_symlinks(path: &Path) -> Result<PathBuf, Error> {
+    let mut current = path.to_path_buf();
+    for _ in 0..40 {
+        match std::fs::symlink_metadata(&current) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let next = std::fs::read_link(&current).map_err(|source| Error::Io {
+                    path: path.to_path_buf(),
+                    source,
+                })?;
+                current = if next.is_absolute() {
+                    next
+                } else {
+                    parent_dir(&current).join(next)
+                };
+            }
+            _ => return Ok(current),
+        }
+    }
+    Err(Error::Io {
+        path: path.to_path_buf(),
+        source: std::io::Error::other("too many levels of symbolic links"),
+    })
+}
+
 /// Writes `bytes` to `path` atomically: into a temporary file beside it, flushed to disk, then
 /// renamed over the target. A failed or interrupted run leaves either the old file or none, never
-/// a truncated one.
+/// a truncated one. `-` writes to standard output; a symbolic link is written through.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Error> {
-    let io_error = |source| Error::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    check_writable(path)?;
-    let mut file = tempfile::Builder::new()
-        .prefix(".phong-figures-")
-        .suffix(".tmp")
-        .tempfile_in(parent_dir(path))
-        .map_err(io_error)?;
-    file.write_all(bytes).map_err(io_error)?;
-    // Temporary files are private (0600); a figure gets the permissions of the file it replaces,
-    // or the usual 0644 when it is new.
-    if let Some(permissions) = target_permissions(path) {
-        file.as_file()
-            .set_permissions(permissions)
-            .map_err(io_error)?;
+    let mut outputs = Outputs::default();
+    outputs.add(path, bytes)?;
+    outputs.commit()
+}
+
+/// Every file of one command, written together: each [`add`](Outputs::add) checks its target
+/// and writes a synced temporary file beside it; [`commit`](Outputs::commit) renames them all
+/// over their targets at the end. A failure before the commit (a bad target, a full disk)
+/// leaves every target as it was: dropping `Outputs` deletes its temporaries.
+#[derive(Default)]
+pub struct Outputs {
+    staged: Vec<Staged>,
+}
+
+enum Staged {
+    File {
+        path: PathBuf,
+        target: PathBuf,
+        temp: Option<tempfile::NamedTempFile>,
+    },
+    Stdout(Vec<u8>),
+}
+
+/// Temporaries that exist now, so an interrupted run can delete them
+/// ([`remove_temporaries`]).
+static TEMPORARIES: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+/// Set once the temporaries were removed on a signal: no new ones are made after that.
+static ABANDONED: AtomicBool = AtomicBool::new(false);
+
+fn temporaries() -> std::sync::MutexGuard<'static, Vec<PathBuf>> {
+    TEMPORARIES.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Deletes every temporary file of a write in progress, and refuses new ones: for the binary's
+/// SIGINT/SIGTERM handler, which then exits. Targets keep their old content.
+pub fn remove_temporaries() {
+    let mut list = temporaries();
+    ABANDONED.store(true, Ordering::SeqCst);
+    for path in list.drain(..) {
+        let _ = std::fs::remove_file(path);
     }
-    file.as_file().sync_all().map_err(io_error)?;
-    file.persist(path).map_err(|e| io_error(e.error))?;
-    Ok(())
+}
+
+impl Outputs {
+    /// Checks `path` ([`check_writable`]) and writes `bytes` into a temporary file beside its
+    /// target, flushed to disk; nothing visible changes until [`commit`](Outputs::commit).
+    pub fn add(&mut self, path: &Path, bytes: &[u8]) -> Result<(), Error> {
+        check_writable(path)?;
+        if is_stdout(path) {
+            self.staged.push(Staged::Stdout(bytes.to_vec()));
+            return Ok(());
+        }
+        let io_error = |source| Error::Io {
+            path: path.to_path_buf(),
+            source,
+        };
+        let target = resolve_symlinks(path)?;
+        let file = {
+            let mut list = temporaries();
+            if ABANDONED.load(Ordering::SeqCst) {
+                return Err(io_error(std::io::Error::from(
+                    std::io::ErrorKind::Interrupted,
+                )));
+            }
+            let file = tempfile::Builder::new()
+                .prefix(".phong-figures-")
+                .suffix(".tmp")
+                .tempfile_in(parent_dir(&target))
+                .map_err(io_error)?;
+            list.push(file.path().to_path_buf());
+            file
+        };
+        self.staged.push(Staged::File {
+            path: path.to_path_buf(),
+            target: target.clone(),
+            temp: Some(file),
+        });
+        let Some(Staged::File {
+            temp: Some(file), ..
+        }) = self.staged.last_mut()
+        else {
+            unreachable!("just pushed")
+        };
+        file.write_all(bytes).map_err(io_error)?;
+        // Temporary files are private (0600); a figure gets the permissions of the file it
+        // replaces, or the usual 0644 when it is new.
+        if let Some(permissions) = target_permissions(&target) {
+            file.as_file()
+                .set_permissions(permissions)
+                .map_err(io_error)?;
+        }
+        file.as_file().sync_all().map_err(io_error)?;
+        Ok(())
+    }
+
+    /// Renames every temporary over its target (and writes standard output), in the order
+    /// added.
+    pub fn commit(mut self) -> Result<(), Error> {
+        // A test hook: hold the temporaries for a while, so a test can signal the process
+        // while they exist (tests/integration/safety.rs).
+        if let Some(ms) = std::env::var("PHONG_FIGURES_TEST_HOLD_MS")
+            .ok()
+            .and_then(|v| v.parse::<u64>().ok())
+        {
+            std::thread::sleep(std::time::Duration::from_millis(ms));
+        }
+        for staged in &mut self.staged {
+            match staged {
+                Staged::Stdout(bytes) => {
+                    let mut out = std::io::stdout().lock();
+                    out.write_all(bytes)
+                        .and_then(|()| out.flush())
+                        .map_err(|source| Error::Io {
+                            path: PathBuf::from("-"),
+                            source,
+                        })?;
+                }
+                Staged::File { path, target, temp } => {
+                    let mut list = temporaries();
+                    let file = temp.take().expect("each temporary is committed once");
+                    let name = file.path().to_path_buf();
+                    let result = file.persist(&*target);
+                    list.retain(|p| *p != name);
+                    result.map_err(|e| Error::Io {
+                        path: path.clone(),
+                        source: e.error,
+                    })?;
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Drop for Staged {
+    fn drop(&mut self) {
+        // An uncommitted temporary is deleted (NamedTempFile's drop) under the lock, so a
+        // signal handler never sees it half gone.
+        if let Staged::File { temp, .. } = self
+            && let Some(file) = temp.take()
+        {
+            let mut list = temporaries();
+            let name = file.path().to_path_buf();
+            drop(file);
+            list.retain(|p| *p != name);
+        }
+    }
 }
 
 fn target_permissions(path: &Path) -> Option<std::fs::Permissions> {

@@ -52,14 +52,22 @@ pub enum Command {
     Tradeoff(TradeoffArgs),
 }
 
+/// The most `--threads`: far more than any machine's cores (the work is split into bands, so
+/// more threads than cores only cost memory and start-up time).
+pub const MAX_THREADS: usize = 1024;
+
 /// Runs one subcommand on a pool of `--threads` workers; `matches` are the parsed arguments
 /// `cli` came from (they tell which flags were given on the command line, so those win over a
 /// scene file).
 pub fn run(cli: Cli, matches: &ArgMatches) -> Result<(), Error> {
     let mut pool = rayon::ThreadPoolBuilder::new();
     if let Some(threads) = cli.threads {
-        if threads == 0 {
-            return Err(Error::invalid("threads", 0, "must be at least 1"));
+        if threads == 0 || threads > MAX_THREADS {
+            return Err(Error::invalid(
+                "threads",
+                threads,
+                format!("must be between 1 and {MAX_THREADS}"),
+            ));
         }
         pool = pool.num_threads(threads);
     }

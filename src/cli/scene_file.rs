@@ -39,13 +39,69 @@ impl<T: Clone> OneOrMany<T> {
 }
 
 /// A triple, or a word (`"transparent"` for the background, `"infinity"` for the viewer).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum TripleOr {
     /// x, y, z or r, g, b.
     Triple([f64; 3]),
     /// A keyword.
     Word(String),
+}
+
+/// A triple as read: exactly three numbers (serde's arrays would drop a fourth).
+fn exactly_three<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<[f64; 3]>, D::Error> {
+    d.deserialize_seq(TripleVisitor).map(|t| match t {
+        TripleOr::Triple(t) => Some(t),
+        TripleOr::Word(_) => None,
+    })
+}
+
+impl<'de> Deserialize<'de> for TripleOr {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(TripleVisitor)
+    }
+}
+
+struct TripleVisitor;
+
+impl<'de> serde::de::Visitor<'de> for TripleVisitor {
+    type Value = TripleOr;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("exactly three numbers, as [x, y, z]")
+    }
+
+    fn visit_str<E: serde::de::Error>(self, word: &str) -> Result<TripleOr, E> {
+        Ok(TripleOr::Word(word.to_string()))
+    }
+
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<TripleOr, A::Error> {
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum Item {
+            Number(f64),
+            Other(serde::de::IgnoredAny),
+        }
+        let (mut numbers, mut count) = ([0.0; 3], 0);
+        while let Some(item) = seq.next_element::<Item>()? {
+            match item {
+                Item::Number(v) if count < 3 => numbers[count] = v,
+                Item::Number(_) => {}
+                Item::Other(_) => {
+                    return Err(serde::de::Error::custom(
+                        "expected exactly three numbers, found something else in the list",
+                    ));
+                }
+            }
+            count += 1;
+        }
+        if count != 3 {
+            return Err(serde::de::Error::custom(format!(
+                "expected exactly three numbers, found {count}"
+            )));
+        }
+        Ok(TripleOr::Triple(numbers))
+    }
 }
 
 /// Every key a scene file may hold; each is the flag of the same name.
@@ -55,8 +111,11 @@ pub struct SceneFile {
     pub shading: Option<OneOrMany<String>>,
     pub size: Option<u32>,
     pub vertices: Option<u32>,
+    #[serde(default, deserialize_with = "exactly_three")]
     pub light_dir: Option<[f64; 3]>,
+    #[serde(default, deserialize_with = "exactly_three")]
     pub light_colour: Option<[f64; 3]>,
+    #[serde(default, deserialize_with = "exactly_three")]
     pub colour: Option<[f64; 3]>,
     pub ambient: Option<f64>,
     pub diffuse: Option<f64>,
@@ -79,6 +138,7 @@ pub struct SceneFile {
     pub area_samples: Option<u32>,
     pub specular_model: Option<OneOrMany<String>>,
     pub object: Option<String>,
+    #[serde(default, deserialize_with = "exactly_three")]
     pub scale: Option<[f64; 3]>,
     pub normal_transform: Option<OneOrMany<String>>,
     pub terrain: Option<String>,
@@ -104,10 +164,7 @@ pub struct Loaded {
 impl Loaded {
     /// Reads and parses a scene file.
     pub fn read(path: &Path) -> Result<Loaded, Error> {
-        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text = read_small_regular_file(path)?;
         let path = path.display().to_string();
         match toml::from_str::<SceneFile>(&text) {
             Ok(keys) => Ok(Loaded { path, text, keys }),
@@ -134,6 +191,54 @@ impl Loaded {
             .map_or(0, |n| n + 1);
         file_error(&self.path, line, key, message)
     }
+}
+
+/// The largest scene file read: far beyond any scene (a full `--print-scene` is about 1 KB).
+pub const MAX_SCENE_BYTES: u64 = 1 << 20;
+
+/// A scene file's text, refused before reading unless it is a regular file of at most
+/// [`MAX_SCENE_BYTES`]: `/dev/zero` would fill the memory, a FIFO would block for ever.
+fn read_small_regular_file(path: &Path) -> Result<String, Error> {
+    use std::io::Read;
+    let io = |source| Error::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let refuse = |what: String| Error::invalid("scene", path.display(), what);
+    let check = |meta: &std::fs::Metadata| {
+        if !meta.is_file() {
+            Err(refuse(
+                "is not a regular file (a device, FIFO or directory); give a TOML file".into(),
+            ))
+        } else if meta.len() > MAX_SCENE_BYTES {
+            Err(refuse(format!(
+                "is {} bytes; a scene file may be at most 1 MiB",
+                meta.len()
+            )))
+        } else {
+            Ok(())
+        }
+    };
+    // The type and size first, without opening (opening a FIFO blocks); then opened without
+    // blocking and checked again, in case the path changed in between.
+    check(&std::fs::metadata(path).map_err(io)?)?;
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        options.custom_flags(rustix::fs::OFlags::NONBLOCK.bits() as i32);
+    }
+    let file = options.open(path).map_err(io)?;
+    check(&file.metadata().map_err(io)?)?;
+    let mut bytes = Vec::new();
+    file.take(MAX_SCENE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_SCENE_BYTES {
+        return Err(refuse("grew beyond 1 MiB while being read".into()));
+    }
+    String::from_utf8(bytes).map_err(|_| refuse("is not UTF-8 text".into()))
 }
 
 /// The key a `key = value` line sets (empty for other lines).
