@@ -27,6 +27,18 @@ pub enum Error {
     },
     /// The PNG encoder refused the image (a broken invariant rather than bad input).
     Encode(String),
+    /// An image buffer could not be allocated: the machine (or the process's limits) has not
+    /// enough memory for it.
+    OutOfMemory {
+        /// What the image is (`panel`, `figure`, `chart`).
+        what: &'static str,
+        /// Its width in pixels.
+        width: u32,
+        /// Its height in pixels.
+        height: u32,
+    },
+    /// The effective scene could not be written as TOML (`--print-scene`; a broken invariant).
+    SceneText(String),
 }
 
 impl Error {
@@ -45,15 +57,39 @@ impl Error {
 }
 
 impl fmt::Display for Error {
+    /// One line: control characters in user text (a newline in a flag's value, a carriage
+    /// return in a scene-file key) are shown escaped, as `\n` and `\u{b}`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let text = self.unescaped();
+        for c in text.chars() {
+            if c.is_control() {
+                write!(f, "{}", c.escape_default())?;
+            } else {
+                write!(f, "{c}")?;
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Error {
+    fn unescaped(&self) -> String {
         match self {
             Error::InvalidParameter {
                 name,
                 value,
                 allowed,
-            } => write!(f, "invalid value '{value}' for --{name}: {allowed}"),
-            Error::Io { path, source } => write!(f, "{}: {source}", path.display()),
-            Error::Encode(message) => write!(f, "PNG encoding failed: {message}"),
+            } => format!("invalid value '{value}' for --{name}: {allowed}"),
+            Error::Io { path, source } => format!("{}: {source}", path.display()),
+            Error::Encode(message) => format!("PNG encoding failed: {message}"),
+            Error::OutOfMemory {
+                what,
+                width,
+                height,
+            } => format!("not enough memory for a {width}×{height} {what} image"),
+            Error::SceneText(message) => {
+                format!("the scene could not be written as TOML: {message}")
+            }
         }
     }
 }

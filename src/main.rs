@@ -4,18 +4,35 @@ mod cli;
 
 use std::process::ExitCode;
 
+use clap::error::{ContextKind, ContextValue};
 use clap::{CommandFactory, FromArgMatches};
 
 fn main() -> ExitCode {
+    // SIGINT, SIGTERM, SIGHUP: delete the temporaries of a write in progress (targets keep
+    // their old content), then exit as interrupted.
+    let _ = ctrlc::set_handler(|| {
+        phong_figures::output::remove_temporaries();
+        std::process::exit(130);
+    });
     let parsed = cli::Cli::command()
         .try_get_matches()
         .and_then(|m| cli::Cli::from_arg_matches(&m).map(|args| (args, m)));
     let (args, matches) = match parsed {
         Ok(parsed) => parsed,
         Err(e) if !e.use_stderr() => e.exit(), // --help and --version
+        Err(e) if e.kind() == clap::error::ErrorKind::InvalidUtf8 => {
+            eprintln!("error: {}", non_utf8_message());
+            return ExitCode::from(2);
+        }
         Err(e) => {
             // clap's first line names the flag, the value and what is allowed.
-            let rendered = e.render().to_string();
+            let mut rendered = e.render().to_string();
+            // A value with a newline in it would cut that line short: show it escaped.
+            if let Some(ContextValue::String(value)) = e.get(ContextKind::InvalidValue)
+                && value.chars().any(char::is_control)
+            {
+                rendered = rendered.replace(value.as_str(), &value.escape_debug().to_string());
+            }
             eprintln!(
                 "{}",
                 rendered
@@ -33,4 +50,26 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
+}
+
+/// Names the flag whose value is not UTF-8 (clap's own message names none).
+fn non_utf8_message() -> String {
+    let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    let Some(k) = args.iter().position(|a| a.to_str().is_none()) else {
+        return "an argument is not valid UTF-8".to_string();
+    };
+    let lossy = args[k].to_string_lossy();
+    let flag = match lossy.split_once('=') {
+        Some((flag, _)) if lossy.starts_with("--") => flag.to_string(),
+        _ => args
+            .get(k.wrapping_sub(1))
+            .and_then(|a| a.to_str())
+            .filter(|a| a.starts_with('-'))
+            .unwrap_or("an argument")
+            .to_string(),
+    };
+    format!(
+        "invalid value '{}' for {flag}: not valid UTF-8 text",
+        lossy.escape_debug()
+    )
 }

@@ -31,11 +31,12 @@ fn refused_with(args: &[&str]) -> String {
         .output()
         .unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr).to_string();
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+    let shown = &args[..args.len().min(8)];
+    assert_eq!(out.status.code(), Some(2), "{shown:?}: {stderr}");
     assert_eq!(
         stderr.trim_end().lines().count(),
         1,
-        "{args:?}: not one line: {stderr:?}"
+        "{shown:?}: not one line: {stderr:?}"
     );
     stderr
 }
