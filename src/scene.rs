@@ -65,7 +65,7 @@ pub struct DirectionalLight {
 impl DirectionalLight {
     /// L: the unit vector from the surface towards the light, the same at every point.
     pub fn to_light(&self) -> Vec3 {
-        -self.direction.normalize()
+        -unit(self.direction)
     }
 }
 
@@ -75,6 +75,19 @@ impl Default for DirectionalLight {
             direction: Vec3::new(1.0, -1.0, -1.0),
             colour: Vec3::ONE,
         }
+    }
+}
+
+/// `v` scaled to length 1 without overflow or underflow: a vector whose squared length does not
+/// fit in an `f32` (`-1e20,-1e20,-1e20`) is first divided by its largest component. Ordinary
+/// vectors take glam's `normalize`, bit for bit.
+pub fn unit(v: Vec3) -> Vec3 {
+    let squared = v.length_squared();
+    if squared.is_finite() && squared > 1e-30 {
+        v.normalize()
+    } else {
+        let largest = v.abs().max_element();
+        (v / largest).normalize()
     }
 }
 
@@ -174,6 +187,27 @@ pub struct Scene {
     pub mesh: MeshKind,
     /// Where the terrain is seen from (`--elevation`, `--azimuth`); the default is straight down.
     pub view: View,
+}
+
+/// The most lights one scene may have (`--light`, repeated, or `light = [...]`): each costs a
+/// full lighting sum at every pixel.
+pub const MAX_LIGHTS: usize = 256;
+/// The lowest `--dpi` (below it the PNG's pHYs rounds towards 0 and an SVG is metres wide).
+pub const MIN_DPI: f32 = 10.0;
+/// The highest `--dpi`.
+pub const MAX_DPI: f32 = 10_000.0;
+
+/// The `--dpi` check: a number in [[`MIN_DPI`], [`MAX_DPI`]].
+pub fn validate_dpi(dpi: f32) -> Result<(), Error> {
+    if dpi.is_finite() && (MIN_DPI..=MAX_DPI).contains(&dpi) {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            "dpi",
+            dpi,
+            format!("must be between {MIN_DPI} and {MAX_DPI} dots per inch"),
+        ))
+    }
 }
 
 /// The default `--area-samples`.
@@ -277,6 +311,13 @@ impl Scene {
                 "each channel must be in [0, 1], or the word 'transparent'",
             ));
         }
+        if self.lights.len() > MAX_LIGHTS {
+            return Err(Error::invalid(
+                "light",
+                format!("({} lights)", self.lights.len()),
+                format!("at most {MAX_LIGHTS} lights"),
+            ));
+        }
         for light in &self.lights {
             light
                 .validate()
@@ -300,10 +341,16 @@ impl Scene {
         self.view.validate()?;
         if !self.view.is_top_down() {
             if !matches!(self.object, Object::Terrain { .. }) {
+                // Named as the user gave it: the azimuth alone leaves the elevation at 90.
+                let (name, value, what) = if self.view.elevation == View::default().elevation {
+                    ("azimuth", self.view.azimuth, "an azimuth other than 180")
+                } else {
+                    ("elevation", self.view.elevation, "an elevation below 90")
+                };
                 return Err(Error::invalid(
-                    "elevation",
-                    self.view.elevation,
-                    "an oblique view (--elevation below 90 or --azimuth other than 180) is for --object terrain",
+                    name,
+                    value,
+                    format!("{what} is an oblique view, which is for --object terrain"),
                 ));
             }
             if let Some(v) = self.viewer {
@@ -314,14 +361,7 @@ impl Scene {
                 ));
             }
         }
-        if !(self.dpi.is_finite() && self.dpi > 0.0 && self.dpi <= 100_000.0) {
-            return Err(Error::invalid(
-                "dpi",
-                self.dpi,
-                "must be a number in (0, 100000]",
-            ));
-        }
-        Ok(())
+        validate_dpi(self.dpi)
     }
 }
 

@@ -26,7 +26,13 @@ pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
     // Without --shading (here or in the file), compare the three mesh-based modes.
     if !config.shading_given {
         use phong_figures::ShadingMode::*;
-        config.shadings = vec![Flat, Gouraud, Phong];
+        // Several --specular-model or --normal-transform values are drawn in one mode.
+        let variants = config.specular_models.len() > 1 || config.normal_transforms.len() > 1;
+        config.shadings = if variants {
+            vec![config.scene.shading]
+        } else {
+            vec![Flat, Gouraud, Phong]
+        };
     }
     config.single(false, true)?;
     if figure_run::print_scene(&config, &args.figure.run, "compare")? {

@@ -3,6 +3,7 @@
 use clap::ArgMatches;
 use clap::ValueEnum;
 use clap::parser::ValueSource;
+use phong_figures::figure::sweep::MAX_VALUES;
 use phong_figures::figure::{Layout, NormalKind, Overlays, PanelSize, SweepParam, sweep};
 use phong_figures::object::Object;
 use phong_figures::shading::blinn::SpecularModel;
@@ -182,6 +183,15 @@ impl Config {
         });
         take!("terrain", terrain, v => terrain = word("terrain", &v, &bad)?);
         take!("terrain_seed", terrain_seed, v => seed = v);
+        // The scale is checked when given, whatever the object (a typo is never ignored).
+        if on_cli("scale") || keys.scale.is_some() {
+            let checked = phong_figures::transform::validate_scale(scale);
+            if keys.scale.is_some() && !on_cli("scale") {
+                checked.map_err(|e| bad("scale", allowed_of(&e)))?;
+            } else {
+                checked?;
+            }
+        }
         scene.object = object_of(
             kind,
             scale,
@@ -201,11 +211,20 @@ impl Config {
         let direction_given = on_cli("light_dir") || keys.light_dir.is_some();
         let sun_given = azimuth.is_some() || altitude.is_some();
         if sun_given && direction_given {
-            return Err(Error::invalid(
-                "sun-azimuth",
-                azimuth.or(altitude).unwrap_or_default(),
+            let (name, value) = match azimuth {
+                Some(az) => ("sun-azimuth", az),
+                None => ("sun-altitude", altitude.unwrap_or_default()),
+            };
+            let err = Error::invalid(
+                name,
+                value,
                 "give either --light-dir or --sun-azimuth/--sun-altitude, not both",
-            ));
+            );
+            return Err(if on_cli(&name.replace('-', "_")) {
+                err
+            } else {
+                bad(name, allowed_of(&err))
+            });
         }
         let terrain_default = matches!(scene.object, Object::Terrain { .. }) && !direction_given;
         let sun = (sun_given || terrain_default).then(|| {
@@ -253,6 +272,20 @@ impl Config {
             .transpose()
             .map_err(|m| Error::invalid("sweep", flags.sweep.unwrap_or(""), m))?;
         take!("sweep", sweep, v => sweep = Some(parse_sweep(&v).map_err(|m| bad("sweep", m))?));
+        // Every swept value must make a valid scene, named as the sweep (not the parameter).
+        if let Some((param, values)) = &sweep {
+            for &v in values {
+                let mut swept = scene.clone();
+                param.set(&mut swept, v);
+                if let Err(e) = swept.validate() {
+                    let msg = format!("{}={v}: {}", param.name(), allowed_of(&e));
+                    return Err(match flags.sweep {
+                        Some(text) => Error::invalid("sweep", text, msg),
+                        None => bad("sweep", msg),
+                    });
+                }
+            }
+        }
         let shading_given = on_cli("shading") || keys.shading.is_some();
         let shininess_given = on_cli("shininess") || keys.shininess.is_some();
         let config = Config {
@@ -273,6 +306,7 @@ impl Config {
             given,
         };
         config.blame(config.scene.validate())?;
+        config.check_given()?;
         if !(caption_pt.is_finite() && caption_pt > 0.0 && caption_pt <= 200.0) {
             return config.blame(Err(Error::invalid(
                 "caption-pt",
@@ -281,6 +315,55 @@ impl Config {
             )));
         }
         Ok(config)
+    }
+
+    /// Checks what a figure may not use but was given (lists, layout), and the bounds that are
+    /// the same for flags and files: at most [`MAX_VALUES`] values per list, a `--width-cm`
+    /// that fits at the `--dpi`.
+    fn check_given(&self) -> Result<(), Error> {
+        let lists = [
+            ("shading", self.shadings.len()),
+            ("shininess", self.shininess.len()),
+            ("specular-model", self.specular_models.len()),
+            ("normal-transform", self.normal_transforms.len()),
+        ];
+        for (name, count) in lists {
+            if count > MAX_VALUES {
+                return self.blame(Err(Error::invalid(
+                    name,
+                    format!("({count} values)"),
+                    format!("at most {MAX_VALUES} values (one panel each)"),
+                )));
+            }
+        }
+        if self.columns as usize > MAX_VALUES {
+            return self.blame(Err(Error::invalid(
+                "columns",
+                self.columns,
+                format!("must be between 0 (automatic) and {MAX_VALUES}"),
+            )));
+        }
+        if let Some(cm) = self.width_cm {
+            if !(cm.is_finite() && cm > 0.0 && cm <= MAX_WIDTH_CM) {
+                return self.blame(Err(Error::invalid(
+                    "width-cm",
+                    cm,
+                    format!("must be a number in (0, {MAX_WIDTH_CM}] centimetres"),
+                )));
+            }
+            let pixels = (cm as f64 / 2.54 * self.scene.dpi as f64).round();
+            if pixels > MAX_FIGURE_PIXELS as f64 {
+                return self.blame(Err(Error::invalid(
+                    "width-cm",
+                    cm,
+                    format!(
+                        "at --dpi {} that is {pixels} px wide; the most is {MAX_FIGURE_PIXELS} px (give a smaller width or --dpi)",
+                        self.scene.dpi
+                    ),
+                )));
+            }
+        }
+        Ok(())
     }
 
     /// Whether the flag with clap id `id` (`shininess`, `light_dir`) was given on the command
@@ -361,6 +444,19 @@ impl Config {
             dpi: self.scene.dpi,
             caption_pt: self.caption_pt,
         }
+    }
+}
+
+/// The widest `--width-cm`: ten metres, beyond any poster.
+pub const MAX_WIDTH_CM: f32 = 1000.0;
+/// The widest figure `--width-cm` may ask for, in pixels (the largest `--size`).
+pub const MAX_FIGURE_PIXELS: u32 = 32_768;
+
+/// What an error says is allowed (its message without the flag), for re-pointing it at a file.
+fn allowed_of(e: &Error) -> String {
+    match e {
+        Error::InvalidParameter { value, allowed, .. } => format!("invalid value '{value}': {allowed}"),
+        other => other.to_string(),
     }
 }
 

@@ -72,6 +72,15 @@ pub fn is_svg(path: &Path) -> bool {
 
 /// Builds the diagram the flags describe (validating them).
 pub fn build(args: &DiagramArgs) -> Result<Drawing, Error> {
+    // Every value given is checked, whether or not this kind of diagram draws it: the widest
+    // range any kind accepts (the specular diagram checks its narrower angle range itself).
+    use phong_figures::diagram::{diffuse, specular, validate_values};
+    validate_values("angle", &[args.angle], diffuse::ANGLES)?;
+    if !args.angles.is_empty() {
+        validate_values("angles", &args.angles, diffuse::ANGLES)?;
+    }
+    validate_values("view-angle", &[args.view_angle], specular::VIEW_ANGLES)?;
+    validate_values("shininess", &args.shininess, specular::SHININESS)?;
     let options = Options {
         size: args.size,
         background: args.background,

@@ -50,6 +50,14 @@ pub struct TradeoffArgs {
 pub fn run(args: &TradeoffArgs) -> Result<(), Error> {
     let scene = args.scene.to_scene();
     scene.validate()?;
+    // The sun is checked when given, though the tradeoff measures the --light-dir light.
+    if args.scene.sun_azimuth.is_some() || args.scene.sun_altitude.is_some() {
+        use phong_figures::shading::sun;
+        sun::validate_sun(
+            args.scene.sun_azimuth.unwrap_or(sun::DEFAULT_AZIMUTH_DEG),
+            args.scene.sun_altitude.unwrap_or(sun::DEFAULT_ALTITUDE_DEG),
+        )?;
+    }
     let allowed = MIN_VERTICES..=MAX_VERTICES;
     if let Some(&bad) = args.ladder.iter().find(|v| !allowed.contains(v)) {
         let rule = format!("each mesh size must be between {MIN_VERTICES} and {MAX_VERTICES}");

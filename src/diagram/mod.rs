@@ -182,13 +182,7 @@ impl Options {
             );
             return Err(Error::invalid("size", self.size, allowed));
         }
-        if !(self.dpi.is_finite() && self.dpi > 0.0) {
-            return Err(Error::invalid(
-                "dpi",
-                self.dpi,
-                "must be a finite number > 0",
-            ));
-        }
+        crate::scene::validate_dpi(self.dpi)?;
         if let Background::Colour(c) = self.background
             && !c.is_finite()
         {

@@ -113,8 +113,13 @@ pub fn parse_item(item: &str) -> Result<Vec<f32>, String> {
             let mut values = vec![a];
             while let Some(&last) = values.last() {
                 let next = last * 2.0;
-                if next > b * (1.0 + 1e-6) || values.len() >= MAX_VALUES {
+                if next > b * (1.0 + 1e-6) {
                     break;
+                }
+                if values.len() >= MAX_VALUES {
+                    return Err(format!(
+                        "the range {item} doubles to more than {MAX_VALUES} values (one panel each)"
+                    ));
                 }
                 values.push(next);
             }
@@ -174,7 +179,8 @@ mod tests {
                 "{bad}"
             );
         }
-        for bad in ["", "x", "0..8", "8..1", "0..1:1", "0..1:x", "1,inf"] {
+        assert_eq!(parse_values("1..9.223372e18").unwrap().len(), MAX_VALUES);
+        for bad in ["", "x", "0..8", "8..1", "0..1:1", "0..1:x", "1,inf", "1..1e30"] {
             assert!(parse_values(bad).is_err(), "{bad}");
         }
     }

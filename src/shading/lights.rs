@@ -134,7 +134,7 @@ impl Light {
     pub fn prepare(&self, area_samples: u32) -> PreparedLight {
         let source = match self.kind {
             LightKind::Directional { direction } => Source::Directional {
-                to_light: -direction.normalize(),
+                to_light: -crate::scene::unit(direction),
             },
             LightKind::Point {
                 position,
@@ -151,7 +151,7 @@ impl Light {
                 attenuation,
             } => Source::Spot {
                 position,
-                axis: direction.normalize(),
+                axis: crate::scene::unit(direction),
                 cos_inner: inner_deg.to_radians().cos(),
                 cos_outer: outer_deg.to_radians().cos(),
                 attenuation,
@@ -333,6 +333,10 @@ pub fn sum_terms(
 fn towards(source: Vec3, point: Vec3) -> Option<(Vec3, f32)> {
     let offset = source - point;
     let distance = offset.length();
+    if !distance.is_finite() && offset.is_finite() {
+        // Farther than an f32 can square (a light at 1e20): the direction still is exact.
+        return Some((crate::scene::unit(offset), f32::INFINITY));
+    }
     (distance > 0.0).then(|| (offset / distance, distance))
 }
 

@@ -133,7 +133,7 @@ impl Shader {
     pub fn to_viewer(&self, position: Vec3) -> Vec3 {
         match self.viewer {
             None => self.view_dir,
-            Some(eye) => (eye - position).normalize(),
+            Some(eye) => crate::scene::unit(eye - position),
         }
     }
 
