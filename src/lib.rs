@@ -31,6 +31,7 @@
 #![forbid(unsafe_code)]
 #![deny(rustdoc::broken_intra_doc_links)]
 
+pub mod budget;
 pub mod diagram;
 pub mod error;
 pub mod figure;

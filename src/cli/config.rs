@@ -455,7 +455,9 @@ pub const MAX_FIGURE_PIXELS: u32 = 32_768;
 /// What an error says is allowed (its message without the flag), for re-pointing it at a file.
 fn allowed_of(e: &Error) -> String {
     match e {
-        Error::InvalidParameter { value, allowed, .. } => format!("invalid value '{value}': {allowed}"),
+        Error::InvalidParameter { value, allowed, .. } => {
+            format!("invalid value '{value}': {allowed}")
+        }
         other => other.to_string(),
     }
 }

@@ -16,7 +16,7 @@ pub fn print_scene(config: &Config, run: &RunArgs, subcommand: &str) -> Result<b
     if !run.print_scene {
         return Ok(false);
     }
-    let text = toml::to_string(&config.to_file()).map_err(|e| Error::Encode(e.to_string()))?;
+    let text = toml::to_string(&config.to_file()).map_err(|e| Error::SceneText(e.to_string()))?;
     println!("# phong-figures {subcommand}: the full effective scene.");
     println!("# Regenerate with: phong-figures {subcommand} --scene THIS_FILE.toml -o FIGURE.png");
     print!("{text}");
@@ -53,6 +53,12 @@ pub fn write_figure(config: &Config, figure: &Figure, path: &Path) -> Result<(),
 /// it came from), then an output `path` that cannot be written.
 pub fn check(config: &Config, figure: &Figure, path: &Path) -> Result<(), Error> {
     config.blame(figure.panel_scenes())?;
+    let (flag, value) = match config.width_cm {
+        Some(cm) => ("width-cm", Some(cm.to_string())),
+        None => ("size", None),
+    };
+    let threads = rayon::current_num_threads();
+    phong_figures::budget::check_figure(figure, threads, flag, value)?;
     output::check_writable(path)
 }
 

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use clap::{ArgMatches, Args};
 use phong_figures::figure::{SweepParam, sweep};
-use phong_figures::{Error, figure};
+use phong_figures::{Error, figure, output};
 
 use super::config::Config;
 use super::figure_args::FigureArgs;
@@ -81,13 +81,27 @@ pub fn run(args: &SweepArgs, matches: &ArgMatches) -> Result<(), Error> {
                 let reason = "is not an existing directory";
                 return Err(Error::invalid("each", dir.display(), reason));
             }
+            // Every target is checked before any rendering.
+            for path in &paths {
+                output::check_writable(path)?;
+            }
             paths
         }
         None => Vec::new(),
     };
     let (panels, sheet) = figure_run::render(&plan)?;
+    // All the files are written together at the end: a failure leaves every one as it was.
+    let mut files = output::Outputs::default();
+    let compression = config.png.into();
     for (panel, path) in panels.iter().zip(&each) {
-        figure_run::write_png(&config, panel, path)?;
+        files.add(
+            path,
+            &output::encode_png(panel, config.scene.dpi, compression)?,
+        )?;
     }
-    figure_run::write_png(&config, &sheet, &args.output)
+    files.add(
+        &args.output,
+        &output::encode_png(&sheet, config.scene.dpi, compression)?,
+    )?;
+    files.commit()
 }

@@ -80,8 +80,10 @@ pub fn run(args: &TradeoffArgs) -> Result<(), Error> {
         )?,
     };
     print!("{}", table(&rows));
+    // Both files are made, then written together: a failure leaves both as they were.
+    let mut files = output::Outputs::default();
     if let Some(path) = &args.csv {
-        output::write_atomic(path, tradeoff::to_csv(&rows).as_bytes())?;
+        files.add(path, tradeoff::to_csv(&rows).as_bytes())?;
     }
     if let Some(path) = &args.plot {
         let title = format!(
@@ -89,12 +91,12 @@ pub fn run(args: &TradeoffArgs) -> Result<(), Error> {
             scene.size
         );
         let chart = tradeoff::chart::draw(&rows, &title)?;
-        output::write_atomic(
+        files.add(
             path,
             &output::encode_png(&chart, 144.0, output::PngCompression::Best)?,
         )?;
     }
-    Ok(())
+    files.commit()
 }
 
 /// The rows of a CSV written by `--csv`; a bad file is refused naming `--from-csv`, the file and

@@ -245,9 +245,7 @@ impl Drawing {
 
     /// Renders the drawing with tiny-skia (anti-aliased) over its background.
     pub fn to_pixmap(&self) -> Result<Pixmap, Error> {
-        let mut pixmap = Pixmap::new(self.width, self.height).ok_or_else(|| {
-            Error::invalid("size", self.height, "the image could not be allocated")
-        })?;
+        let mut pixmap = crate::raster::try_pixmap(self.width, self.height, "diagram")?;
         if let Some([r, g, b]) = self.background.rgb8() {
             pixmap.fill(tiny_skia::Color::from_rgba8(r, g, b, 255));
         }

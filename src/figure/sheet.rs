@@ -114,16 +114,7 @@ impl Figure {
     /// Lays rendered panels out on a sheet and sets the captions and signs.
     pub fn compose(&self, panels: &[Pixmap]) -> Result<Pixmap, Error> {
         let grid = self.grid()?;
-        let mut sheet = Pixmap::new(grid.width, grid.height).ok_or_else(|| {
-            Error::invalid(
-                "size",
-                grid.panel,
-                format!(
-                    "a {}×{} px figure could not be allocated",
-                    grid.width, grid.height
-                ),
-            )
-        })?;
+        let mut sheet = crate::raster::try_pixmap(grid.width, grid.height, "figure")?;
         let background = self
             .panels
             .first()

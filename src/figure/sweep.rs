@@ -180,7 +180,9 @@ mod tests {
             );
         }
         assert_eq!(parse_values("1..9.223372e18").unwrap().len(), MAX_VALUES);
-        for bad in ["", "x", "0..8", "8..1", "0..1:1", "0..1:x", "1,inf", "1..1e30"] {
+        for bad in [
+            "", "x", "0..8", "8..1", "0..1:1", "0..1:x", "1,inf", "1..1e30",
+        ] {
             assert!(parse_values(bad).is_err(), "{bad}");
         }
     }

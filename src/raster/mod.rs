@@ -41,8 +41,27 @@ pub const BAND_ROWS: u32 = 16;
 
 /// A new, fully transparent image of the camera's size.
 pub fn new_pixmap(camera: Camera) -> Result<Pixmap, Error> {
-    Pixmap::new(camera.size, camera.size)
-        .ok_or_else(|| Error::invalid("size", camera.size, "the image could not be allocated"))
+    try_pixmap(camera.size, camera.size, "panel")
+}
+
+/// A new, fully transparent `width`×`height` image, or [`Error::OutOfMemory`] naming `what`
+/// (`panel`, `figure`) when its buffer cannot be allocated. `Pixmap::new` aborts the process on
+/// a failed allocation; this reserves the buffer fallibly first.
+pub fn try_pixmap(width: u32, height: u32, what: &'static str) -> Result<Pixmap, Error> {
+    let out_of_memory = || Error::OutOfMemory {
+        what,
+        width,
+        height,
+    };
+    let size = tiny_skia::IntSize::from_wh(width, height).ok_or_else(out_of_memory)?;
+    let bytes = (width as usize)
+        .checked_mul(height as usize)
+        .and_then(|n| n.checked_mul(4))
+        .ok_or_else(out_of_memory)?;
+    let mut data = Vec::new();
+    data.try_reserve_exact(bytes).map_err(|_| out_of_memory())?;
+    data.resize(bytes, 0);
+    Pixmap::from_vec(data, size).ok_or_else(out_of_memory)
 }
 
 /// One screen triangle the per-pixel pass fills: a mesh triangle, or half a skirt beyond a
@@ -262,8 +281,18 @@ pub fn disc_mask(camera: Camera) -> Result<Mask, Error> {
 }
 
 fn mask_of(camera: Camera, builder: PathBuilder) -> Result<Mask, Error> {
-    let mut mask = Mask::new(camera.size, camera.size)
-        .ok_or_else(|| Error::invalid("size", camera.size, "the mask could not be allocated"))?;
+    let (width, height) = (camera.size, camera.size);
+    let out_of_memory = || Error::OutOfMemory {
+        what: "mask",
+        width,
+        height,
+    };
+    let size = tiny_skia::IntSize::from_wh(width, height).ok_or_else(out_of_memory)?;
+    let mut data = Vec::new();
+    let bytes = width as usize * height as usize;
+    data.try_reserve_exact(bytes).map_err(|_| out_of_memory())?;
+    data.resize(bytes, 0);
+    let mut mask = Mask::from_vec(data, size).ok_or_else(out_of_memory)?;
     if let Some(path) = builder.finish() {
         mask.fill_path(&path, FillRule::Winding, true, Transform::identity());
     }

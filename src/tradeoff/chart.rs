@@ -176,8 +176,7 @@ fn marker(pixmap: &mut Pixmap, (x, y): (f32, f32), kind: Marker, colour: Color) 
 
 /// Draws the chart of `rows` (8-bit RMSE over the interior against the median total time).
 pub fn draw(rows: &[Measurement], title: &str) -> Result<Pixmap, Error> {
-    let mut pixmap =
-        Pixmap::new(WIDTH, HEIGHT).ok_or_else(|| Error::Encode("chart pixmap".into()))?;
+    let mut pixmap = crate::raster::try_pixmap(WIDTH, HEIGHT, "chart")?;
     pixmap.fill(Color::WHITE);
     let (w, h) = (WIDTH as f32, HEIGHT as f32);
     let x_axis = LogAxis::fit(rows.iter().map(|r| r.times.total), LEFT, w - RIGHT);

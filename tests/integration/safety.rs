@@ -312,7 +312,7 @@ fn messages_name_what_the_user_gave() {
     let dir = tempfile::tempdir().unwrap();
     let o = dir.path().join("f.png");
     let o = o.to_str().unwrap();
-    let cases: [(&[&str], &str, &str); 6] = [
+    let cases: [(&[&str], &str, &str); 5] = [
         (
             &["compare", "--width-cm", "99999999999999999999", "-o", o],
             "--width-cm",
@@ -327,19 +327,6 @@ fn messages_name_what_the_user_gave() {
             &["render", "--azimuth", "0", "-o", o],
             "--azimuth",
             "--elevation",
-        ),
-        (
-            &[
-                "compare",
-                "--specular-model",
-                "phong,blinn,phong,blinn",
-                "--shading",
-                "flat,phong",
-                "-o",
-                o,
-            ],
-            "--specular-model",
-            "--shading",
         ),
         (
             &["sweep", "--sweep", "ambient=-1..1:3", "-o", o],
@@ -367,6 +354,20 @@ fn messages_name_what_the_user_gave() {
             "{args:?}: should name {right}, not {wrong}: {err}"
         );
     }
+    // Several specular models without --shading are drawn in one mode, not refused as a
+    // --shading list nobody gave.
+    bin()
+        .args([
+            "compare",
+            "--size",
+            "32",
+            "--specular-model",
+            "phong,blinn,phong,blinn",
+            "-o",
+            o,
+        ])
+        .assert()
+        .success();
     let file = scene_file(dir.path(), "light-dir = [1, -1, -1]\nsun-altitude = 0\n");
     let err = refused_with(&["render", "--scene", &file, "-o", o]);
     assert!(
