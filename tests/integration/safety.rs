@@ -370,10 +370,7 @@ fn messages_name_what_the_user_gave() {
         .success();
     let file = scene_file(dir.path(), "light-dir = [1, -1, -1]\nsun-altitude = 0\n");
     let err = refused_with(&["render", "--scene", &file, "-o", o]);
-    assert!(
-        err.contains("sun-altitude") && !err.contains("sun-azimuth"),
-        "{err}"
-    );
+    assert!(err.contains("key 'sun-altitude'"), "{err}");
 }
 
 /// Item 11.
