@@ -7,7 +7,7 @@
 //! `tests/memory_peak.rs` (a counting allocator).
 
 use crate::Error;
-use crate::figure::Figure;
+use crate::figure::{Figure, Overlays};
 use crate::scene::Scene;
 
 /// Bytes a rendered panel keeps per pixel until the sheet is composed: its RGBA pixmap.
@@ -22,6 +22,10 @@ pub const SHEET_BYTES_PER_PIXEL: u64 = 12;
 /// Bytes per mesh vertex while a panel renders (positions, normals, the triangulation, the
 /// regions and their bins), generously.
 pub const BYTES_PER_VERTEX: u64 = 1024;
+/// Bytes per mesh vertex more when the mesh is drawn over the panel (`--wireframe`,
+/// `--normals`): tiny-skia's stroked paths of every edge. Measured at about 6.6 KB per vertex
+/// (`tests/memory_peak.rs`).
+pub const OVERLAY_BYTES_PER_VERTEX: u64 = 8192;
 /// Fixed overhead of one run: fonts, glyph caches, thread pools.
 pub const BASE_BYTES: u64 = 16 << 20;
 
@@ -35,29 +39,34 @@ pub fn figure_bytes(figure: &Figure, threads: usize) -> Result<u64, Error> {
     let largest_mesh = figure
         .panels
         .iter()
-        .map(|p| mesh_vertices(&p.scene))
+        .map(|p| {
+            let overlays = p.overlays.unwrap_or(figure.overlays);
+            mesh_bytes(&p.scene, overlays.wireframe || overlays.normals.is_some())
+        })
         .max()
         .unwrap_or(0);
     let at_once = count.min(threads.max(1) as u64);
     let sheet = grid.width as u64 * grid.height as u64;
     Ok(BASE_BYTES
         + count * panel_pixels * PANEL_BYTES_PER_PIXEL
-        + at_once * (panel_pixels * RENDER_BYTES_PER_PIXEL + largest_mesh * BYTES_PER_VERTEX)
+        + at_once * (panel_pixels * RENDER_BYTES_PER_PIXEL + largest_mesh)
         + sheet * SHEET_BYTES_PER_PIXEL)
 }
 
-/// One scene rendered alone (`render`) and encoded: its pixmap, working buffers and PNG bytes.
-pub fn scene_bytes(scene: &Scene) -> u64 {
+/// One scene rendered alone (`render`) with `overlays` and encoded: its pixmap, working
+/// buffers and PNG bytes.
+pub fn scene_bytes(scene: &Scene, overlays: Overlays) -> u64 {
     let pixels = scene.size as u64 * scene.size as u64;
     BASE_BYTES
         + pixels * (RENDER_BYTES_PER_PIXEL + SHEET_BYTES_PER_PIXEL)
-        + mesh_vertices(scene) * BYTES_PER_VERTEX
+        + mesh_bytes(scene, overlays.wireframe || overlays.normals.is_some())
 }
 
-/// The most vertices a scene's mesh can have: `--vertices` (the analytic mode needs none, but
-/// its overlays may still draw the mesh, so it is counted).
-fn mesh_vertices(scene: &Scene) -> u64 {
-    scene.vertices as u64
+/// A scene's mesh while it renders, at `--vertices` (the analytic mode needs none, but its
+/// overlays may still draw the mesh, so it is counted), with the overlay's paths if `drawn`.
+fn mesh_bytes(scene: &Scene, drawn: bool) -> u64 {
+    let per_vertex = BYTES_PER_VERTEX + if drawn { OVERLAY_BYTES_PER_VERTEX } else { 0 };
+    scene.vertices as u64 * per_vertex
 }
 
 /// How much memory this process may still use, and which limit that is.
@@ -194,9 +203,9 @@ pub fn check_figure(
 }
 
 /// Refuses one scene rendered alone that does not fit ([`scene_bytes`]).
-pub fn check_scene(scene: &Scene) -> Result<(), Error> {
+pub fn check_scene(scene: &Scene, overlays: Overlays) -> Result<(), Error> {
     let what = format!("a {}×{} px image", scene.size, scene.size);
-    check(scene_bytes(scene), "size", scene.size, &what)
+    check(scene_bytes(scene, overlays), "size", scene.size, &what)
 }
 
 fn gib(bytes: u64) -> String {

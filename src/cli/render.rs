@@ -43,7 +43,7 @@ pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
         return Ok(());
     }
     output::check_writable(&args.output)?;
-    phong_figures::budget::check_scene(&config.scene)?;
+    phong_figures::budget::check_scene(&config.scene, config.overlays)?;
     if super::diagram::is_svg(&args.output) {
         let svg = phong_figures::svg::render(&config.scene)?;
         return output::write_atomic(&args.output, svg.as_bytes());
