@@ -27,14 +27,17 @@ pub enum Error {
     },
     /// The PNG encoder refused the image (a broken invariant rather than bad input).
     Encode(String),
-    /// An image (or its mask) of this many pixels could not be allocated.
+    /// An image buffer could not be allocated: the machine (or the process's limits) has not
+    /// enough memory for it.
     OutOfMemory {
-        /// Width in pixels.
+        /// What the image is (`panel`, `figure`, `chart`).
+        what: &'static str,
+        /// Its width in pixels.
         width: u32,
-        /// Height in pixels.
+        /// Its height in pixels.
         height: u32,
     },
-    /// The effective scene could not be written as TOML (a broken invariant, not bad input).
+    /// The effective scene could not be written as TOML (`--print-scene`; a broken invariant).
     SceneText(String),
     /// One panel of a figure (`--panel`, `[[panel]]`) cannot be drawn as given.
     Panel {
@@ -50,9 +53,14 @@ pub enum Error {
 }
 
 impl Error {
-    /// Shorthand for [`Error::OutOfMemory`], for a failed `Pixmap::new` or `Mask::new`.
-    pub fn out_of_memory(width: u32, height: u32) -> Self {
-        Error::OutOfMemory { width, height }
+    /// Shorthand for [`Error::OutOfMemory`]: a `width`×`height` image of `what` (`panel`,
+    /// `figure`, `mask`, `chart`) could not be allocated.
+    pub fn out_of_memory(what: &'static str, width: u32, height: u32) -> Self {
+        Error::OutOfMemory {
+            what,
+            width,
+            height,
+        }
     }
 
     /// Shorthand for [`Error::InvalidParameter`].
@@ -70,32 +78,52 @@ impl Error {
 }
 
 impl fmt::Display for Error {
+    /// One line: control characters in user text (a newline in a flag's value, a carriage
+    /// return in a scene-file key) are shown escaped, as `\n` and `\u{b}`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let text = self.unescaped();
+        for c in text.chars() {
+            if c.is_control() {
+                write!(f, "{}", c.escape_default())?;
+            } else {
+                write!(f, "{c}")?;
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Error {
+    fn unescaped(&self) -> String {
         match self {
             Error::InvalidParameter {
                 name,
                 value,
                 allowed,
-            } => write!(f, "invalid value '{value}' for --{name}: {allowed}"),
-            Error::Io { path, source } => write!(f, "{}: {source}", path.display()),
-            Error::Encode(message) => write!(f, "PNG encoding failed: {message}"),
-            Error::OutOfMemory { width, height } => {
-                write!(f, "not enough memory for a {width}×{height} image")
+            } => format!("invalid value '{value}' for --{name}: {allowed}"),
+            Error::Io { path, source } => format!("{}: {source}", path.display()),
+            Error::Encode(message) => format!("PNG encoding failed: {message}"),
+            Error::OutOfMemory {
+                what,
+                width,
+                height,
+            } => format!("not enough memory for a {width}×{height} {what} image"),
+            Error::SceneText(message) => {
+                format!("the scene could not be written as TOML: {message}")
             }
-            Error::SceneText(message) => write!(f, "writing the scene as TOML failed: {message}"),
             Error::Panel {
                 number,
                 caption,
                 key,
                 message,
             } => {
-                write!(f, "panel {number}")?;
+                let mut text = format!("panel {number}");
                 if !caption.is_empty() {
-                    write!(f, " (\"{caption}\")")?;
+                    text += &format!(" (\"{caption}\")");
                 }
                 match key {
-                    Some(key) => write!(f, ", key '{key}': {message}"),
-                    None => write!(f, ": {message}"),
+                    Some(key) => text + &format!(", key '{key}': {message}"),
+                    None => text + &format!(": {message}"),
                 }
             }
         }

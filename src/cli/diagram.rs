@@ -76,6 +76,15 @@ pub fn is_svg(path: &Path) -> bool {
 /// Builds the diagram the flags describe (validating them); with `--width-cm`, the panel size
 /// is chosen so the whole drawing has that width at `--dpi`.
 pub fn build(args: &DiagramArgs) -> Result<Drawing, Error> {
+    // Every value given is checked, whether or not this kind of diagram draws it: the widest
+    // range any kind accepts (the specular diagram checks its narrower angle range itself).
+    use phong_figures::diagram::{diffuse, specular, validate_values};
+    validate_values("angle", &[args.angle], diffuse::ANGLES)?;
+    if !args.angles.is_empty() {
+        validate_values("angles", &args.angles, diffuse::ANGLES)?;
+    }
+    validate_values("view-angle", &[args.view_angle], specular::VIEW_ANGLES)?;
+    validate_values("shininess", &args.shininess, specular::SHININESS)?;
     let drawing = build_at(args, args.size)?;
     let Some(cm) = args.width_cm else {
         return Ok(drawing);

@@ -53,6 +53,12 @@ pub fn write_figure(config: &Config, figure: &Figure, path: &Path) -> Result<(),
 /// it came from), then an output `path` that cannot be written.
 pub fn check(config: &Config, figure: &Figure, path: &Path) -> Result<(), Error> {
     config.blame(figure.panel_scenes())?;
+    let (flag, value) = match config.width_cm {
+        Some(cm) => ("width-cm", Some(cm.to_string())),
+        None => ("size", None),
+    };
+    let threads = rayon::current_num_threads();
+    phong_figures::budget::check_figure(figure, threads, flag, value)?;
     output::check_writable(path)
 }
 

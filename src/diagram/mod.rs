@@ -182,13 +182,7 @@ impl Options {
             );
             return Err(Error::invalid("size", self.size, allowed));
         }
-        if !(self.dpi.is_finite() && self.dpi > 0.0) {
-            return Err(Error::invalid(
-                "dpi",
-                self.dpi,
-                "must be a finite number > 0",
-            ));
-        }
+        crate::scene::validate_dpi(self.dpi)?;
         if let Background::Colour(c) = self.background
             && !c.is_finite()
         {
@@ -251,8 +245,7 @@ impl Drawing {
 
     /// Renders the drawing with tiny-skia (anti-aliased) over its background.
     pub fn to_pixmap(&self) -> Result<Pixmap, Error> {
-        let mut pixmap = Pixmap::new(self.width, self.height)
-            .ok_or_else(|| Error::out_of_memory(self.width, self.height))?;
+        let mut pixmap = crate::raster::try_pixmap(self.width, self.height, "diagram")?;
         if let Some([r, g, b]) = self.background.rgb8() {
             pixmap.fill(tiny_skia::Color::from_rgba8(r, g, b, 255));
         }

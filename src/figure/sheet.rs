@@ -144,8 +144,7 @@ impl Figure {
     /// Lays rendered panels out on a sheet and sets the captions and signs.
     pub fn compose(&self, panels: &[Pixmap]) -> Result<Pixmap, Error> {
         let grid = self.grid()?;
-        let mut sheet = Pixmap::new(grid.width, grid.height)
-            .ok_or_else(|| Error::out_of_memory(grid.width, grid.height))?;
+        let mut sheet = crate::raster::try_pixmap(grid.width, grid.height, "figure")?;
         let background = self
             .panels
             .first()
@@ -213,7 +212,7 @@ fn crop_rows(pixmap: Pixmap, top: u32, height: u32) -> Result<Pixmap, Error> {
         .expect("invariant broken: the rows lie inside the panel");
     pixmap
         .clone_rect(rect)
-        .ok_or_else(|| Error::out_of_memory(pixmap.width(), height))
+        .ok_or_else(|| Error::out_of_memory("panel", pixmap.width(), height))
 }
 
 /// `size_px`, or smaller if `caption` would otherwise be wider than `width` pixels.

@@ -276,7 +276,7 @@ fn item9_allocation_failure_says_not_enough_memory() {
         .unwrap_err()
         .to_string();
     assert_eq!(
-        err, "not enough memory for a 1073741824×1073741824 image",
+        err, "not enough memory for a 1073741824×1073741824 panel image",
         "{err}"
     );
 }

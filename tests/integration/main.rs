@@ -16,5 +16,6 @@ mod panels;
 mod properties;
 mod raster;
 mod reference;
+mod safety;
 mod support;
 mod tradeoff;
