@@ -20,8 +20,8 @@ pub struct CompareArgs {
     pub output: PathBuf,
 }
 
-/// Plans, then renders and writes the comparison.
-pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
+/// The settings `compare` draws with, merged and checked; `serve` draws through this too.
+pub fn configure(args: &CompareArgs, matches: &ArgMatches) -> Result<Config, Error> {
     let mut config = Config::build(args.figure.flags(None, matches))?;
     // Without --shading (here or in the file), compare the three mesh-based modes.
     if !config.shading_given {
@@ -29,15 +29,31 @@ pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
         config.shadings = vec![Flat, Gouraud, Phong];
     }
     config.single(false, true)?;
+    Ok(config)
+}
+
+/// The comparison's panels: one per shading mode, or one per value of the list given.
+pub fn plan(config: &Config) -> Result<figure::Figure, Error> {
+    if config.specular_models.len() > 1 || config.normal_transforms.len() > 1 {
+        variants(config)
+    } else {
+        let layout = config.layout(config.shadings.len());
+        Ok(figure::compare(
+            &config.scene,
+            &config.shadings,
+            layout,
+            config.overlays,
+        ))
+    }
+}
+
+/// Plans, then renders and writes the comparison.
+pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
+    let config = configure(args, matches)?;
     if figure_run::print_scene(&config, &args.figure.run, "compare")? {
         return Ok(());
     }
-    let plan = if config.specular_models.len() > 1 || config.normal_transforms.len() > 1 {
-        variants(&config)?
-    } else {
-        let layout = config.layout(config.shadings.len());
-        figure::compare(&config.scene, &config.shadings, layout, config.overlays)
-    };
+    let plan = plan(&config)?;
     figure_run::write_figure(&config, &plan, &args.output)
 }
 

@@ -16,11 +16,18 @@ pub fn print_scene(config: &Config, run: &RunArgs, subcommand: &str) -> Result<b
     if !run.print_scene {
         return Ok(false);
     }
-    let text = toml::to_string(&config.to_file()).map_err(|e| Error::Encode(e.to_string()))?;
-    println!("# phong-figures {subcommand}: the full effective scene.");
-    println!("# Regenerate with: phong-figures {subcommand} --scene THIS_FILE.toml -o FIGURE.png");
-    print!("{text}");
+    print!("{}", scene_toml(config, subcommand)?);
     Ok(true)
+}
+
+/// The effective scene as the TOML `--print-scene` prints, with its two comment lines.
+pub fn scene_toml(config: &Config, subcommand: &str) -> Result<String, Error> {
+    let text = toml::to_string(&config.to_file()).map_err(|e| Error::Encode(e.to_string()))?;
+    Ok(format!(
+        "# phong-figures {subcommand}: the full effective scene.\n\
+         # Regenerate with: phong-figures {subcommand} --scene THIS_FILE.toml -o FIGURE.png\n\
+         {text}"
+    ))
 }
 
 /// Renders every panel of `figure`, with a progress bar on stderr only when it is a terminal.
@@ -65,6 +72,10 @@ pub fn render(figure: &Figure) -> Result<(Vec<Pixmap>, Pixmap), Error> {
 
 /// Encodes a pixmap at the configured dpi and compression and writes it atomically.
 pub fn write_png(config: &Config, pixmap: &Pixmap, path: &Path) -> Result<(), Error> {
-    let png = output::encode_png(pixmap, config.scene.dpi, config.png.into())?;
-    output::write_atomic(path, &png)
+    output::write_atomic(path, &encode_png(config, pixmap)?)
+}
+
+/// The PNG bytes [`write_png`] writes.
+pub fn encode_png(config: &Config, pixmap: &Pixmap) -> Result<Vec<u8>, Error> {
+    output::encode_png(pixmap, config.scene.dpi, config.png.into())
 }

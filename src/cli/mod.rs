@@ -9,6 +9,7 @@ mod render;
 mod scene_args;
 mod scene_file;
 mod scene_print;
+mod serve;
 mod sweep;
 mod terms;
 mod tradeoff;
@@ -50,6 +51,9 @@ pub enum Command {
     /// Speed against accuracy: flat, Gouraud and Phong over a ladder of mesh sizes, timed and
     /// measured against the analytic reference; a table, CSV and a chart.
     Tradeoff(TradeoffArgs),
+    /// A live page on a local web server: the figure follows sliders and dragging, and exports
+    /// exactly what is shown, with the command line that writes the same bytes.
+    Serve(serve::ServeArgs),
 }
 
 /// Runs one subcommand on a pool of `--threads` workers; `matches` are the parsed arguments
@@ -74,6 +78,7 @@ pub fn run(cli: Cli, matches: &ArgMatches) -> Result<(), Error> {
         Command::Sweep(args) => sweep::run(args, sub),
         Command::Diagram(args) => diagram::run(args),
         Command::Tradeoff(args) => tradeoff::run(args),
+        Command::Serve(args) => serve::run(args),
     })
 }
 

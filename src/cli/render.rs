@@ -28,8 +28,9 @@ pub struct RenderArgs {
     pub output: PathBuf,
 }
 
-/// Validates everything, then renders and writes the PNG.
-pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
+/// The settings `render` draws with, merged and checked (one mode, one shininess); `serve`
+/// draws through this too.
+pub fn configure(args: &RenderArgs, matches: &ArgMatches) -> Result<Config, Error> {
     let config = Config::build(Flags {
         scene: &args.scene,
         overlays: &args.overlays,
@@ -39,6 +40,12 @@ pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
         matches,
     })?;
     config.single(true, true)?;
+    Ok(config)
+}
+
+/// Validates everything, then renders and writes the PNG.
+pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
+    let config = configure(args, matches)?;
     if figure_run::print_scene(&config, &args.run, "render")? {
         return Ok(());
     }

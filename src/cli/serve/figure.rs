@@ -1,0 +1,149 @@
+//! An [`Invocation`] drawn by the command line's own code: clap parses its argv, then
+//! `render::configure` or `compare::configure` + `compare::plan`, then `figure_run`'s
+//! rendering and PNG encoding. Only the last step differs: bytes are returned, not written.
+
+use clap::{CommandFactory, FromArgMatches};
+use phong_figures::Error;
+use phong_figures::figure::{self, Grid};
+
+use super::Limits;
+use super::query::Invocation;
+use crate::cli::config::Config;
+use crate::cli::{Cli, Command, compare, figure_run, render};
+
+/// Most panels in one figure.
+pub const MAX_PANELS: usize = 8;
+
+/// A figure ready to draw: its settings and, for a comparison, its panels.
+pub struct Planned {
+    /// The merged settings.
+    pub config: Config,
+    /// The panels (`None` for `render`, which draws the one scene without a sheet).
+    pub figure: Option<figure::Figure>,
+    /// The subcommand, for the scene file's header.
+    pub subcommand: &'static str,
+}
+
+/// What the page needs to map a pointer to a panel's sphere: panel side, then each panel's
+/// top-left corner on the sheet (`512;0,0` for one panel).
+pub fn layout_header(planned: &Planned) -> String {
+    match &planned.figure {
+        None => format!("{};0,0", planned.config.scene.size),
+        Some(f) => f
+            .grid()
+            .map_or_else(|_| String::new(), |grid| grid_header(&grid)),
+    }
+}
+
+fn grid_header(grid: &Grid) -> String {
+    let origins: Vec<String> = (0..grid.count)
+        .map(|k| {
+            let (x, y) = grid.panel_origin(k);
+            format!("{x},{y}")
+        })
+        .collect();
+    format!("{};{}", grid.panel, origins.join(";"))
+}
+
+/// Parses and plans the invocation as the command line would, then checks the server's limits.
+/// The `Err` is the line the command line prints on stderr.
+pub fn plan(invocation: &Invocation, limits: &Limits) -> Result<Planned, String> {
+    let matches = Cli::command()
+        .try_get_matches_from(invocation.argv())
+        .map_err(clap_line)?;
+    let cli = Cli::from_arg_matches(&matches).map_err(clap_line)?;
+    let sub = matches.subcommand().map_or(&matches, |(_, m)| m);
+    let line = |e: Error| format!("error: {e}");
+    let planned = match &cli.command {
+        Command::Render(args) => Planned {
+            config: render::configure(args, sub).map_err(line)?,
+            figure: None,
+            subcommand: "render",
+        },
+        Command::Compare(args) => {
+            let config = compare::configure(args, sub).map_err(line)?;
+            let figure = compare::plan(&config).map_err(line)?;
+            config.blame(figure.panel_scenes()).map_err(line)?;
+            Planned {
+                config,
+                figure: Some(figure),
+                subcommand: "compare",
+            }
+        }
+        _ => unreachable!("invariant broken: query::parse makes only render and compare"),
+    };
+    within(&planned, limits).map_err(line)?;
+    Ok(planned)
+}
+
+/// Refuses a figure larger than `--max-size`/`--max-vertices` allow, or of too many panels.
+fn within(planned: &Planned, limits: &Limits) -> Result<(), Error> {
+    let scene = &planned.config.scene;
+    let (size, panels) = match &planned.figure {
+        None => (scene.size, 1),
+        Some(f) => (f.grid()?.panel, f.panels.len()),
+    };
+    if size > limits.max_size {
+        return Err(Error::invalid(
+            "size",
+            size,
+            format!(
+                "this server draws panels of at most {} px (serve --max-size)",
+                limits.max_size
+            ),
+        ));
+    }
+    if scene.vertices > limits.max_vertices {
+        return Err(Error::invalid(
+            "vertices",
+            scene.vertices,
+            format!(
+                "this server meshes at most {} vertices (serve --max-vertices)",
+                limits.max_vertices
+            ),
+        ));
+    }
+    if panels > MAX_PANELS {
+        return Err(Error::invalid(
+            "shading",
+            panels,
+            format!("this server draws at most {MAX_PANELS} panels"),
+        ));
+    }
+    Ok(())
+}
+
+/// The PNG the command line writes for this figure.
+pub fn png(planned: &Planned) -> Result<Vec<u8>, String> {
+    let line = |e: Error| format!("error: {e}");
+    let pixmap = match &planned.figure {
+        None => {
+            figure::render_panel(&planned.config.scene, planned.config.overlays).map_err(line)?
+        }
+        Some(f) => figure_run::render(f).map_err(line)?.1,
+    };
+    figure_run::encode_png(&planned.config, &pixmap).map_err(line)
+}
+
+/// The SVG `render -o FIGURE.svg` writes; comparisons have none.
+pub fn svg(planned: &Planned) -> Result<String, String> {
+    if planned.figure.is_some() {
+        return Err("error: SVG is written for one panel (render); this figure has several".into());
+    }
+    phong_figures::svg::render(&planned.config.scene).map_err(|e| format!("error: {e}"))
+}
+
+/// The scene file `--print-scene` prints for this figure.
+pub fn scene_toml(planned: &Planned) -> Result<String, String> {
+    figure_run::scene_toml(&planned.config, planned.subcommand).map_err(|e| format!("error: {e}"))
+}
+
+/// clap's first line, as `main` prints it.
+fn clap_line(e: clap::Error) -> String {
+    let rendered = e.render().to_string();
+    rendered
+        .lines()
+        .next()
+        .unwrap_or("error: invalid arguments")
+        .to_string()
+}
