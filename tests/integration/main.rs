@@ -14,5 +14,6 @@ mod oblique;
 mod properties;
 mod raster;
 mod reference;
+mod serve;
 mod support;
 mod tradeoff;

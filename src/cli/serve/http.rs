@@ -151,13 +151,20 @@ pub fn write_response(mut stream: TcpStream, response: &Response, head_only: boo
         let _ = stream.write_all(&response.body);
     }
     let _ = stream.flush();
-    // Reads what the client may still send so closing does not reset the connection before
-    // the response arrives.
+    // Reads what the client may still send (for a second at most), so that closing with
+    // unread bytes does not reset the connection before the client has read the response.
     let _ = stream.shutdown(std::net::Shutdown::Write);
-    stream
-        .set_read_timeout(Some(Duration::from_millis(200)))
-        .ok();
-    let _ = std::io::copy(&mut stream.take(MAX_HEAD as u64), &mut std::io::sink());
+    let deadline = std::time::Instant::now() + Duration::from_secs(1);
+    let mut scratch = [0u8; 4096];
+    while let Some(left) = deadline.checked_duration_since(std::time::Instant::now()) {
+        stream
+            .set_read_timeout(Some(left.max(Duration::from_millis(1))))
+            .ok();
+        match stream.read(&mut scratch) {
+            Ok(0) | Err(_) => break,
+            Ok(_) => {}
+        }
+    }
 }
 
 /// Turns a connection away when every worker is busy and the queue is full.
