@@ -346,3 +346,52 @@ fn ctrl_c_stops_the_server_cleanly() {
     assert!(output.status.success(), "{:?}", output.status);
     assert!(String::from_utf8_lossy(&output.stdout).contains("Stopped."));
 }
+
+/// The page in headless Chromium (`tests/browser/live_page.mjs`, driven by playwright-core):
+/// controls built from /params, the shininess slider changes the picture, a burst of changes
+/// draws at most two frames, dragging puts the highlight under the pointer, the command and
+/// scene are those of the picture, the PNG download is the picture's bytes. Skipped with a
+/// loud message when Chromium, node or `npm ci` is missing, except in CI (`CI=true`), where
+/// that fails.
+#[test]
+fn the_page_works_in_a_real_browser() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/browser");
+    let chromium = std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".into());
+    let node = Command::new("node").arg("--version").output();
+    let mut missing = Vec::new();
+    if !std::path::Path::new(&chromium).exists() {
+        missing.push(format!("{chromium} (apt-get install -y chromium)"));
+    }
+    if !node.is_ok_and(|o| o.status.success()) {
+        missing.push("node (apt-get install -y nodejs npm)".into());
+    }
+    if !dir.join("node_modules/playwright-core").exists() {
+        missing.push("playwright-core (npm ci in tests/browser)".into());
+    }
+    if !missing.is_empty() {
+        let missing = missing.join(", ");
+        assert!(
+            std::env::var("CI").as_deref() != Ok("true"),
+            "the browser test cannot run in CI: missing {missing}"
+        );
+        eprintln!("\n*** SKIPPED the browser test: missing {missing} ***\n");
+        return;
+    }
+    let server = Server::start(&[]);
+    let out = Command::new("node")
+        .arg("live_page.mjs")
+        .current_dir(&dir)
+        .env("SERVE_URL", format!("http://{}/", server.addr))
+        .env("CHROMIUM", &chromium)
+        .env("CHANGES", "8")
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        out.status.success(),
+        "browser test failed:\n{stdout}\n{stderr}"
+    );
+    assert!(stdout.contains("slider_to_screen_ms"), "{stdout}");
+    eprintln!("browser test: {stdout}");
+}
