@@ -330,6 +330,10 @@ fn malformed_oversized_and_foreign_requests_are_refused_and_the_server_survives(
             "shading=flat,flat,flat,flat,flat,flat,flat,flat,flat&size=64",
             "at most 8 panels",
         ),
+        (
+            "light=area:pos=2,2,3:normal=-1,-1,-1:size=1,1&area-samples=4096&size=128",
+            "--area-samples",
+        ),
     ] {
         let reply = server.get(&format!("/render.png?{query}"));
         assert_eq!(reply.status, 400, "{query}");

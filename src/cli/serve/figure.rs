@@ -5,6 +5,7 @@
 use clap::{CommandFactory, FromArgMatches};
 use phong_figures::Error;
 use phong_figures::figure::{self, Grid};
+use phong_figures::shading::lights::{Light, LightKind};
 
 use super::Limits;
 use super::query::Invocation;
@@ -108,6 +109,29 @@ fn within(planned: &Planned, limits: &Limits) -> Result<(), Error> {
             "shading",
             panels,
             format!("this server draws at most {MAX_PANELS} panels"),
+        ));
+    }
+    // Light samples per pixel: one per light, `area_samples` per area light. A 512 px panel
+    // under one area light of 4096 samples takes about 27 s of CPU: the budget keeps a request
+    // near the cost of 16 full-size panels of one light.
+    let samples: u64 = if scene.lights.is_empty() {
+        1
+    } else {
+        let per_light = |l: &Light| match l.kind {
+            LightKind::Area { .. } => u64::from(scene.area_samples),
+            _ => 1,
+        };
+        scene.lights.iter().map(per_light).sum()
+    };
+    let budget = 16 * u64::from(limits.max_size).pow(2);
+    let work = panels as u64 * u64::from(size).pow(2) * samples;
+    if work > budget {
+        return Err(Error::invalid(
+            "area-samples",
+            scene.area_samples,
+            format!(
+                "this figure would shade {work} light samples; this server shades at most {budget} (panels × size² × samples per pixel, 16 × (serve --max-size)²)"
+            ),
         ));
     }
     Ok(())
