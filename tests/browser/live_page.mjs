@@ -50,28 +50,47 @@ async function idle(page) {
   await page.waitForFunction(() => !window.phongLive.inFlight && window.phongLive.pending === null);
 }
 
-/// The centre of the highlight of a one-panel picture: the centroid of the brightest pixels
-/// inside the sphere's disc (radius 0.45·size; the white background is outside it).
-async function brightest(page) {
-  return page.evaluate(() => {
+/// The centre of the highlight in the panel at `origin` of side `panel` (the whole picture by
+/// default): the centroid of the brightest pixels inside the sphere's disc (radius 0.45·panel;
+/// the white background is outside it), in the picture's pixel coordinates.
+async function brightest(page, origin = [0, 0], panel = 0) {
+  return page.evaluate(([[ox, oy], panel]) => {
     const img = document.getElementById('picture');
-    const n = img.naturalWidth;
+    const w = img.naturalWidth;
+    const n = panel || w;
     const canvas = document.createElement('canvas');
-    canvas.width = n;
+    canvas.width = w;
     canvas.height = img.naturalHeight;
     const g = canvas.getContext('2d');
     g.drawImage(img, 0, 0);
     const { data } = g.getImageData(0, 0, canvas.width, canvas.height);
     const inside = (x, y) => Math.hypot(x + 0.5 - n / 2, y + 0.5 - n / 2) < 0.43 * n;
-    const luma = (i) => data[i] + data[i + 1] + data[i + 2];
+    const luma = (x, y) => { const i = 4 * ((oy + y) * w + ox + x); return data[i] + data[i + 1] + data[i + 2]; };
     let max = 0;
-    for (let y = 0; y < n; y++) for (let x = 0; x < n; x++) if (inside(x, y)) max = Math.max(max, luma(4 * (y * n + x)));
+    for (let y = 0; y < n; y++) for (let x = 0; x < n; x++) if (inside(x, y)) max = Math.max(max, luma(x, y));
     let sx = 0, sy = 0, count = 0;
     for (let y = 0; y < n; y++) for (let x = 0; x < n; x++) {
-      if (inside(x, y) && luma(4 * (y * n + x)) >= max - 6) { sx += x; sy += y; count++; }
+      if (inside(x, y) && luma(x, y) >= max - 6) { sx += x; sy += y; count++; }
     }
-    return [Math.round(sx / count), Math.round(sy / count)];
-  });
+    return [ox + Math.round(sx / count), oy + Math.round(sy / count)];
+  }, [origin, panel]);
+}
+
+/// Drags from the centre of the panel at `origin` to the picture pixel `target`.
+async function dragTo(page, origin, panel, target) {
+  const box = await page.locator('#picture').boundingBox();
+  const natural = await page.evaluate(() => document.getElementById('picture').naturalWidth);
+  const s = box.width / natural;
+  const start = [origin[0] + panel / 2, origin[1] + panel / 2];
+  await page.mouse.move(box.x + s * start[0], box.y + s * start[1]);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) {
+    const t = k / 10;
+    await page.mouse.move(box.x + s * (start[0] + t * (target[0] - start[0])),
+      box.y + s * (start[1] + t * (target[1] - start[1])));
+  }
+  await page.mouse.up();
+  await idle(page);
 }
 
 const browser = await chromium.launch({
@@ -113,21 +132,11 @@ try {
   check(new URLSearchParams(burst.last).get('shininess') === burst.value, `the last frame shows the last value (${burst.last})`);
 
   // Dragging on the sphere moves the highlight to the pointer.
-  const box = await page.locator('#picture').boundingBox();
   const natural = await page.evaluate(() => document.getElementById('picture').naturalWidth);
-  const scale = box.width / natural;
   const [hx, hy] = await brightest(page);
   const target = [natural * (0.5 + 0.45 * 0.45), natural * (0.5 + 0.45 * 0.3)]; // lower right
   const drawnBeforeDrag = await page.evaluate(() => window.phongLive.frames.length);
-  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
-  await page.mouse.down();
-  for (let k = 1; k <= 10; k++) {
-    const t = k / 10;
-    await page.mouse.move(box.x + scale * (natural / 2 + t * (target[0] - natural / 2)),
-      box.y + scale * (natural / 2 + t * (target[1] - natural / 2)));
-  }
-  await page.mouse.up();
-  await idle(page);
+  await dragTo(page, [0, 0], natural, target);
   const dragFrames = (await page.evaluate(() => window.phongLive.frames.length)) - drawnBeforeDrag;
   const [gx, gy] = await brightest(page);
   const moved = Math.hypot(gx - hx, gy - hy);
@@ -169,6 +178,18 @@ try {
     latencies.push(frame.shownAt - frame.changedAt);
     server.push(frame.serverMs);
   }
+
+  // With three panels, a drag on the third puts the highlight under the pointer there.
+  await page.check('#p-shading-flat');
+  await page.check('#p-shading-analytic');
+  await page.waitForFunction(() => window.phongLive.shown.layout.origins.length === 3 && !window.phongLive.inFlight);
+  const { panel, origins } = await page.evaluate(() => window.phongLive.shown.layout);
+  const third = origins[2];
+  const aim = [third[0] + panel * (0.5 - 0.45 * 0.4), third[1] + panel * (0.5 + 0.45 * 0.4)]; // lower left
+  await dragTo(page, third, panel, aim);
+  const [px, py] = await brightest(page, third, panel);
+  check(Math.hypot(px - aim[0], py - aim[1]) < 0.06 * panel,
+    `in the third of three panels the highlight is under the pointer (${px},${py} vs ${aim.map(Math.round)})`);
   check(failures.length === 0, 'no script errors: ' + failures.join('; '));
 
   if (process.env.SCREENSHOT) {

@@ -353,7 +353,8 @@ fn ctrl_c_stops_the_server_cleanly() {
 
 /// The page in headless Chromium (`tests/browser/live_page.mjs`, driven by playwright-core):
 /// controls built from /params, the shininess slider changes the picture, a burst of changes
-/// draws at most two frames, dragging puts the highlight under the pointer, the command and
+/// draws at most two frames, dragging puts the highlight under the pointer (in one panel and in
+/// the third of three), the command and
 /// scene are those of the picture, the PNG download is the picture's bytes. Skipped with a
 /// loud message when Chromium, node or `npm ci` is missing, except in CI (`CI=true`), where
 /// that fails.
