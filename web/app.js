@@ -30,6 +30,7 @@ async function init() {
     form.append(label, control.element);
     page.controls.push(control);
   }
+  form.addEventListener('submit', (e) => e.preventDefault());
   form.addEventListener('input', changed);
   form.addEventListener('change', changed);
   const img = $('picture');

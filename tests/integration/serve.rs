@@ -129,6 +129,10 @@ fn the_page_its_script_and_the_parameters_load() {
     let page = server.get("/");
     assert_eq!(page.status, 200);
     assert!(page.head.contains("text/html"));
+    // Its own files only; no other site may frame it.
+    assert!(
+        page.head.contains("default-src 'self'") && page.head.contains("frame-ancestors 'none'")
+    );
     assert!(page.text().contains("<script src=\"/app.js\">"));
     for path in ["/app.js", "/style.css"] {
         assert_eq!(server.get(path).status, 200, "{path}");

@@ -142,6 +142,10 @@ pub fn write_response(mut stream: TcpStream, response: &Response, head_only: boo
         response.content_type,
         response.body.len()
     );
+    // The page loads only its own files and cannot be framed by another site.
+    head.push_str(
+        "Content-Security-Policy: default-src 'self'; img-src 'self' blob:; frame-ancestors 'none'\r\n",
+    );
     for (name, value) in &response.headers {
         head.push_str(&format!("{name}: {value}\r\n"));
     }
