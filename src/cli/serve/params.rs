@@ -174,6 +174,13 @@ mod tests {
             );
         }
         assert!(json.contains("\"name\":\"analytic\""));
+        // Every flag of compare is there (none is listed by hand), but the refused ones.
+        let command = Cli::command();
+        let compare = command.find_subcommand("compare").unwrap();
+        for arg in compare.get_arguments().filter_map(Arg::get_long) {
+            let listed = json.contains(&format!("{{\"name\":\"{arg}\""));
+            assert_eq!(listed, !super::super::query::refused(arg), "{arg}");
+        }
         assert_eq!(quote("a\"b\\\n"), r#""a\"b\\\n""#);
     }
 }
