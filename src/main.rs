@@ -10,9 +10,13 @@ use clap::{CommandFactory, FromArgMatches};
 fn main() -> ExitCode {
     // SIGINT, SIGTERM, SIGHUP: delete the temporaries of a write in progress (targets keep
     // their old content), then exit as interrupted.
+    // A long-running subcommand (`serve`) registers its own stop instead of the exit.
     let _ = ctrlc::set_handler(|| {
         phong_figures::output::remove_temporaries();
-        std::process::exit(130);
+        match cli::ON_INTERRUPT.get() {
+            Some(stop) => stop(),
+            None => std::process::exit(130),
+        }
     });
     let parsed = cli::Cli::command()
         .try_get_matches()

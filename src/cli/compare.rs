@@ -38,8 +38,10 @@ pub struct CompareArgs {
     pub output: PathBuf,
 }
 
-/// Plans, then renders and writes the comparison.
-pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
+/// The settings `compare` draws with, merged and checked (the `--panel`s among them); `serve`
+/// draws through this too.
+pub fn configure(args: &CompareArgs, matches: &ArgMatches) -> Result<Config, Error> {
+    use phong_figures::ShadingMode::*;
     let mut config = Config::build(args.figure.flags(None, matches))?;
     if !args.panel.is_empty() {
         config.panels = args
@@ -50,13 +52,18 @@ pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
             .collect::<Result<_, _>>()?;
     }
     if !config.panels.is_empty() {
-        return paneled(args, matches, config);
+        // Without --shading (here or in the file), a panel that names none is Phong-shaded.
+        if !config.shading_given {
+            config.shadings = vec![Phong];
+            config.scene.shading = Phong;
+        }
+        config.single(true, true)?;
+        return Ok(config);
     }
     let varies = config.specular_models.len() > 1 || config.normal_transforms.len() > 1;
     // Without --shading (here or in the file), compare the three mesh-based modes, or draw a
     // list of specular models or normal transforms in Phong shading.
     if !config.shading_given {
-        use phong_figures::ShadingMode::*;
         config.shadings = if varies {
             vec![Phong]
         } else {
@@ -65,16 +72,35 @@ pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
         config.scene.shading = config.shadings[0];
     }
     config.single(false, true)?;
-    if figure_run::print_scene(&config, &args.figure.run, "compare")? {
-        return Ok(());
-    }
-    let mut plan = if varies {
-        variants(&config)?
+    Ok(config)
+}
+
+/// The comparison's panels: the `--panel`s, or one per shading mode, or one per value of the
+/// list given; with the title.
+pub fn plan(
+    args: &CompareArgs,
+    matches: &ArgMatches,
+    config: &Config,
+) -> Result<figure::Figure, Error> {
+    let mut plan = if !config.panels.is_empty() {
+        paneled(args, matches, config)?
+    } else if config.specular_models.len() > 1 || config.normal_transforms.len() > 1 {
+        variants(config)?
     } else {
         let layout = config.layout(config.shadings.len());
         figure::compare(&config.scene, &config.shadings, layout, config.overlays)
     };
     plan.title = config.title.clone().unwrap_or_default();
+    Ok(plan)
+}
+
+/// Plans, then renders and writes the comparison.
+pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
+    let config = configure(args, matches)?;
+    if figure_run::print_scene(&config, &args.figure.run, "compare")? {
+        return Ok(());
+    }
+    let plan = plan(args, matches, &config)?;
     figure_run::write_figure(&config, &plan, &args.output)
 }
 
@@ -216,17 +242,11 @@ fn numbered(e: Error, k: usize, text: &str) -> Error {
 }
 
 /// The figure of `config.panels`: each panel's keys over the figure's scene (flags and file).
-fn paneled(args: &CompareArgs, matches: &ArgMatches, mut config: Config) -> Result<(), Error> {
-    use phong_figures::ShadingMode;
-    // Without --shading (here or in the file), a panel that names none is Phong-shaded.
-    if !config.shading_given {
-        config.shadings = vec![ShadingMode::Phong];
-        config.scene.shading = ShadingMode::Phong;
-    }
-    config.single(true, true)?;
-    if figure_run::print_scene(&config, &args.figure.run, "compare")? {
-        return Ok(());
-    }
+fn paneled(
+    args: &CompareArgs,
+    matches: &ArgMatches,
+    config: &Config,
+) -> Result<figure::Figure, Error> {
     let mut panels = Vec::new();
     for (k, keys) in config.panels.iter().enumerate() {
         let caption = keys.caption.clone().unwrap_or_default();
@@ -248,9 +268,11 @@ fn paneled(args: &CompareArgs, matches: &ArgMatches, mut config: Config) -> Resu
         };
         panels.push(one().map_err(|e| numbered_with(e, k, &caption))?);
     }
-    let mut plan = figure::Figure::new(panels, config.layout(config.panels.len()), config.overlays);
-    plan.title = config.title.clone().unwrap_or_default();
-    figure_run::write_figure(&config, &plan, &args.output)
+    Ok(figure::Figure::new(
+        panels,
+        config.layout(config.panels.len()),
+        config.overlays,
+    ))
 }
 
 /// `--specular-model phong,blinn` or `--normal-transform naive,correct`: one panel per value, in

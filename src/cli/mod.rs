@@ -9,6 +9,7 @@ mod render;
 mod scene_args;
 mod scene_file;
 mod scene_print;
+mod serve;
 mod sweep;
 mod terms;
 mod tradeoff;
@@ -50,7 +51,15 @@ pub enum Command {
     /// Speed against accuracy: flat, Gouraud and Phong over a ladder of mesh sizes, timed and
     /// measured against the analytic reference; a table, CSV and a chart.
     Tradeoff(TradeoffArgs),
+    /// A live page on a local web server: the figure follows sliders and dragging, and exports
+    /// exactly what is shown, with the command line that writes the same bytes.
+    Serve(serve::ServeArgs),
 }
+
+/// What Ctrl-C (SIGINT, SIGTERM) does instead of exiting, for a subcommand that stops itself
+/// cleanly (`serve`); `main` installs the one signal handler and calls this from it.
+pub static ON_INTERRUPT: std::sync::OnceLock<Box<dyn Fn() + Send + Sync>> =
+    std::sync::OnceLock::new();
 
 /// The most `--threads`: far more than any machine's cores (the work is split into bands, so
 /// more threads than cores only cost memory and start-up time).
@@ -82,6 +91,7 @@ pub fn run(cli: Cli, matches: &ArgMatches) -> Result<(), Error> {
         Command::Sweep(args) => sweep::run(args, sub),
         Command::Diagram(args) => diagram::run(args),
         Command::Tradeoff(args) => tradeoff::run(args, sub),
+        Command::Serve(args) => serve::run(args),
     })
 }
 

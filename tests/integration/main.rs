@@ -17,5 +17,6 @@ mod properties;
 mod raster;
 mod reference;
 mod safety;
+mod serve;
 mod support;
 mod tradeoff;
