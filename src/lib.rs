@@ -43,6 +43,7 @@ pub mod output;
 pub mod raster;
 pub mod scene;
 pub mod shading;
+pub mod solid;
 pub mod svg;
 pub mod tradeoff;
 pub mod transform;
@@ -97,6 +98,9 @@ pub struct Frame {
 
 /// [`render`], keeping the mesh and the stage timings.
 pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
+    if scene.object.solid().is_some() {
+        return solid::render_frame(scene); // which validates the scene itself
+    }
     if oblique::is_oblique(scene) {
         return oblique::render_frame(scene); // which validates the scene itself
     }

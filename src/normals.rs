@@ -1,5 +1,7 @@
 //! The three kinds of normal the lecture compares: per face, averaged per vertex, and exact.
 
+use std::collections::HashMap;
+
 use glam::Vec3;
 
 use crate::triangulate::Mesh;
@@ -45,6 +47,83 @@ pub fn vertex_normals(mesh: &Mesh, face_normals: &[Vec3]) -> Vec<Vec3> {
                 .unwrap_or(Vec3::Z)
         })
         .collect()
+}
+
+/// The vertex normals with the mesh split at creases (`--crease`): where two triangles meet along
+/// an edge at more than `crease_deg` degrees (the angle between their face normals), each side
+/// keeps its own normal, so the vertex is duplicated there; across gentler edges normals are
+/// averaged as in [`vertex_normals`]. This is the "clever modelling technique" the lecture hints
+/// at for sharp edges: a cube split at 30° has one vertex per face at each corner, as flat shading
+/// does, while a finely meshed sphere (a few degrees between neighbours) is left whole.
+///
+/// Around each vertex the triangles are grouped by joining neighbours across smooth edges; each
+/// group becomes one vertex with the angle-weighted average of its faces. The first group of a
+/// vertex keeps its index (so silhouette edges stay valid), the others are appended. If nothing is
+/// split the mesh and normals are exactly those of [`vertex_normals`].
+pub fn split_at_creases(mesh: &Mesh, face_normals: &[Vec3], crease_deg: f32) -> (Mesh, Vec<Vec3>) {
+    // A small tolerance so coplanar triangles (angle 0 up to rounding) are never split.
+    let limit = crease_deg.to_radians().cos() - 1e-6;
+    let corners = 3 * mesh.num_triangles();
+    let mut parent: Vec<usize> = (0..corners).collect();
+    fn root(parent: &mut [usize], mut c: usize) -> usize {
+        while parent[c] != c {
+            parent[c] = parent[parent[c]];
+            c = parent[c];
+        }
+        c
+    }
+    // Corner c = 3·t + k. Join the corners of two triangles at each end of a smooth shared edge.
+    let mut edges: HashMap<(u32, u32), (usize, usize)> = HashMap::with_capacity(corners);
+    for (t, tri) in mesh.triangles.iter().enumerate() {
+        for k in 0..3 {
+            let (a, b) = (tri[k], tri[(k + 1) % 3]);
+            let key = (a.min(b), a.max(b));
+            let Some((s, ks)) = edges.remove(&key) else {
+                edges.insert(key, (t, k));
+                continue;
+            };
+            if face_normals[s].dot(face_normals[t]) < limit {
+                continue;
+            }
+            let other = mesh.triangles[s];
+            for (v, here) in [(a, 3 * t + k), (b, 3 * t + (k + 1) % 3)] {
+                let there = 3 * s + if other[ks] == v { ks } else { (ks + 1) % 3 };
+                let (x, y) = (root(&mut parent, here), root(&mut parent, there));
+                parent[x.max(y)] = x.min(y);
+            }
+        }
+    }
+    // One vertex per group: the group of a vertex's first corner keeps its index.
+    let mut id = vec![u32::MAX; corners];
+    let mut first = vec![u32::MAX; mesh.num_vertices()];
+    let mut positions = mesh.positions.clone();
+    for c in 0..corners {
+        let r = root(&mut parent, c);
+        if id[r] == u32::MAX {
+            let v = mesh.triangles[c / 3][c % 3];
+            id[r] = if first[v as usize] == u32::MAX {
+                first[v as usize] = v;
+                v
+            } else {
+                positions.push(mesh.positions[v as usize]);
+                positions.len() as u32 - 1
+            };
+        }
+        id[c] = id[r];
+    }
+    if positions.len() == mesh.num_vertices() {
+        return (mesh.clone(), vertex_normals(mesh, face_normals));
+    }
+    let triangles: Vec<[u32; 3]> = (0..mesh.num_triangles())
+        .map(|t| [id[3 * t], id[3 * t + 1], id[3 * t + 2]])
+        .collect();
+    let split = Mesh {
+        positions,
+        triangles,
+        silhouette: mesh.silhouette.clone(),
+    };
+    let normals = vertex_normals(&split, face_normals);
+    (split, normals)
 }
 
 #[cfg(test)]

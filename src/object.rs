@@ -11,6 +11,7 @@
 use glam::{Vec2, Vec3};
 
 use crate::geometry::adaptive::{self, SphereMap};
+use crate::geometry::solid::Solid;
 use crate::geometry::terrain::{self, Terrain, TerrainPreset};
 use crate::transform::{ModelTransform, NormalTransform, ellipsoid_normal, validate_scale};
 use crate::triangulate::{self, Mesh};
@@ -36,6 +37,18 @@ pub enum Object {
         preset: TerrainPreset,
         /// Where the `hills` preset's randomness comes from.
         seed: u64,
+    },
+    /// The cube [−1, 1]³ under the model matrix scale(`scale`), seen by the oblique camera
+    /// ([`crate::solid`]).
+    Cube {
+        /// sx, sy, sz: the half-edges.
+        scale: Vec3,
+    },
+    /// The cylinder of radius 1 and height 2 (axis z, both caps) under scale(`scale`), seen by
+    /// the oblique camera.
+    Cylinder {
+        /// sx, sy, sz.
+        scale: Vec3,
     },
 }
 
@@ -67,21 +80,38 @@ impl Object {
             Object::Sphere => "sphere",
             Object::Ellipsoid { .. } => "ellipsoid",
             Object::Terrain { .. } => "terrain",
+            Object::Cube { .. } => "cube",
+            Object::Cylinder { .. } => "cylinder",
+        }
+    }
+
+    /// The solid and its scale, for the cube and the cylinder.
+    pub fn solid(&self) -> Option<(Solid, Vec3)> {
+        match *self {
+            Object::Cube { scale } => Some((Solid::Cube, scale)),
+            Object::Cylinder { scale } => Some((Solid::Cylinder, scale)),
+            _ => None,
         }
     }
 
     /// Checks the object's parameters (the scale: see [`validate_scale`]).
     pub fn validate(&self) -> Result<(), Error> {
         match self {
-            Object::Ellipsoid { scale, .. } => validate_scale(*scale),
+            Object::Ellipsoid { scale, .. }
+            | Object::Cube { scale }
+            | Object::Cylinder { scale } => validate_scale(*scale),
             _ => Ok(()),
         }
     }
 
-    /// The ellipsoid's model matrix followed by the fit scale (identity for the other objects).
+    /// The ellipsoid's model matrix followed by the fit scale, the solids' model matrix (the
+    /// oblique camera frames them), identity for the other objects.
     fn model(&self) -> Option<ModelTransform> {
         match self {
             Object::Ellipsoid { scale, .. } => ModelTransform::from_scale(fitted(*scale)).ok(),
+            Object::Cube { scale } | Object::Cylinder { scale } => {
+                ModelTransform::from_scale(*scale).ok()
+            }
             _ => None,
         }
     }
@@ -110,6 +140,8 @@ pub fn model_mesh(scene: &Scene, shader: &Shader) -> Result<Mesh, Error> {
         Object::Sphere => triangulate::sphere_mesh(scene.vertices),
         // (Scene::validate refuses an adaptive ellipsoid.)
         Object::Ellipsoid { .. } => triangulate::sphere_mesh(scene.vertices),
+        Object::Cube { .. } => Solid::Cube.mesh(scene.vertices),
+        Object::Cylinder { .. } => Solid::Cylinder.mesh(scene.vertices),
         Object::Terrain { preset, seed } => {
             let t = Terrain::new(preset, seed);
             if adaptive {
@@ -121,25 +153,29 @@ pub fn model_mesh(scene: &Scene, shader: &Shader) -> Result<Mesh, Error> {
     }
 }
 
-/// The mesh in world space with its face normals and (unless `flat`) averaged vertex normals.
+/// The mesh in world space with its face normals and (unless `flat`) averaged vertex normals,
+/// split where faces meet at more than `scene.crease` degrees (which duplicates those vertices).
 ///
 /// Normals are computed on the model-space mesh, as the lecture's vertex shader receives them, and
 /// then transformed: by the normal matrix or, for `--normal-transform naive`, by the model matrix.
 /// (Through the normal matrix a face normal is exactly the transformed triangle's own normal.)
 pub fn world_mesh(scene: &Scene, model: Mesh, flat: bool) -> (Mesh, Vec<Vec3>, Vec<Vec3>) {
     let face = normals::face_normals(&model);
-    let vertex = if flat {
-        Vec::new()
-    } else {
-        normals::vertex_normals(&model, &face)
+    let (model, vertex) = match scene.crease {
+        _ if flat => (model, Vec::new()),
+        Some(crease) => normals::split_at_creases(&model, &face, crease),
+        None => {
+            let vertex = normals::vertex_normals(&model, &face);
+            (model, vertex)
+        }
     };
-    match (scene.object, scene.object.model()) {
-        (
-            Object::Ellipsoid {
-                normals: method, ..
-            },
-            Some(transform),
-        ) => {
+    let method = match scene.object {
+        Object::Ellipsoid { normals, .. } => Some(normals),
+        Object::Cube { .. } | Object::Cylinder { .. } => Some(NormalTransform::NormalMatrix),
+        _ => None,
+    };
+    match (method, scene.object.model()) {
+        (Some(method), Some(transform)) => {
             let (world, face) = transform.apply(&model, &face, method);
             let vertex = vertex
                 .iter()
@@ -172,9 +208,21 @@ pub fn timed_world_mesh(
 /// The scene's mesh in world space with its face normals and (unless `flat`) averaged vertex
 /// normals: what the mesh-based modes draw, for the outputs that need the mesh without a frame
 /// (SVG polygons, overlays on an analytic panel).
+///
+/// For the cube and the cylinder it is the triangles their camera sees, in view space (see
+/// [`crate::solid`]).
 pub fn shaded_mesh(scene: &Scene, flat: bool) -> Result<crate::ShadedMesh, Error> {
     let model = model_mesh(scene, &Shader::new(scene))?;
-    let (mesh, face_normals, vertex_normals) = world_mesh(scene, model, flat);
+    let world = world_mesh(scene, model, flat);
+    let (mesh, face_normals, vertex_normals) = match scene.object.solid() {
+        Some((solid, scale)) => {
+            let view = crate::geometry::solid::view_of(scene.view);
+            let seen = crate::geometry::solid::facing(world, view.to_camera());
+            let transform = crate::geometry::solid::view_transform(solid, scale, view);
+            crate::geometry::solid::in_view(&transform, seen)
+        }
+        None => world,
+    };
     Ok(crate::ShadedMesh {
         mesh,
         face_normals,

@@ -239,7 +239,9 @@ pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
     })
 }
 
-/// Whether a scene is drawn by the oblique view (a terrain seen other than straight down).
+/// Whether a scene is drawn by an oblique camera: a terrain seen other than straight down, or
+/// the cube or the cylinder ([`crate::solid`]), always.
 pub fn is_oblique(scene: &Scene) -> bool {
-    !scene.view.is_top_down() && matches!(scene.object, object::Object::Terrain { .. })
+    scene.object.solid().is_some()
+        || (!scene.view.is_top_down() && matches!(scene.object, object::Object::Terrain { .. }))
 }

@@ -172,8 +172,12 @@ pub struct Scene {
     pub object: Object,
     /// Where the mesh's vertices go: a uniform pattern or adaptively.
     pub mesh: MeshKind,
-    /// Where the terrain is seen from (`--elevation`, `--azimuth`); the default is straight down.
+    /// Where the terrain is seen from (`--elevation`, `--azimuth`); the default is straight down
+    /// (for the cube and the cylinder, the default means [`crate::solid::DEFAULT_VIEW`]).
     pub view: View,
+    /// `--crease`: split vertex normals where faces meet at more than this many degrees
+    /// ([`crate::normals::split_at_creases`]); `None` averages over every face, as the lecture does.
+    pub crease: Option<f32>,
 }
 
 /// The default `--area-samples`.
@@ -200,6 +204,7 @@ impl Default for Scene {
             object: Object::Sphere,
             mesh: MeshKind::Uniform,
             view: View::default(),
+            crease: None,
         }
     }
 }
@@ -297,13 +302,38 @@ impl Scene {
                 "adaptive meshes are for the sphere and the terrain; use --mesh uniform for the ellipsoid",
             ));
         }
+        if let Some(c) = self.crease
+            && !(0.0..=180.0).contains(&c)
+        {
+            return Err(Error::invalid(
+                "crease",
+                c,
+                "must be an angle in degrees between 0 and 180 (edges sharper than it keep split normals)",
+            ));
+        }
+        if self.mesh == MeshKind::Adaptive && self.object.solid().is_some() {
+            return Err(Error::invalid(
+                "mesh",
+                "adaptive",
+                "adaptive meshes are for the sphere and the terrain; use --mesh uniform for the cube and the cylinder",
+            ));
+        }
         self.view.validate()?;
-        if !self.view.is_top_down() {
+        if self.object.solid().is_some()
+            && let Some(v) = self.viewer
+        {
+            return Err(Error::invalid(
+                "viewer",
+                triple(v),
+                "the cube and the cylinder are seen by the orthographic oblique camera (V is the camera direction); drop --viewer",
+            ));
+        }
+        if !self.view.is_top_down() && self.object.solid().is_none() {
             if !matches!(self.object, Object::Terrain { .. }) {
                 return Err(Error::invalid(
                     "elevation",
                     self.view.elevation,
-                    "an oblique view (--elevation below 90 or --azimuth other than 180) is for --object terrain",
+                    "an oblique view (--elevation below 90 or --azimuth other than 180) is for --object terrain, cube or cylinder",
                 ));
             }
             if let Some(v) = self.viewer {

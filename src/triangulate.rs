@@ -211,7 +211,7 @@ fn merge_near_duplicates(points: &[DVec2]) -> Vec<Point2<f64>> {
 }
 
 /// The edges that belong to exactly one triangle, in a deterministic order.
-fn silhouette_edges(triangles: &[[u32; 3]]) -> Vec<SilhouetteEdge> {
+pub(crate) fn silhouette_edges(triangles: &[[u32; 3]]) -> Vec<SilhouetteEdge> {
     let mut directed = HashMap::with_capacity(triangles.len() * 3);
     for (t, tri) in triangles.iter().enumerate() {
         for k in 0..3 {

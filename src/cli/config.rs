@@ -176,7 +176,7 @@ impl Config {
         let mut normal_transforms: Vec<NormalTransform> =
             a.normal_transform.iter().map(|&n| n.into()).collect();
         take!("object", object, v => kind = word("object", &v, &bad)?);
-        take!("scale", scale, v => scale = narrow3(v));
+        take!("scale", scale, v => scale = Some(narrow3(v)));
         take!("normal_transform", normal_transform, v => {
             normal_transforms = words::<Normals, _>("normal-transform", &v, &bad)?;
         });
@@ -192,6 +192,7 @@ impl Config {
         let mut mesh = a.mesh;
         take!("mesh", mesh, v => mesh = word("mesh", &v, &bad)?);
         scene.mesh = mesh.into();
+        take!("crease", crease, v => scene.crease = Some(v as f32));
         take!("elevation", elevation, v => scene.view.elevation = v as f32);
         take!("azimuth", azimuth, v => scene.view.azimuth = v as f32);
         // The sun: given (flag or file), or the terrain's default light unless a direction was.
@@ -208,10 +209,18 @@ impl Config {
             ));
         }
         let terrain_default = matches!(scene.object, Object::Terrain { .. }) && !direction_given;
-        let sun = (sun_given || terrain_default).then(|| {
+        // The cube and the cylinder have their own default sun (the library's, written here so
+        // --print-scene shows it).
+        let solid_default = scene.object.solid().is_some() && !direction_given;
+        let (default_azimuth, default_altitude) = if scene.object.solid().is_some() {
+            phong_figures::solid::DEFAULT_SUN_DEG
+        } else {
+            (sun::DEFAULT_AZIMUTH_DEG, sun::DEFAULT_ALTITUDE_DEG)
+        };
+        let sun = (sun_given || terrain_default || solid_default).then(|| {
             (
-                azimuth.unwrap_or(sun::DEFAULT_AZIMUTH_DEG),
-                altitude.unwrap_or(sun::DEFAULT_ALTITUDE_DEG),
+                azimuth.unwrap_or(default_azimuth),
+                altitude.unwrap_or(default_altitude),
             )
         });
         if let Some((az, alt)) = sun {

@@ -82,8 +82,10 @@ pub struct SceneArgs {
     #[arg(long, value_enum, default_value_t = ObjectKind::Sphere)]
     pub object: ObjectKind,
     /// The ellipsoid's scale sx,sy,sz (its model matrix); drawn divided by max(sx, sy) to fit.
-    #[arg(long, value_name = "SX,SY,SZ", default_value = "2,1,0.5", value_parser = parse_triple, allow_hyphen_values = true)]
-    pub scale: Vec3,
+    /// Also the cube's and the cylinder's model matrix [default: 2,1,0.5 for the ellipsoid,
+    /// 1,1,1 for the cube and the cylinder].
+    #[arg(long, value_name = "SX,SY,SZ", value_parser = parse_triple, allow_hyphen_values = true)]
+    pub scale: Option<Vec3>,
     /// How the ellipsoid's normals are transformed: correct (the normal matrix,
     /// mat3(transpose(inverse(model)))) or naive (the model matrix); `compare` takes a list.
     #[arg(long, value_enum, value_delimiter = ',', default_value = "correct")]
@@ -115,6 +117,11 @@ pub struct SceneArgs {
     /// --vertices budget).
     #[arg(long, value_enum, default_value_t = MeshArg::Uniform)]
     pub mesh: MeshArg,
+    /// Split vertex normals where faces meet at more than DEG degrees, in [0, 180] (each side
+    /// keeps its own normal: the fix for the cube's and the cylinder's edges); by default every
+    /// vertex averages all its faces, as the lecture says.
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
+    pub crease: Option<f32>,
 }
 
 /// `--specular-model`.
@@ -144,6 +151,10 @@ pub enum ObjectKind {
     Ellipsoid,
     /// A heightfield over a square, from above.
     Terrain,
+    /// The cube [-1, 1]³ under scale(--scale), seen obliquely (default elevation 30, azimuth 35).
+    Cube,
+    /// The cylinder of radius 1 and height 2 with both caps, under scale(--scale), seen obliquely.
+    Cylinder,
 }
 
 /// `--normal-transform`.
@@ -210,17 +221,26 @@ fn parse_light(text: &str) -> Result<Light, String> {
 /// The object the flags describe, with the first `--normal-transform`.
 pub fn object_of(
     kind: ObjectKind,
-    scale: Vec3,
+    scale: Option<Vec3>,
     normals: NormalTransform,
     terrain: TerrainPreset,
     seed: u64,
 ) -> Object {
     match kind {
         ObjectKind::Sphere => Object::Sphere,
-        ObjectKind::Ellipsoid => Object::Ellipsoid { scale, normals },
+        ObjectKind::Ellipsoid => Object::Ellipsoid {
+            scale: scale.unwrap_or(Vec3::new(2.0, 1.0, 0.5)),
+            normals,
+        },
         ObjectKind::Terrain => Object::Terrain {
             preset: terrain,
             seed,
+        },
+        ObjectKind::Cube => Object::Cube {
+            scale: scale.unwrap_or(Vec3::ONE),
+        },
+        ObjectKind::Cylinder => Object::Cylinder {
+            scale: scale.unwrap_or(Vec3::ONE),
         },
     }
 }
@@ -353,6 +373,7 @@ impl SceneArgs {
                 elevation: self.elevation,
                 azimuth: self.azimuth,
             },
+            crease: self.crease,
         }
     }
 }

@@ -88,6 +88,7 @@ pub struct SceneFile {
     pub mesh: Option<String>,
     pub elevation: Option<f64>,
     pub azimuth: Option<f64>,
+    pub crease: Option<f64>,
 }
 
 /// A scene file as read: its keys and its text (for locating keys in later errors).

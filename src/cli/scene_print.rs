@@ -69,7 +69,9 @@ impl Config {
             )),
             object: Some(s.object.name().to_string()),
             scale: match s.object {
-                Object::Ellipsoid { scale, .. } => Some(widen3(scale)),
+                Object::Ellipsoid { scale, .. }
+                | Object::Cube { scale }
+                | Object::Cylinder { scale } => Some(widen3(scale)),
                 _ => None,
             },
             normal_transform: match s.object {
@@ -95,6 +97,7 @@ impl Config {
             mesh: Some(s.mesh.name().to_string()),
             elevation: Some(s.view.elevation as f64),
             azimuth: Some(s.view.azimuth as f64),
+            crease: s.crease.map(f64::from),
         }
     }
 }

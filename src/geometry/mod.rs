@@ -5,6 +5,7 @@
 //! an approximation; the analytic shading mode uses the surface itself.
 
 pub mod adaptive;
+pub mod solid;
 pub mod sphere;
 pub mod terrain;
 pub mod view;

@@ -102,11 +102,8 @@ impl ViewTransform {
     /// terrain then lands inside the image at every elevation and azimuth (the box's eight corners
     /// bound its projection, so they bound the terrain's).
     pub fn new(view: View, z_range: (f32, f32)) -> Self {
-        let basis = view.basis();
-        let mut lo = [f64::INFINITY; 2];
-        let mut hi = [f64::NEG_INFINITY; 2];
-        for corner in 0..8 {
-            let p = DVec3::new(
+        let corners = (0..8).map(|corner| {
+            DVec3::new(
                 if corner & 1 == 0 { -1.0 } else { 1.0 },
                 if corner & 2 == 0 { -1.0 } else { 1.0 },
                 if corner & 4 == 0 {
@@ -114,7 +111,18 @@ impl ViewTransform {
                 } else {
                     z_range.1
                 } as f64,
-            );
+            )
+        });
+        ViewTransform::of_points(view, corners)
+    }
+
+    /// The view framed so the projection of `points` is centred and its larger half-extent is one
+    /// unit (for a solid: the points whose hull is its outline).
+    pub fn of_points(view: View, points: impl IntoIterator<Item = DVec3>) -> Self {
+        let basis = view.basis();
+        let mut lo = [f64::INFINITY; 2];
+        let mut hi = [f64::NEG_INFINITY; 2];
+        for p in points {
             for k in 0..2 {
                 let v = p.dot(basis[k]);
                 lo[k] = lo[k].min(v);
@@ -153,6 +161,17 @@ impl ViewTransform {
             + self.basis[1] * (v.y / self.fit + self.centre[1])
             + self.basis[2] * v.z)
             .as_vec3()
+    }
+
+    /// A world direction (a normal) in view space: rotated only, not scaled or moved.
+    pub fn direction(&self, n: Vec3) -> Vec3 {
+        let n = n.as_dvec3();
+        DVec3::new(
+            n.dot(self.basis[0]),
+            n.dot(self.basis[1]),
+            n.dot(self.basis[2]),
+        )
+        .as_vec3()
     }
 
     /// How many view units one world unit spans across the image.

@@ -27,6 +27,13 @@ pub fn outline_mask(camera: Camera, object: &Object) -> Result<Mask, Error> {
         Object::Terrain { .. } => {
             Some(PathBuilder::from_rect(rect(camera.scale(), camera.scale())))
         }
+        Object::Cube { .. } | Object::Cylinder { .. } => {
+            return Err(Error::invalid(
+                "object",
+                object.name(),
+                "a solid's outline depends on its view: it is drawn by crate::solid",
+            ));
+        }
     };
     let mut builder = PathBuilder::new();
     if let Some(path) = path {
@@ -58,6 +65,19 @@ pub fn draw_exact(
     shader: &Shader,
     surface: impl Fn(Vec2) -> (Vec3, Vec3) + Sync,
 ) {
+    draw_seen(pixmap, camera, mask, shader, |xy| Some(surface(xy)));
+}
+
+/// [`draw_exact`] for a surface that a pixel centre may miss (`None`: the pixel is left
+/// transparent, for [`super::depth::fill_fringe`]); the pixel centre is given in the camera's
+/// framing units (view space for an oblique camera).
+pub fn draw_seen(
+    pixmap: &mut tiny_skia::Pixmap,
+    camera: Camera,
+    mask: &Mask,
+    shader: &Shader,
+    surface: impl Fn(Vec2) -> Option<(Vec3, Vec3)> + Sync,
+) {
     let coverage = mask.data();
     let width = camera.size as usize;
     for_each_band(pixmap, BAND_ROWS, |_, target| {
@@ -69,9 +89,46 @@ pub fn draw_exact(
             }
             let index = first + index;
             let (i, j) = ((index % width) as u32, (index / width) as u32);
-            let (position, normal) = surface(camera.pixel_centre(i, j));
+            let Some((position, normal)) = surface(camera.pixel_centre(i, j)) else {
+                continue;
+            };
             let [r, g, b] = shader.encode(shader.shade(position, normal));
             pixel.copy_from_slice(&[r, g, b, 255]);
         }
     });
+}
+
+/// Anti-aliased coverage of the convex hull of `points` (in pixels): the exact outline of a convex
+/// solid from the points that bound it ([`crate::geometry::solid::Solid::outline_points`]).
+pub fn convex_mask(camera: Camera, points: &[Vec2]) -> Result<Mask, Error> {
+    // Andrew's monotone chain.
+    let mut sorted = points.to_vec();
+    sorted.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    let mut hull: Vec<Vec2> = Vec::with_capacity(sorted.len() + 1);
+    for pass in 0..2 {
+        let start = hull.len();
+        for &p in &sorted {
+            while hull.len() >= start + 2 {
+                let (a, b) = (hull[hull.len() - 2], hull[hull.len() - 1]);
+                if (b - a).perp_dot(p - a) > 0.0 {
+                    break;
+                }
+                hull.pop();
+            }
+            hull.push(p);
+        }
+        hull.pop();
+        if pass == 0 {
+            sorted.reverse();
+        }
+    }
+    let mut builder = PathBuilder::new();
+    if let Some((first, rest)) = hull.split_first() {
+        builder.move_to(first.x, first.y);
+        for p in rest {
+            builder.line_to(p.x, p.y);
+        }
+        builder.close();
+    }
+    mask_of(camera, builder)
 }

@@ -1,0 +1,198 @@
+//! The cube and the cylinder seen by the oblique camera (`--elevation`, `--azimuth`; by default
+//! [`DEFAULT_VIEW`]): the objects whose sharp edges averaged normals get wrong.
+//!
+//! As in the oblique terrain view, lighting stays in world space (V is the camera direction) and
+//! only rasterising happens in view space. The closed mesh
+//! ([`Solid::mesh`](crate::geometry::solid::Solid::mesh)) gets its normals first, averaged over
+//! every face a vertex is part of (or split at `--crease`), then only the triangles facing the
+//! camera are drawn ([`solid::facing`]). A convex solid's front faces never overlap on screen, so
+//! hidden surfaces need no sorting; Gouraud and Phong still go through the depth buffer
+//! ([`depth::draw_depth`]) and flat fills run far to near, so a mesh that is not quite convex
+//! would still be drawn right.
+//!
+//! The analytic mode needs no mesh: each pixel's ray is intersected with the exact solid
+//! ([`Solid::hit`](crate::geometry::solid::Solid::hit)), and the outline is the convex hull of the
+//! projected rims ([`surface::convex_mask`]).
+
+use std::time::Instant;
+
+use glam::{DVec3, Vec2, Vec3};
+
+pub use crate::geometry::solid::DEFAULT_VIEW;
+use crate::geometry::solid::{self, NormalMesh, Solid};
+use crate::geometry::view::ViewTransform;
+use crate::oblique::ObliquePhong;
+use crate::raster::{self, GouraudProgram, Region, depth, surface};
+use crate::triangulate::Mesh;
+use crate::{Error, Frame, Scene, ShadedMesh, Shader, ShadingMode, StageTimes, object};
+
+/// The solids' default sun, (azimuth, altitude) in degrees as `--sun-azimuth`/`--sun-altitude`
+/// give them: on the camera's side, from the upper left of the default view, so the three faces
+/// of the cube in sight get three different shares of diffuse light (0.60, 0.22, 0.77).
+pub const DEFAULT_SUN_DEG: (f32, f32) = (70.0, 50.0);
+
+/// The scene with the solid's defaults filled in: the view ([`solid::view_of`], so V is that
+/// camera's) and, where the scene keeps the default single light, the sun [`DEFAULT_SUN_DEG`].
+pub fn seen_scene(scene: &Scene) -> Scene {
+    let mut light = scene.light;
+    if scene.lights.is_empty() && light.direction == crate::DirectionalLight::default().direction {
+        light.direction = -crate::shading::sun::to_sun(DEFAULT_SUN_DEG.0, DEFAULT_SUN_DEG.1);
+    }
+    Scene {
+        view: solid::view_of(scene.view),
+        light,
+        ..scene.clone()
+    }
+}
+
+fn solid_of(scene: &Scene) -> Result<(Solid, Vec3), Error> {
+    scene.object.solid().ok_or_else(|| {
+        Error::invalid(
+            "object",
+            scene.object.name(),
+            "this view is for --object cube or cylinder",
+        )
+    })
+}
+
+/// The triangles a camera sees, in world space with their normals, and the view transform.
+pub fn seen_mesh(
+    scene: &Scene,
+    shader: &Shader,
+    times: &mut StageTimes,
+) -> Result<(NormalMesh, ViewTransform), Error> {
+    let (solid, scale) = solid_of(scene)?;
+    let world = object::timed_world_mesh(scene, shader, times)?;
+    let seen = solid::facing(world, scene.view.to_camera());
+    Ok((seen, solid::view_transform(solid, scale, scene.view)))
+}
+
+/// Each triangle's screen region and each vertex's view depth (larger is nearer).
+fn regions(scene: &Scene, mesh: &Mesh, transform: &ViewTransform) -> (Vec<Region>, Vec<f32>) {
+    let camera = scene.camera();
+    let view: Vec<Vec3> = mesh.positions.iter().map(|&p| transform.apply(p)).collect();
+    let regions = (0..mesh.num_triangles())
+        .map(|t| Region {
+            corners: mesh.triangles[t].map(|v| camera.project(view[v as usize])),
+            triangle: t,
+            carriers: mesh.triangles[t],
+        })
+        .collect();
+    (regions, view.iter().map(|v| v.z).collect())
+}
+
+/// The exact surface point and world normal the pixel centre at view (x, y) sees, if any.
+pub fn exact_seen(
+    solid: Solid,
+    scale: Vec3,
+    transform: &ViewTransform,
+    to_camera: Vec3,
+    xy: Vec2,
+) -> Option<(Vec3, Vec3)> {
+    let scale = scale.as_dvec3();
+    let origin = transform.unapply(xy.extend(0.0)).as_dvec3() / scale;
+    let direction = -to_camera.as_dvec3() / scale;
+    let (p, n) = solid.hit(origin, direction)?;
+    // The normal matrix of scale(s) is scale(1/s).
+    let n: DVec3 = (n / scale).normalize();
+    Some(((p * scale).as_vec3(), n.as_vec3()))
+}
+
+/// Renders the cube or the cylinder ([`crate::render_frame`] calls this for them). The frame's
+/// mesh is in view space, so the overlays draw it with the ordinary projection.
+pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
+    scene.validate()?;
+    let scene = &seen_scene(scene);
+    let (solid, scale) = solid_of(scene)?;
+    let camera = scene.camera();
+    let shader = Shader::new(scene);
+    let mut times = StageTimes::default();
+    let mut pixmap = raster::new_pixmap(camera)?;
+
+    if scene.shading == ShadingMode::Analytic {
+        let start = Instant::now();
+        let transform = solid::view_transform(solid, scale, scene.view);
+        let outline: Vec<Vec2> = solid
+            .outline_points()
+            .iter()
+            .map(|&p| camera.project(transform.apply(p * scale)))
+            .collect();
+        let mask = surface::convex_mask(camera, &outline)?;
+        let d = scene.view.to_camera();
+        surface::draw_seen(&mut pixmap, camera, &mask, &shader, |xy| {
+            exact_seen(solid, scale, &transform, d, xy)
+        });
+        depth::fill_fringe(&mut pixmap, &mask);
+        raster::composite(&mut pixmap, &mask, scene.background);
+        times.shade = start.elapsed();
+        return Ok(Frame {
+            pixmap,
+            mesh: None,
+            times,
+        });
+    }
+
+    let ((mesh, face_normals, vertex_normals), transform) = seen_mesh(scene, &shader, &mut times)?;
+    let start = Instant::now();
+    let (regions, depths) = regions(scene, &mesh, &transform);
+    match scene.shading {
+        ShadingMode::Flat => {
+            let colours = raster::flat_colours(&mesh, &face_normals, &shader);
+            // Far to near by the centroid's depth (index on ties): deterministic.
+            let key = |t: usize| {
+                let [a, b, c] = mesh.triangles[t].map(|v| depths[v as usize]);
+                a + b + c
+            };
+            let mut order: Vec<usize> = (0..regions.len()).collect();
+            order.sort_by(|&s, &t| key(s).total_cmp(&key(t)).then(s.cmp(&t)));
+            let ordered: Vec<Region> = order.iter().map(|&t| regions[t]).collect();
+            raster::draw_flat_regions(&mut pixmap, &ordered, &colours, &shader);
+        }
+        ShadingMode::Gouraud => {
+            let vertex_colours = raster::gouraud_colours(&mesh, &vertex_normals, &shader);
+            let program = GouraudProgram {
+                vertex_colours: &vertex_colours,
+                shader: &shader,
+            };
+            depth::draw_depth(&mut pixmap, &regions, &depths, &program);
+        }
+        _ => {
+            let program = ObliquePhong {
+                mesh: &mesh,
+                vertex_normals: &vertex_normals,
+                shader: &shader,
+            };
+            depth::draw_depth(&mut pixmap, &regions, &depths, &program);
+        }
+    }
+    let mask = depth::union_mask(camera, &regions)?;
+    depth::fill_fringe(&mut pixmap, &mask);
+    raster::composite(&mut pixmap, &mask, scene.background);
+    times.shade = start.elapsed();
+    let (mesh, face_normals, vertex_normals) =
+        solid::in_view(&transform, (mesh, face_normals, vertex_normals));
+    Ok(Frame {
+        pixmap,
+        mesh: Some(ShadedMesh {
+            mesh,
+            face_normals,
+            vertex_normals,
+        }),
+        times,
+    })
+}
+
+/// The vertex counts the lecture's "indexed draws" point is about, for the whole closed solid at
+/// the scene's `--vertices`: (with face normals, one vertex per face at each corner: the mesh
+/// split at 0°; with averaged normals, or split at the scene's crease if it has one).
+pub fn vertex_counts(scene: &Scene) -> Result<(usize, usize), Error> {
+    let (solid, _) = solid_of(scene)?;
+    let mesh = solid.mesh(scene.vertices)?;
+    let face = crate::normals::face_normals(&mesh);
+    let per_face = crate::normals::split_at_creases(&mesh, &face, 0.0).0;
+    let shaded = match scene.crease {
+        Some(c) => crate::normals::split_at_creases(&mesh, &face, c).0,
+        None => mesh,
+    };
+    Ok((per_face.num_vertices(), shaded.num_vertices()))
+}
