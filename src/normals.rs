@@ -163,6 +163,30 @@ mod tests {
     }
 
     #[test]
+    fn creases_split_the_cube_but_not_the_sphere() {
+        let cube = crate::geometry::solid::Solid::Cube.mesh(8).unwrap();
+        let faces = face_normals(&cube);
+        for (crease, count) in [(0.0, 24), (30.0, 24), (89.0, 24), (90.0, 8), (180.0, 8)] {
+            let (split, normals) = split_at_creases(&cube, &faces, crease);
+            assert_eq!(split.num_vertices(), count, "crease {crease}");
+            if count == 24 {
+                // Split: each vertex has its own face's normal, exactly.
+                for (t, tri) in split.triangles.iter().enumerate() {
+                    for &v in tri {
+                        assert!((normals[v as usize] - faces[t]).length() < 1e-6);
+                    }
+                }
+            }
+        }
+        let sphere = sphere_mesh(400).unwrap();
+        let faces = face_normals(&sphere);
+        let (split, normals) = split_at_creases(&sphere, &faces, 30.0);
+        assert_eq!(split.num_vertices(), sphere.num_vertices());
+        assert_eq!(normals, vertex_normals(&sphere, &faces));
+        assert!(split_at_creases(&sphere, &faces, 1.0).0.num_vertices() > sphere.num_vertices());
+    }
+
+    #[test]
     fn face_normal_is_perpendicular_to_the_face() {
         let mesh = sphere_mesh(25).unwrap();
         for (t, n) in face_normals(&mesh).iter().enumerate() {

@@ -14,5 +14,6 @@ mod oblique;
 mod properties;
 mod raster;
 mod reference;
+mod solids;
 mod support;
 mod tradeoff;
