@@ -46,6 +46,10 @@ pub struct DiagramArgs {
     /// Resolution recorded in the PNG (pHYs) and the SVG's physical size, in dots per inch.
     #[arg(long, default_value_t = 300.0, allow_hyphen_values = true)]
     pub dpi: f32,
+    /// `normals` only: the cross-section, of a coarse sphere or of the cube (square: face
+    /// normals, the diagonal averaged corner normal, and the normals split at a crease).
+    #[arg(long, value_enum, default_value_t = Section::Sphere)]
+    pub shape: Section,
     /// The file to write: PNG, or SVG if it ends in .svg.
     #[arg(short, long, default_value = "diagram.png")]
     pub output: PathBuf,
@@ -62,6 +66,15 @@ pub enum Kind {
     Normals,
     /// Directional, point, spot and area lights.
     Lights,
+}
+
+/// `diagram normals --shape`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Section {
+    /// A coarse sphere's cross-section (uneven octagon).
+    Sphere,
+    /// The cube's cross-section.
+    Square,
 }
 
 /// Whether a path names an SVG file (by its extension, any case).
@@ -89,6 +102,7 @@ pub fn build(args: &DiagramArgs) -> Result<Drawing, Error> {
         Kind::Specular => {
             diagram::specular::figure(args.angle, args.view_angle, &args.shininess, &options)
         }
+        Kind::Normals if args.shape == Section::Square => diagram::normals::square_figure(&options),
         Kind::Normals => diagram::normals::figure(&options),
         Kind::Lights => diagram::lights::figure(&options),
     }

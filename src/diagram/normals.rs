@@ -1,5 +1,7 @@
 //! `diagram normals`: a cross-section of a coarse sphere, with one normal per face (at its
-//! midpoint), one averaged normal per vertex, and the analytic normal, plus a legend.
+//! midpoint), one averaged normal per vertex, and the analytic normal, plus a legend; with
+//! `--shape square`, the cube's cross-section with its face normals, the diagonal averaged corner
+//! normals and the normals split at a crease.
 //!
 //! The averaged normals are computed by the renderer's own [`crate::normals::vertex_normals`]:
 //! the cross-section's polygon is extruded into a strip of quads (two triangles each) one unit
@@ -86,6 +88,160 @@ fn extrude(polygon: &[Vec2]) -> Mesh {
     }
 }
 
+/// A square cross-section of the cube (corners at (±1, ±1)): its face normals, the averaged
+/// normal at each corner (pointing diagonally, between the two faces), and the normals split at
+/// a 30° crease (one per face at each corner, as `--crease 30` makes them), all computed by the
+/// renderer's own [`crate::normals`] on the extruded strip.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SquareSection {
+    /// The corners, counter-clockwise from (1, 1).
+    pub corners: Vec<Vec2>,
+    /// One unit normal per face (face i runs from corner i to corner i + 1).
+    pub face_normals: Vec<Vec2>,
+    /// One averaged unit normal per corner.
+    pub averaged: Vec<Vec2>,
+    /// Per face i, its split normals at corners i and i + 1.
+    pub split: Vec<[Vec2; 2]>,
+}
+
+impl SquareSection {
+    /// The section and its normals.
+    pub fn new() -> Self {
+        let corners = vec![
+            Vec2::new(1.0, 1.0),
+            Vec2::new(-1.0, 1.0),
+            Vec2::new(-1.0, -1.0),
+            Vec2::new(1.0, -1.0),
+        ];
+        let strip = extrude(&corners);
+        let faces = crate::normals::face_normals(&strip);
+        let averaged = crate::normals::vertex_normals(&strip, &faces);
+        let (split_mesh, split) = crate::normals::split_at_creases(&strip, &faces, 30.0);
+        let n = corners.len();
+        SquareSection {
+            face_normals: (0..n).map(|i| faces[2 * i].truncate()).collect(),
+            averaged: averaged[..n]
+                .iter()
+                .map(|v| v.truncate().normalize())
+                .collect(),
+            // Triangle 2i is [i, i + 1, n + i + 1]: its first two corners are on the front edge.
+            split: (0..n)
+                .map(|i| {
+                    let tri = split_mesh.triangles[2 * i];
+                    [0, 1].map(|k| split[tri[k] as usize].truncate().normalize())
+                })
+                .collect(),
+            corners,
+        }
+    }
+
+    /// The midpoint of face i.
+    pub fn face_midpoint(&self, i: usize) -> Vec2 {
+        let n = self.corners.len();
+        0.5 * (self.corners[i] + self.corners[(i + 1) % n])
+    }
+}
+
+impl Default for SquareSection {
+    fn default() -> Self {
+        SquareSection::new()
+    }
+}
+
+/// The square's legend.
+const SQUARE_LEGEND: [(super::Rgba, bool, &str); 3] = [
+    (VERMILLION, false, "face normal (flat shading)"),
+    (BLUE, false, "averaged corner normal (Phong shading)"),
+    (GREEN, true, "split normals (--crease 30)"),
+];
+
+/// `diagram normals --shape square`: the cube's cross-section, its legend on the right.
+pub fn square_figure(options: &Options) -> Result<Drawing, Error> {
+    options.validate()?;
+    let size = options.size as f32;
+    let text_size = 0.045 * size;
+    let widest = SQUARE_LEGEND
+        .iter()
+        .map(|e| measure(e.2, text_size).width)
+        .fold(0.0, f32::max);
+    let width_factor = 1.0 + (0.17 * size + widest) / size;
+    let mut drawing = Drawing::new(options, 1, width_factor);
+    let panel = Panel {
+        x0: 0.0,
+        size,
+        width: drawing.width as f32,
+    };
+    let mut c = Canvas::new(&mut drawing, panel);
+    draw_square(&mut c, &SquareSection::new());
+    legend_of(&mut c, text_size, &SQUARE_LEGEND);
+    Ok(drawing)
+}
+
+fn draw_square(c: &mut Canvas, s: &SquareSection) {
+    let p = c.panel;
+    let centre = p.at(CENTRE.0, CENTRE.1);
+    let half = 0.22;
+    let to_screen = |v: Vec2| centre + p.len(half) * Vec2::new(v.x, -v.y);
+    let edge = Stroke {
+        colour: INK,
+        width: p.len(0.007),
+        dash: None,
+    };
+    let polygon = Shape::Polyline {
+        points: s.corners.iter().map(|&v| to_screen(v)).collect(),
+        closed: true,
+    };
+    c.drawing.push(polygon, None, Some(edge));
+    let (width, length) = (p.len(0.008), p.len(ARROW));
+    let arrow_to = |v: Vec2| length * Vec2::new(v.x, -v.y);
+    let dash = Some([p.len(0.014), p.len(0.009)]);
+    let n = s.corners.len();
+    for i in 0..n {
+        let at = to_screen(s.corners[i]);
+        c.arrow(
+            "averaged corner normal",
+            at,
+            at + 1.2 * arrow_to(s.averaged[i]),
+            BLUE,
+            width,
+        );
+        let mid = to_screen(s.face_midpoint(i));
+        c.arrow(
+            "face normal",
+            mid,
+            mid + arrow_to(s.face_normals[i]),
+            VERMILLION,
+            width,
+        );
+        // Face i's own normal at each of its two corners.
+        for (k, corner) in [i, (i + 1) % n].into_iter().enumerate() {
+            let at = to_screen(s.corners[corner]);
+            c.arrow_styled(
+                "split normal",
+                at,
+                at + arrow_to(s.split[i][k]),
+                GREEN,
+                0.7 * width,
+                dash,
+            );
+        }
+    }
+    for &v in &s.corners {
+        let dot = Shape::Circle {
+            centre: to_screen(v),
+            radius: p.len(0.011),
+        };
+        c.drawing.push(dot, Some(INK), None);
+    }
+    c.text(
+        "cross-section of a cube",
+        p.len(0.05),
+        p.at(CENTRE.0, 0.05),
+        Anchor::Centre,
+        GREY,
+    );
+}
+
 /// The legend's entries: colour, dashed or not, and text.
 const LEGEND: [(super::Rgba, bool, &str); 3] = [
     (VERMILLION, false, "face normal (flat shading)"),
@@ -111,7 +267,7 @@ pub fn figure(options: &Options) -> Result<Drawing, Error> {
     };
     let mut c = Canvas::new(&mut drawing, panel);
     draw_section(&mut c, &CrossSection::new(&VERTEX_ANGLES));
-    legend(&mut c, text_size);
+    legend_of(&mut c, text_size, &LEGEND);
     Ok(drawing)
 }
 
@@ -184,10 +340,10 @@ fn draw_section(c: &mut Canvas, s: &CrossSection) {
     );
 }
 
-fn legend(c: &mut Canvas, text_size: f32) {
+fn legend_of(c: &mut Canvas, text_size: f32, entries: &[(super::Rgba, bool, &str)]) {
     let p = c.panel;
     let x = p.len(1.0);
-    for (k, (colour, dashed, text)) in LEGEND.iter().enumerate() {
+    for (k, (colour, dashed, text)) in entries.iter().enumerate() {
         let y = p.len(0.4 + 0.1 * k as f32);
         let dash = dashed.then(|| [p.len(0.014), p.len(0.009)]);
         let (tail, tip) = (Vec2::new(x, y), Vec2::new(x + p.len(0.11), y));
@@ -200,6 +356,19 @@ fn legend(c: &mut Canvas, text_size: f32) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_squares_corner_normal_is_diagonal_and_the_split_ones_are_the_faces() {
+        let s = SquareSection::new();
+        for i in 0..4 {
+            let diagonal = s.corners[i].normalize();
+            assert!((s.averaged[i] - diagonal).length() < 1e-5, "corner {i}");
+            for k in 0..2 {
+                assert!((s.split[i][k] - s.face_normals[i]).length() < 1e-5);
+            }
+            assert!(s.face_normals[i].dot(s.face_midpoint(i)) > 0.99);
+        }
+    }
 
     #[test]
     fn averaged_normals_are_the_plain_mean_of_the_two_faces() {
