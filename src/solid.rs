@@ -196,3 +196,61 @@ pub fn vertex_counts(scene: &Scene) -> Result<(usize, usize), Error> {
     };
     Ok((per_face.num_vertices(), shaded.num_vertices()))
 }
+
+/// What `render --print-mesh` prints: the drawn mesh's counts and, for a solid, the vertex counts
+/// of the whole closed mesh with face normals and with the scene's normals.
+pub fn mesh_report(scene: &Scene) -> Result<String, Error> {
+    scene.validate()?;
+    let object = scene.object.name();
+    let mut out = format!("{object} at --vertices {}\n", scene.vertices);
+    if scene.object.solid().is_some() {
+        let scene = &seen_scene(scene);
+        let (per_face, shaded) = vertex_counts(scene)?;
+        let whole = solid_of(scene)?.0.mesh(scene.vertices)?;
+        out += &format!(
+            "closed mesh: {} vertices, {} triangles\n",
+            whole.num_vertices(),
+            whole.num_triangles()
+        );
+        out += &format!("face normals (flat): {per_face} vertices, one per face at each corner\n");
+        out += &match scene.crease {
+            None => {
+                format!("averaged normals (gouraud, phong): {shaded} vertices, one normal each\n")
+            }
+            Some(c) => format!("normals split at {c}° (gouraud, phong): {shaded} vertices\n"),
+        };
+        if scene.shading == ShadingMode::Analytic {
+            out += "drawn (analytic): no mesh, the exact solid at each pixel\n";
+            return Ok(out);
+        }
+        let flat = scene.shading == ShadingMode::Flat;
+        let ((mesh, _, _), _) = seen_mesh(
+            &Scene {
+                shading: if flat {
+                    ShadingMode::Flat
+                } else {
+                    ShadingMode::Phong
+                },
+                ..scene.clone()
+            },
+            &Shader::new(scene),
+            &mut StageTimes::default(),
+        )?;
+        out += &format!(
+            "drawn ({} shading, elevation {}°, azimuth {}°): {} vertices, {} triangles facing the camera\n",
+            scene.shading.name(),
+            scene.view.elevation,
+            scene.view.azimuth,
+            mesh.num_vertices(),
+            mesh.num_triangles()
+        );
+    } else {
+        let mesh = object::shaded_mesh(scene, scene.shading == ShadingMode::Flat)?.mesh;
+        out += &format!(
+            "drawn: {} vertices, {} triangles\n",
+            mesh.num_vertices(),
+            mesh.num_triangles()
+        );
+    }
+    Ok(out)
+}

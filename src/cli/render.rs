@@ -26,6 +26,10 @@ pub struct RenderArgs {
     /// leaves any old file intact).
     #[arg(short, long, default_value = "figure.png")]
     pub output: PathBuf,
+    /// Print the mesh's vertex and triangle counts (for the cube and the cylinder: with face
+    /// normals and with averaged or split normals, the lecture's indexed-draw point) and exit.
+    #[arg(long)]
+    pub print_mesh: bool,
 }
 
 /// Validates everything, then renders and writes the PNG.
@@ -40,6 +44,10 @@ pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
     })?;
     config.single(true, true)?;
     if figure_run::print_scene(&config, &args.run, "render")? {
+        return Ok(());
+    }
+    if args.print_mesh {
+        print!("{}", phong_figures::solid::mesh_report(&config.scene)?);
         return Ok(());
     }
     output::check_writable(&args.output)?;

@@ -388,3 +388,42 @@ fn bad_creases_are_refused() {
         refused(&["--object", "cube", "--crease", bad], "--crease");
     }
 }
+
+#[test]
+fn print_mesh_shows_the_indexed_draw_counts() {
+    let out = crate::support::phong_figures()
+        .args([
+            "render",
+            "--object",
+            "cube",
+            "--vertices",
+            "8",
+            "--print-mesh",
+        ])
+        .assert()
+        .success();
+    let text = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    assert!(text.contains("face normals (flat): 24 vertices"), "{text}");
+    assert!(
+        text.contains("averaged normals (gouraud, phong): 8 vertices"),
+        "{text}"
+    );
+    let out = crate::support::phong_figures()
+        .args([
+            "render",
+            "--object",
+            "cube",
+            "--vertices",
+            "8",
+            "--crease",
+            "30",
+            "--print-mesh",
+        ])
+        .assert()
+        .success();
+    let text = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    assert!(
+        text.contains("split at 30° (gouraud, phong): 24 vertices"),
+        "{text}"
+    );
+}
