@@ -213,7 +213,8 @@ pub fn timed_world_mesh(
 /// [`crate::solid`]).
 pub fn shaded_mesh(scene: &Scene, flat: bool) -> Result<crate::ShadedMesh, Error> {
     let model = model_mesh(scene, &Shader::new(scene))?;
-    let world = world_mesh(scene, model, flat);
+    // A solid's vertex normals are the closed mesh's, so they are computed before culling.
+    let world = world_mesh(scene, model, flat && scene.object.solid().is_none());
     let (mesh, face_normals, vertex_normals) = match scene.object.solid() {
         Some((solid, scale)) => {
             let view = crate::geometry::solid::view_of(scene.view);

@@ -62,7 +62,13 @@ pub fn seen_mesh(
     times: &mut StageTimes,
 ) -> Result<(NormalMesh, ViewTransform), Error> {
     let (solid, scale) = solid_of(scene)?;
-    let world = object::timed_world_mesh(scene, shader, times)?;
+    // Vertex normals even for flat shading (cheap here): they are the closed mesh's, which the
+    // `--normals vertex` overlay shows, not an average over the faces left after culling.
+    let smooth = Scene {
+        shading: ShadingMode::Phong,
+        ..scene.clone()
+    };
+    let world = object::timed_world_mesh(&smooth, shader, times)?;
     let seen = solid::facing(world, scene.view.to_camera());
     Ok((seen, solid::view_transform(solid, scale, scene.view)))
 }
@@ -223,19 +229,7 @@ pub fn mesh_report(scene: &Scene) -> Result<String, Error> {
             out += "drawn (analytic): no mesh, the exact solid at each pixel\n";
             return Ok(out);
         }
-        let flat = scene.shading == ShadingMode::Flat;
-        let ((mesh, _, _), _) = seen_mesh(
-            &Scene {
-                shading: if flat {
-                    ShadingMode::Flat
-                } else {
-                    ShadingMode::Phong
-                },
-                ..scene.clone()
-            },
-            &Shader::new(scene),
-            &mut StageTimes::default(),
-        )?;
+        let ((mesh, _, _), _) = seen_mesh(scene, &Shader::new(scene), &mut StageTimes::default())?;
         out += &format!(
             "drawn ({} shading, elevation {}°, azimuth {}°): {} vertices, {} triangles facing the camera\n",
             scene.shading.name(),

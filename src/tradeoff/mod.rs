@@ -227,6 +227,15 @@ pub fn measure(
     png: PngCompression,
 ) -> Result<Vec<Measurement>, Error> {
     scene.validate()?;
+    // The reference and the error are measured in the top-down camera's pixels; a solid is seen
+    // obliquely (crate::solid), so its errors would be measured against the wrong surface.
+    if scene.object.solid().is_some() {
+        return Err(Error::invalid(
+            "object",
+            scene.object.name(),
+            "tradeoff measures the sphere, the ellipsoid and the terrain; the cube's and the cylinder's errors are shown by `compare` and tested in tests/integration/solids.rs",
+        ));
+    }
     let camera = scene.camera();
     let reference = reference(scene)?;
     let size = camera.size as usize;
