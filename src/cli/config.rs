@@ -195,6 +195,10 @@ impl Config {
         take!("crease", crease, v => scene.crease = Some(v as f32));
         take!("elevation", elevation, v => scene.view.elevation = v as f32);
         take!("azimuth", azimuth, v => scene.view.azimuth = v as f32);
+        // The solids' default view (the library's, written here so --print-scene shows it).
+        if scene.object.solid().is_some() {
+            scene.view = phong_figures::geometry::solid::view_of(scene.view);
+        }
         // The sun: given (flag or file), or the terrain's default light unless a direction was.
         let (mut azimuth, mut altitude) = (a.sun_azimuth, a.sun_altitude);
         take!("sun_azimuth", sun_azimuth, v => azimuth = Some(v as f32));

@@ -427,3 +427,35 @@ fn print_mesh_shows_the_indexed_draw_counts() {
         "{text}"
     );
 }
+
+#[test]
+fn the_scene_file_takes_crease_and_print_scene_shows_the_solids_defaults() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("cube.toml");
+    std::fs::write(&file, "object = \"cube\"\ncrease = 30.0\n").unwrap();
+    let out = crate::support::phong_figures()
+        .args(["render", "--print-scene", "--scene"])
+        .arg(&file)
+        .assert()
+        .success();
+    let text = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    for line in [
+        "crease = 30.0",
+        "elevation = 30.0",
+        "azimuth = 35.0",
+        "scale = [1.0, 1.0, 1.0]",
+    ] {
+        assert!(text.lines().any(|l| l == line), "no {line:?} in {text}");
+    }
+    std::fs::write(&file, "object = \"cylinder\"\ncrease = 181.0\n").unwrap();
+    let out = crate::support::phong_figures()
+        .args(["render", "--scene"])
+        .arg(&file)
+        .arg("-o")
+        .arg(dir.path().join("x.png"))
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8(out.get_output().stderr.clone()).unwrap();
+    assert!(stderr.contains("crease"), "{stderr}");
+    assert!(!dir.path().join("x.png").exists());
+}
