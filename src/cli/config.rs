@@ -420,7 +420,10 @@ mod tests {
         assert_eq!(names::<Shading>(), "flat, gouraud, phong, analytic");
         assert_eq!(names::<Tone>(), "clamp, reinhard");
         assert_eq!(names::<Specular>(), "phong, blinn");
-        assert_eq!(names::<ObjectKind>(), "sphere, ellipsoid, terrain");
+        assert_eq!(
+            names::<ObjectKind>(),
+            "sphere, ellipsoid, terrain, cube, cylinder"
+        );
         assert_eq!(names::<Normals>(), "correct, naive");
         assert_eq!(names::<TerrainArg>(), "hills, waves, crater");
         assert_eq!(names::<MeshArg>(), "uniform, adaptive");

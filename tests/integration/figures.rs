@@ -507,6 +507,9 @@ fn print_scene_has_a_key_for_every_scene_flag() {
         // The sun, a shorthand printed as the light-dir it sets.
         "sun-azimuth",
         "sun-altitude",
+        // Printed when set (unset: the lecture's plain average); a run flag.
+        "crease",
+        "print-mesh",
     ];
     for subcommand in ["render", "compare", "terms", "sweep"] {
         let help = String::from_utf8(run_ok(&[subcommand, "--help"])).unwrap();
