@@ -248,3 +248,73 @@ pub fn mesh_report(scene: &Scene) -> Result<String, Error> {
     }
     Ok(out)
 }
+
+/// The exact surface point and world normal at each pixel centre (row-major), `None` where the
+/// ray misses the solid: the analytic reference, for measurements.
+pub fn exact_surfaces(scene: &Scene) -> Result<Vec<Option<(Vec3, Vec3)>>, Error> {
+    let scene = &seen_scene(scene);
+    let (solid, scale) = solid_of(scene)?;
+    let transform = solid::view_transform(solid, scale, scene.view);
+    let (camera, d, n) = (scene.camera(), scene.view.to_camera(), scene.size);
+    Ok((0..n * n)
+        .map(|k| {
+            exact_seen(
+                solid,
+                scale,
+                &transform,
+                d,
+                camera.pixel_centre(k % n, k / n),
+            )
+        })
+        .collect())
+}
+
+/// The pixels (row-major) where errors are measured: the solid is seen at the pixel centre and at
+/// the centres two pixels away in all eight directions, so the outline, where a mesh's polygon
+/// and the exact rim differ by construction, is left out.
+pub fn interior(scene: &Scene) -> Result<Vec<bool>, Error> {
+    let hits = exact_surfaces(scene)?;
+    let n = scene.size as i64;
+    let hit =
+        |i: i64, j: i64| i >= 0 && j >= 0 && i < n && j < n && hits[(j * n + i) as usize].is_some();
+    Ok((0..n * n)
+        .map(|k| {
+            let (i, j) = (k % n, k / n);
+            (-1..=1).all(|dj| (-1..=1).all(|di| hit(i + 2 * di, j + 2 * dj)))
+        })
+        .collect())
+}
+
+/// A mesh mode's colours before clamping and rounding, one per pixel (NaN where no triangle
+/// covers the pixel centre), from the programs [`render_frame`] runs: for measurements.
+pub fn shade_float(scene: &Scene) -> Result<Vec<Vec3>, Error> {
+    let scene = &seen_scene(scene);
+    let shader = Shader::new(scene);
+    let ((mesh, face_normals, vertex_normals), transform) =
+        seen_mesh(scene, &shader, &mut StageTimes::default())?;
+    let (regions, depths) = regions(scene, &mesh, &transform);
+    let camera = scene.camera();
+    Ok(match scene.shading {
+        ShadingMode::Flat => {
+            let colours = raster::flat_colours(&mesh, &face_normals, &shader);
+            let program = raster::FlatProgram::new(&colours, &shader);
+            depth::shade_float_depth(camera, &regions, &depths, &program)
+        }
+        ShadingMode::Gouraud => {
+            let vertex_colours = raster::gouraud_colours(&mesh, &vertex_normals, &shader);
+            let program = GouraudProgram {
+                vertex_colours: &vertex_colours,
+                shader: &shader,
+            };
+            depth::shade_float_depth(camera, &regions, &depths, &program)
+        }
+        _ => {
+            let program = ObliquePhong {
+                mesh: &mesh,
+                vertex_normals: &vertex_normals,
+                shader: &shader,
+            };
+            depth::shade_float_depth(camera, &regions, &depths, &program)
+        }
+    })
+}

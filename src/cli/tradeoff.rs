@@ -76,10 +76,12 @@ pub fn run(args: &TradeoffArgs) -> Result<(), Error> {
         output::write_atomic(path, tradeoff::to_csv(&rows).as_bytes())?;
     }
     if let Some(path) = &args.plot {
-        let title = format!(
-            "Speed vs accuracy, {} px sphere (lower left is better)",
-            scene.size
-        );
+        let (size, object) = (scene.size, scene.object.name());
+        let title = match scene.crease {
+            // Shorter, to fit the chart's width.
+            Some(c) => format!("Speed vs accuracy, {size} px {object}, crease {c}°"),
+            None => format!("Speed vs accuracy, {size} px {object} (lower left is better)"),
+        };
         let chart = tradeoff::chart::draw(&rows, &title)?;
         output::write_atomic(
             path,

@@ -132,12 +132,23 @@ fn reference(scene: &Scene) -> Result<Reference, Error> {
     let (camera, shader) = (scene.camera(), Shader::new(&scene));
     let size = camera.size;
     let terrain = object::terrain_of(&scene.object);
+    let solid = match scene.object.solid() {
+        Some(_) => Some(crate::solid::exact_surfaces(&scene)?),
+        None => None,
+    };
     let (mut colours, mut highlight) = (Vec::new(), Vec::new());
     for j in 0..size {
         for i in 0..size {
-            // The analytic render's colour there, before rounding.
-            let (position, normal) =
-                object::exact_surface(&scene.object, terrain.as_ref(), camera.pixel_centre(i, j));
+            // The analytic render's colour there, before rounding (a solid's misses are outside
+            // the measured interior).
+            let (position, normal) = match &solid {
+                Some(seen) => seen[(j * size + i) as usize].unwrap_or((Vec3::ZERO, Vec3::Z)),
+                None => object::exact_surface(
+                    &scene.object,
+                    terrain.as_ref(),
+                    camera.pixel_centre(i, j),
+                ),
+            };
             colours.push(output_value(&shader, shader.shade(position, normal)));
             let specular = shader
                 .lighting
@@ -227,20 +238,22 @@ pub fn measure(
     png: PngCompression,
 ) -> Result<Vec<Measurement>, Error> {
     scene.validate()?;
-    // The reference and the error are measured in the top-down camera's pixels; a solid is seen
-    // obliquely (crate::solid), so its errors would be measured against the wrong surface.
-    if scene.object.solid().is_some() {
-        return Err(Error::invalid(
-            "object",
-            scene.object.name(),
-            "tradeoff measures the sphere, the ellipsoid and the terrain; the cube's and the cylinder's errors are shown by `compare` and tested in tests/integration/solids.rs",
-        ));
-    }
+    // A solid is seen by its own oblique camera (crate::solid): its view and light filled in, its
+    // exact surface ray-cast, its interior the pixels away from its outline.
+    let solid = scene.object.solid().is_some();
+    let scene = &if solid {
+        crate::solid::seen_scene(scene)
+    } else {
+        scene.clone()
+    };
     let camera = scene.camera();
     let reference = reference(scene)?;
     let size = camera.size as usize;
-    let interior =
-        |index: usize| measure::in_interior(camera, (index % size) as u32, (index / size) as u32);
+    let solid_interior = solid.then(|| crate::solid::interior(scene)).transpose()?;
+    let interior = |index: usize| match &solid_interior {
+        Some(inside) => inside[index],
+        None => measure::in_interior(camera, (index % size) as u32, (index / size) as u32),
+    };
     let mut rows = Vec::new();
     for &mode in modes {
         for &requested in ladder {
@@ -255,7 +268,16 @@ pub fn measure(
             let highlight = error_stats(&frame.pixmap, &reference.image, |i, j| {
                 inside(i, j) && reference.highlight[j as usize * size + i as usize]
             });
-            let colours = float_colours(&scene, &frame);
+            let colours = if solid {
+                let shader = Shader::new(&scene);
+                let float = crate::solid::shade_float(&scene)?;
+                float
+                    .into_iter()
+                    .map(|c| output_value(&shader, c))
+                    .collect()
+            } else {
+                float_colours(&scene, &frame)
+            };
             let mesh = &frame
                 .mesh
                 .as_ref()

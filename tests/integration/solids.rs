@@ -263,8 +263,9 @@ fn an_ambient_only_solid_is_one_colour_with_no_crack_along_its_edges() {
             ShadingMode::Phong,
             ShadingMode::Analytic,
         ] {
-            for crease in [None, Some(30.0)] {
+            for (crease, vertices) in [(None, 400), (Some(30.0), 400), (None, 3200)] {
                 let s = Scene {
+                    vertices,
                     material: Material {
                         ambient: 1.0,
                         diffuse: 0.0,
@@ -458,4 +459,31 @@ fn the_scene_file_takes_crease_and_print_scene_shows_the_solids_defaults() {
     let stderr = String::from_utf8(out.get_output().stderr.clone()).unwrap();
     assert!(stderr.contains("crease"), "{stderr}");
     assert!(!dir.path().join("x.png").exists());
+}
+
+#[test]
+fn tradeoff_measures_the_cube_with_and_without_the_crease() {
+    use phong_figures::tradeoff::{self, convergence_order};
+    let ladder = [50, 200, 800, 3200];
+    let rows = |crease| {
+        let s = Scene {
+            size: 128,
+            ..scene(CUBE, ShadingMode::Phong, crease, View::default())
+        };
+        tradeoff::measure(&s, &[ShadingMode::Phong], &ladder, 1, Default::default()).unwrap()
+    };
+    let (averaged, split) = (rows(None), rows(Some(30.0)));
+    // Averaged: the error lives in a band one triangle wide along the edges, so its RMSE falls
+    // only like √h (fitted order about 0.5). Split: exact but for single pixels on the edges.
+    let order = convergence_order(&averaged, |r| r.rmse_float).unwrap();
+    assert!((0.3..0.8).contains(&order), "averaged order {order}");
+    for (a, s) in averaged.iter().zip(&split) {
+        assert!(
+            a.rmse_float > 5.0,
+            "averaged at {}: {}",
+            a.requested,
+            a.rmse_float
+        );
+        assert!(s.rmse < 0.5, "split at {}: {}", s.requested, s.rmse);
+    }
 }
