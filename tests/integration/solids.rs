@@ -487,3 +487,17 @@ fn tradeoff_measures_the_cube_with_and_without_the_crease() {
         assert!(s.rmse < 0.5, "split at {}: {}", s.requested, s.rmse);
     }
 }
+
+#[test]
+fn a_scaled_cube_keeps_exact_face_normals_through_the_normal_matrix() {
+    let boxy = Object::Cube {
+        scale: Vec3::new(2.0, 1.0, 0.5),
+    };
+    for shading in [ShadingMode::Flat, ShadingMode::Phong] {
+        let s = scene(boxy, shading, Some(30.0), view(35.0, 60.0));
+        let pixels = inside_faces(&s);
+        assert!(pixels.len() > 3000, "{}", pixels.len());
+        let (max, _) = compare(&s, &with(&s, ShadingMode::Analytic, None), &pixels);
+        assert!(max <= 1, "{shading:?}: {max} levels off");
+    }
+}
