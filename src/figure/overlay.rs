@@ -180,8 +180,18 @@ fn normal_arrows(
 
 /// The light arrow: along the direction the light travels, ending on the surface point whose
 /// normal faces the light (N = L, the brightest diffuse point), labelled "L" at its tail.
+///
+/// A solid's frame is drawn in view space, so its light is turned into the view's basis there
+/// (the tip is then the N = L point of the unit sphere about the solid's centre).
 fn light_arrow(pixmap: &mut Pixmap, camera: Camera, scene: &Scene, width: f32) {
-    let to_light = scene.light.to_light();
+    let to_light = match scene.object.solid() {
+        Some((solid, scale)) => {
+            let seen = crate::solid::seen_scene(scene);
+            let view = crate::geometry::solid::view_transform(solid, scale, seen.view);
+            view.direction(seen.light.to_light())
+        }
+        None => scene.light.to_light(),
+    };
     // Where N = L, if that point is visible; otherwise the rim point nearest to it.
     let tip = if to_light.z >= 0.0 {
         to_light
