@@ -30,6 +30,8 @@ fn panels(object: Object, vertices: u32, exact: &str) -> Result<Vec<Panel>, phon
         crease,
         object,
         vertices,
+        // The sun the CLI gives the solids.
+        light: phong_figures::solid::default_light(),
         ..Scene::default()
     };
     let (per_face, averaged) = vertex_counts(&scene(ShadingMode::Phong, None))?;

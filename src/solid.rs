@@ -28,19 +28,21 @@ use crate::{Error, Frame, Scene, ShadedMesh, Shader, ShadingMode, StageTimes, ob
 
 /// The solids' default sun, (azimuth, altitude) in degrees as `--sun-azimuth`/`--sun-altitude`
 /// give them: on the camera's side, from the upper left of the default view, so the three faces
-/// of the cube in sight get three different shares of diffuse light (0.60, 0.22, 0.77).
+/// of the cube in sight get three different shares of diffuse light (0.60, 0.22, 0.77). The CLI
+/// uses it when no light is given, as it uses the terrain's sun; a library scene sets
+/// [`default_light`] itself (the scene's default light would light the top and right faces
+/// alike).
 pub const DEFAULT_SUN_DEG: (f32, f32) = (70.0, 50.0);
 
-/// The scene with the solid's defaults filled in: the view ([`solid::view_of`], so V is that
-/// camera's) and, where the scene keeps the default single light, the sun [`DEFAULT_SUN_DEG`].
+/// The white directional light from [`DEFAULT_SUN_DEG`].
+pub fn default_light() -> crate::DirectionalLight {
+    crate::shading::sun::sun_directional(DEFAULT_SUN_DEG.0, DEFAULT_SUN_DEG.1)
+}
+
+/// The scene with the solid's view filled in ([`solid::view_of`]), so V is that camera's.
 pub fn seen_scene(scene: &Scene) -> Scene {
-    let mut light = scene.light;
-    if scene.lights.is_empty() && light.direction == crate::DirectionalLight::default().direction {
-        light.direction = -crate::shading::sun::to_sun(DEFAULT_SUN_DEG.0, DEFAULT_SUN_DEG.1);
-    }
     Scene {
         view: solid::view_of(scene.view),
-        light,
         ..scene.clone()
     }
 }

@@ -188,7 +188,7 @@ fn light_arrow(pixmap: &mut Pixmap, camera: Camera, scene: &Scene, width: f32) {
         Some((solid, scale)) => {
             let seen = crate::solid::seen_scene(scene);
             let view = crate::geometry::solid::view_transform(solid, scale, seen.view);
-            view.direction(seen.light.to_light())
+            view.direction(scene.light.to_light())
         }
         None => scene.light.to_light(),
     };

@@ -18,6 +18,7 @@ fn scene(object: Object, shading: ShadingMode, crease: Option<f32>, view: View) 
         object,
         view,
         crease,
+        light: phong_figures::solid::default_light(),
         background: Background::Colour(Vec3::ZERO),
         ..Scene::default()
     }
