@@ -502,3 +502,20 @@ fn a_scaled_cube_keeps_exact_face_normals_through_the_normal_matrix() {
         assert!(max <= 1, "{shading:?}: {max} levels off");
     }
 }
+
+#[test]
+fn solids_render_the_same_bytes_on_any_number_of_threads() {
+    for object in [CUBE, CYLINDER] {
+        for shading in ShadingMode::ALL {
+            let s = scene(object, shading, Some(30.0), solid::DEFAULT_VIEW);
+            let run = |threads| {
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build()
+                    .unwrap()
+                    .install(|| render(&s).unwrap().data().to_vec())
+            };
+            assert_eq!(run(1), run(3), "{object:?} {shading:?}");
+        }
+    }
+}
