@@ -200,15 +200,15 @@ impl Config {
         let mut normal_transforms: Vec<NormalTransform> =
             a.normal_transform.iter().map(|&n| n.into()).collect();
         take!("object", object, v => kind = word("object", &v, &bad)?);
-        take!("scale", scale, v => scale = narrow3(v));
+        take!("scale", scale, v => scale = Some(narrow3(v)));
         take!("normal_transform", normal_transform, v => {
             normal_transforms = words::<Normals, _>("normal-transform", &v, &bad)?;
         });
         take!("terrain", terrain, v => terrain = word("terrain", &v, &bad)?);
         take!("terrain_seed", terrain_seed, v => seed = v);
         // The scale is checked when given, whatever the object (a typo is never ignored).
-        if on_cli("scale") || keys.scale.is_some() {
-            let checked = phong_figures::transform::validate_scale(scale);
+        if let Some(given) = scale.filter(|_| on_cli("scale") || keys.scale.is_some()) {
+            let checked = phong_figures::transform::validate_scale(given);
             if keys.scale.is_some() && !on_cli("scale") {
                 checked.map_err(|e| bad("scale", allowed_of(&e)))?;
             } else {
@@ -225,8 +225,13 @@ impl Config {
         let mut mesh = a.mesh;
         take!("mesh", mesh, v => mesh = word("mesh", &v, &bad)?);
         scene.mesh = mesh.into();
+        take!("crease", crease, v => scene.crease = Some(v as f32));
         take!("elevation", elevation, v => scene.view.elevation = v as f32);
         take!("azimuth", azimuth, v => scene.view.azimuth = v as f32);
+        // The solids' default view (the library's, written here so --print-scene shows it).
+        if scene.object.solid().is_some() {
+            scene.view = phong_figures::geometry::solid::view_of(scene.view);
+        }
         // The sun: given (flag or file), or the terrain's default light unless a direction was.
         let (mut azimuth, mut altitude) = (a.sun_azimuth, a.sun_altitude);
         take!("sun_azimuth", sun_azimuth, v => azimuth = Some(v as f32));
@@ -252,10 +257,18 @@ impl Config {
             });
         }
         let terrain_default = matches!(scene.object, Object::Terrain { .. }) && !direction_given;
-        let sun = (sun_given || terrain_default).then(|| {
+        // The cube and the cylinder have their own default sun (the library's, written here so
+        // --print-scene shows it).
+        let solid_default = scene.object.solid().is_some() && !direction_given;
+        let (default_azimuth, default_altitude) = if scene.object.solid().is_some() {
+            phong_figures::solid::DEFAULT_SUN_DEG
+        } else {
+            (sun::DEFAULT_AZIMUTH_DEG, sun::DEFAULT_ALTITUDE_DEG)
+        };
+        let sun = (sun_given || terrain_default || solid_default).then(|| {
             (
-                azimuth.unwrap_or(sun::DEFAULT_AZIMUTH_DEG),
-                altitude.unwrap_or(sun::DEFAULT_ALTITUDE_DEG),
+                azimuth.unwrap_or(default_azimuth),
+                altitude.unwrap_or(default_altitude),
             )
         });
         if let Some((az, alt)) = sun {
@@ -542,7 +555,10 @@ mod tests {
         assert_eq!(names::<Shading>(), "flat, gouraud, phong, analytic");
         assert_eq!(names::<Tone>(), "clamp, reinhard");
         assert_eq!(names::<Specular>(), "phong, blinn");
-        assert_eq!(names::<ObjectKind>(), "sphere, ellipsoid, terrain");
+        assert_eq!(
+            names::<ObjectKind>(),
+            "sphere, ellipsoid, terrain, cube, cylinder"
+        );
         assert_eq!(names::<Normals>(), "correct, naive");
         assert_eq!(names::<TerrainArg>(), "hills, waves, crater");
         assert_eq!(names::<MeshArg>(), "uniform, adaptive");

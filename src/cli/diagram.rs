@@ -49,6 +49,10 @@ pub struct DiagramArgs {
     /// Make the whole diagram this wide, in centimetres at --dpi (overrides --size).
     #[arg(long, allow_hyphen_values = true)]
     pub width_cm: Option<f32>,
+    /// `normals` only: the cross-section, of a coarse sphere or of the cube (square: face
+    /// normals, the diagonal averaged corner normal, and the normals split at a crease).
+    #[arg(long, value_enum, default_value_t = Section::Sphere)]
+    pub shape: Section,
     /// The file to write: PNG, or SVG if it ends in .svg.
     #[arg(short, long, default_value = "diagram.png")]
     pub output: PathBuf,
@@ -65,6 +69,15 @@ pub enum Kind {
     Normals,
     /// Directional, point, spot and area lights.
     Lights,
+}
+
+/// `diagram normals --shape`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Section {
+    /// A coarse sphere's cross-section (uneven octagon).
+    Sphere,
+    /// The cube's cross-section.
+    Square,
 }
 
 /// Whether a path names an SVG file (by its extension, any case).
@@ -122,6 +135,7 @@ fn build_at(args: &DiagramArgs, size: u32) -> Result<Drawing, Error> {
         Kind::Specular => {
             diagram::specular::figure(args.angle, args.view_angle, &args.shininess, &options)
         }
+        Kind::Normals if args.shape == Section::Square => diagram::normals::square_figure(&options),
         Kind::Normals => diagram::normals::figure(&options),
         Kind::Lights => diagram::lights::figure(&options),
     }

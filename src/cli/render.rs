@@ -35,6 +35,10 @@ pub struct RenderArgs {
     /// leaves any old file intact).
     #[arg(short, long, default_value = "figure.png")]
     pub output: PathBuf,
+    /// Print the mesh's vertex and triangle counts (for the cube and the cylinder: with face
+    /// normals and with averaged or split normals, the lecture's indexed-draw point) and exit.
+    #[arg(long)]
+    pub print_mesh: bool,
 }
 
 /// The settings `render` draws with, merged and checked (one mode, one shininess); `serve`
@@ -63,6 +67,10 @@ pub fn configure(args: &RenderArgs, matches: &ArgMatches) -> Result<Config, Erro
 pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
     let config = configure(args, matches)?;
     if figure_run::print_scene(&config, &args.run, "render")? {
+        return Ok(());
+    }
+    if args.print_mesh {
+        print!("{}", phong_figures::solid::mesh_report(&config.scene)?);
         return Ok(());
     }
     let (title, caption) = (config.title.clone(), config.caption.clone());

@@ -152,6 +152,7 @@ pub struct SceneFile {
     pub caption: Option<String>,
     /// `[[panel]]` tables: each panel's own keys over the figure's (`compare`).
     pub panel: Option<Vec<SceneFile>>,
+    pub crease: Option<f64>,
 }
 
 /// A scene file as read: its keys and its text (for locating keys in later errors).

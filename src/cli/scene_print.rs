@@ -69,7 +69,9 @@ impl Config {
             )),
             object: Some(s.object.name().to_string()),
             scale: match s.object {
-                Object::Ellipsoid { scale, .. } => Some(widen3(scale)),
+                Object::Ellipsoid { scale, .. }
+                | Object::Cube { scale }
+                | Object::Cylinder { scale } => Some(widen3(scale)),
                 _ => None,
             },
             normal_transform: match s.object {
@@ -99,6 +101,7 @@ impl Config {
             title: Some(self.title.clone().unwrap_or_default()),
             caption: Some(self.caption.clone().unwrap_or_default()),
             panel: (!self.panels.is_empty()).then(|| self.panels.clone()),
+            crease: s.crease.map(f64::from),
         }
     }
 }

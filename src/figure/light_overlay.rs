@@ -30,7 +30,33 @@ const FRAME: f32 = 0.98;
 /// Draws every light of `scene`; `width` is the arrow's stroke width in pixels. One light is
 /// labelled "L", several "L1", "L2", … in the scene's order.
 pub fn draw(pixmap: &mut Pixmap, camera: Camera, scene: &Scene, width: f32) {
-    let lights = effective_lights(scene);
+    let mut lights = effective_lights(scene);
+    // A solid's frame is drawn in view space: its lights are turned into the view's basis
+    // there (a tip is then the N = L point of the unit sphere about the solid's centre).
+    if let Some((solid, scale)) = scene.object.solid() {
+        let seen = crate::solid::seen_scene(scene);
+        let view = crate::geometry::solid::view_transform(solid, scale, seen.view);
+        for light in &mut lights {
+            match &mut light.kind {
+                LightKind::Directional { direction } => *direction = view.direction(*direction),
+                LightKind::Point { position, .. } => *position = view.apply(*position),
+                LightKind::Spot {
+                    position,
+                    direction,
+                    ..
+                } => {
+                    *position = view.apply(*position);
+                    *direction = view.direction(*direction);
+                }
+                LightKind::Area {
+                    position, normal, ..
+                } => {
+                    *position = view.apply(*position);
+                    *normal = view.direction(*normal);
+                }
+            }
+        }
+    }
     for (k, light) in lights.iter().enumerate() {
         let name = if lights.len() == 1 {
             "L".to_string()

@@ -145,12 +145,23 @@ fn reference(scene: &Scene) -> Result<Reference, Error> {
             light.prepare(scene.area_samples)
         })
         .collect();
+    let solid = match scene.object.solid() {
+        Some(_) => Some(crate::solid::exact_surfaces(&scene)?),
+        None => None,
+    };
     let (mut colours, mut highlight) = (Vec::new(), Vec::new());
     for j in 0..size {
         for i in 0..size {
-            // The analytic render's colour there, before rounding.
-            let (position, normal) =
-                object::exact_surface(&scene.object, terrain.as_ref(), camera.pixel_centre(i, j));
+            // The analytic render's colour there, before rounding (a solid's misses are outside
+            // the measured interior).
+            let (position, normal) = match &solid {
+                Some(seen) => seen[(j * size + i) as usize].unwrap_or((Vec3::ZERO, Vec3::Z)),
+                None => object::exact_surface(
+                    &scene.object,
+                    terrain.as_ref(),
+                    camera.pixel_centre(i, j),
+                ),
+            };
             colours.push(output_value(&shader, shader.shade(position, normal)));
             let to_viewer = shader.to_viewer(position);
             let terms = sum_terms(
@@ -246,11 +257,22 @@ pub fn measure(
     png: PngCompression,
 ) -> Result<Vec<Measurement>, Error> {
     scene.validate()?;
+    // A solid is seen by its own oblique camera (crate::solid): its view and light filled in, its
+    // exact surface ray-cast, its interior the pixels away from its outline.
+    let solid = scene.object.solid().is_some();
+    let scene = &if solid {
+        crate::solid::seen_scene(scene)
+    } else {
+        scene.clone()
+    };
     let camera = scene.camera();
     let reference = reference(scene)?;
     let size = camera.size as usize;
-    let interior =
-        |index: usize| measure::in_interior(camera, (index % size) as u32, (index / size) as u32);
+    let solid_interior = solid.then(|| crate::solid::interior(scene)).transpose()?;
+    let interior = |index: usize| match &solid_interior {
+        Some(inside) => inside[index],
+        None => measure::in_interior(camera, (index % size) as u32, (index / size) as u32),
+    };
     let mut rows = Vec::new();
     for &mode in modes {
         for &requested in ladder {
@@ -265,7 +287,16 @@ pub fn measure(
             let highlight = error_stats(&frame.pixmap, &reference.image, |i, j| {
                 inside(i, j) && reference.highlight[j as usize * size + i as usize]
             });
-            let colours = float_colours(&scene, &frame);
+            let colours = if solid {
+                let shader = Shader::new(&scene);
+                let float = crate::solid::shade_float(&scene)?;
+                float
+                    .into_iter()
+                    .map(|c| output_value(&shader, c))
+                    .collect()
+            } else {
+                float_colours(&scene, &frame)
+            };
             let mesh = &frame
                 .mesh
                 .as_ref()

@@ -18,5 +18,6 @@ mod raster;
 mod reference;
 mod safety;
 mod serve;
+mod solids;
 mod support;
 mod tradeoff;
