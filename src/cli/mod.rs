@@ -6,6 +6,8 @@ mod diagram;
 mod figure_args;
 mod figure_run;
 mod render;
+#[cfg(any(test, fuzzing))]
+pub mod robust;
 mod scene_args;
 mod scene_file;
 mod scene_print;

@@ -328,3 +328,30 @@ pub fn composite(pixmap: &mut Pixmap, mask: &Mask, background: Background) {
             }
         });
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_failed_allocation_is_an_error() {
+        let small = try_pixmap(3, 2, "panel").unwrap();
+        assert_eq!((small.width(), small.height()), (3, 2));
+        assert!(
+            small.data().iter().all(|&b| b == 0),
+            "a new image is transparent"
+        );
+        // 2 TiB: more than any machine here has, so the reservation fails (with Linux's default
+        // heuristic overcommit; "always" would grant it, so the case is skipped there).
+        let overcommit = std::fs::read_to_string("/proc/sys/vm/overcommit_memory");
+        if overcommit.is_ok_and(|mode| mode.trim() == "1") {
+            eprintln!("skipped the 2 TiB case: vm.overcommit_memory = 1 grants any reservation");
+            return;
+        }
+        let err = try_pixmap(536_870_911, 1024, "panel").unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "not enough memory for a 536870911×1024 panel image"
+        );
+    }
+}
