@@ -100,7 +100,15 @@ pub fn check_writable(path: &Path) -> Result<(), Error> {
         return Err(refuse("names a directory; give a file name".into()));
     }
     let target = resolve_symlinks(path)?;
-    match std::fs::metadata(&target) {
+    // The kernel's view first: it also follows /proc's links (`/dev/stdout` to a pipe), which
+    // read_link cannot name.
+    let kernel = std::fs::metadata(path);
+    let existing = if kernel.is_ok() {
+        kernel
+    } else {
+        std::fs::metadata(&target)
+    };
+    match existing {
         Ok(m) if m.is_file() => {}
         Ok(m) if m.is_dir() => return Err(refuse("is a directory; give a file name".into())),
         Ok(_) => {

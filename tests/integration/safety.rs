@@ -447,6 +447,11 @@ fn non_regular_outputs_are_refused_and_dash_is_standard_output() {
     }
     let err = refused_with(&["render", "--size", "16", "-o", dir.path().to_str().unwrap()]);
     assert!(err.contains("directory"), "{err}");
+    // Standard output is a pipe here: /dev/stdout is refused, not replaced.
+    if Path::new("/dev/stdout").exists() {
+        let err = refused_with(&["render", "--size", "16", "-o", "/dev/stdout"]);
+        assert!(err.contains("regular file"), "{err}");
+    }
     // Standard output.
     let out = bin()
         .current_dir(dir.path())
