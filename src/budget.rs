@@ -69,6 +69,16 @@ fn mesh_bytes(scene: &Scene, drawn: bool) -> u64 {
     scene.vertices as u64 * per_vertex
 }
 
+/// Bytes per pixel of a `tradeoff` run: the frames, the float colours of the reference and of
+/// each mode (12 B each) and the masks. Its peak RSS measured 36 B per pixel at 1024 px.
+pub const TRADEOFF_BYTES_PER_PIXEL: u64 = 64;
+
+/// A `tradeoff` measurement of `scene` (one frame at a time, the reference kept).
+pub fn tradeoff_bytes(scene: &Scene, largest_mesh: u32) -> u64 {
+    let pixels = scene.size as u64 * scene.size as u64;
+    BASE_BYTES + pixels * TRADEOFF_BYTES_PER_PIXEL + largest_mesh as u64 * BYTES_PER_VERTEX
+}
+
 /// How much memory this process may still use, and which limit that is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Available {

@@ -63,6 +63,10 @@ pub fn run(args: &TradeoffArgs) -> Result<(), Error> {
         let rule = format!("each mesh size must be between {MIN_VERTICES} and {MAX_VERTICES}");
         return Err(Error::invalid("vertices", bad, rule));
     }
+    let largest = args.ladder.iter().copied().max().unwrap_or(0);
+    let what = format!("the trade-off at {0}×{0} px", scene.size);
+    let need = phong_figures::budget::tradeoff_bytes(&scene, largest);
+    phong_figures::budget::check(need, "size", scene.size, &what)?;
     if args.repeats == 0 {
         return Err(Error::invalid("repeats", 0, "must be at least 1"));
     }

@@ -86,8 +86,18 @@ fn a_scene_file_that_is_not_a_small_regular_file_is_refused_before_reading() {
 /// Item 3: each refused at once (not after minutes and gigabytes), naming the memory needed.
 #[test]
 fn figures_that_do_not_fit_in_memory_are_refused_before_rendering() {
-    let cases: [&[&str]; 4] = [
+    let cases: [&[&str]; 5] = [
         &["terms", "--size", "32768"],
+        &[
+            "tradeoff",
+            "--size",
+            "32768",
+            "--repeats",
+            "1",
+            "--vertices",
+            "25",
+            "--csv",
+        ],
         &["compare", "--size", "32768"],
         &["sweep", "--shininess", "1..32", "--size", "16384"],
         &[
@@ -102,7 +112,10 @@ fn figures_that_do_not_fit_in_memory_are_refused_before_rendering() {
     let out = dir.path().join("f.png");
     for args in cases {
         let mut args = args.to_vec();
-        args.extend(["-o", out.to_str().unwrap()]);
+        if args[0] != "tradeoff" {
+            args.push("-o");
+        }
+        args.push(out.to_str().unwrap());
         let err = refused_with(&args);
         assert!(
             err.contains("memory") && err.contains("GiB"),
