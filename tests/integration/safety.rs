@@ -93,8 +93,18 @@ fn a_scene_file_that_is_not_a_small_regular_file_is_refused_before_reading() {
 /// Item 3: each refused at once (not after minutes and gigabytes), naming the memory needed.
 #[test]
 fn figures_that_do_not_fit_in_memory_are_refused_before_rendering() {
-    let cases: [&[&str]; 4] = [
+    let cases: [&[&str]; 5] = [
         &["terms", "--size", "32768"],
+        &[
+            "tradeoff",
+            "--size",
+            "32768",
+            "--repeats",
+            "1",
+            "--vertices",
+            "25",
+            "--csv",
+        ],
         &["compare", "--size", "32768"],
         &["sweep", "--shininess", "1..32", "--size", "16384"],
         &[
@@ -109,7 +119,10 @@ fn figures_that_do_not_fit_in_memory_are_refused_before_rendering() {
     let out = dir.path().join("f.png");
     for args in cases {
         let mut args = args.to_vec();
-        args.extend(["-o", out.to_str().unwrap()]);
+        if args[0] != "tradeoff" {
+            args.push("-o");
+        }
+        args.push(out.to_str().unwrap());
         let err = refused_with(&args);
         assert!(
             err.contains("memory") && err.contains("GiB"),
@@ -454,6 +467,11 @@ fn non_regular_outputs_are_refused_and_dash_is_standard_output() {
     }
     let err = refused_with(&["render", "--size", "16", "-o", dir.path().to_str().unwrap()]);
     assert!(err.contains("directory"), "{err}");
+    // Standard output is a pipe here: /dev/stdout is refused, not replaced.
+    if Path::new("/dev/stdout").exists() {
+        let err = refused_with(&["render", "--size", "16", "-o", "/dev/stdout"]);
+        assert!(err.contains("regular file"), "{err}");
+    }
     // Standard output.
     let out = bin()
         .current_dir(dir.path())
