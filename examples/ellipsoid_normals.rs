@@ -2,11 +2,13 @@
 //! transformed by the model matrix (wrong) and by the normal matrix (right), beside the exact
 //! ellipsoid normal: `output/ellipsoid_normals.png`.
 //!
-//! The first two panels from the command line:
+//! The same bytes from the command line:
 //!
 //! ```text
-//! phong-figures compare --object ellipsoid --scale 2,1,0.5 --shading phong \
-//!     --normal-transform naive,correct
+//! phong-figures compare --object ellipsoid --scale 2,1,0.5 --size 240 --dpi 150 --png best \
+//!     --panel 'caption=mat3(model); normal-transform=naive' \
+//!     --panel 'caption=Normal matrix; normal-transform=correct' \
+//!     --panel 'caption=Exact normal; shading=analytic' -o output/ellipsoid_normals.png
 //! ```
 
 use glam::Vec3;

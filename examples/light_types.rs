@@ -1,12 +1,14 @@
 //! The lecture's four light types on the same sphere, side by side: `output/light_types.png`.
 //!
-//! Each panel is one light (ambient 0.1 as everywhere). The same panels from the command line:
+//! Each panel is one light (ambient 0.1 as everywhere). The same bytes from the command line:
 //!
 //! ```text
-//! phong-figures render --light directional:dir=1,-1,-1
-//! phong-figures render --light point:pos=1.2,1.2,1.6:atten=1,0.09,0.032
-//! phong-figures render --light spot:pos=0.4,0.4,3:dir=-0.1,-0.1,-1:cone=12.5,17.5
-//! phong-figures render --light area:pos=-1.5,1.5,1.5:normal=1,-1,-1:size=1.6,0.4 --area-samples 64
+//! phong-figures compare --size 208 --dpi 150 --png best --area-samples 64 \
+//!     --panel 'caption=Directional; light=directional:dir=1,-1,-1' \
+//!     --panel 'caption=Point; light=point:pos=1.2,1.2,1.6:atten=1,0.09,0.032' \
+//!     --panel 'caption=Spot; light=spot:pos=0.4,0.4,3:dir=-0.1,-0.1,-1:cone=12.5,17.5' \
+//!     --panel 'caption=Area; light=area:pos=-1.5,1.5,1.5:normal=1,-1,-1:size=1.6,0.4' \
+//!     -o output/light_types.png
 //! ```
 
 use phong_figures::Scene;

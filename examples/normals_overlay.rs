@@ -1,9 +1,14 @@
 //! Normals per face vs averaged normals, on a coarse mesh, with the light's direction:
 //! `output/normals_overlay.png`. The flat panel also shows the triangle edges.
 //!
-//! Close to `phong-figures compare --shading flat,phong --normals face --wireframe --light-arrow
-//! --vertices 40 --size 200 --dpi 150`, except that the Phong panel shows the averaged (vertex)
-//! normals, the ones it interpolates.
+//! The same bytes from the command line:
+//!
+//! ```text
+//! phong-figures compare --vertices 40 --size 200 --dpi 150 --png best --light-arrow \
+//!     --panel 'caption=Face normals (flat); shading=flat; normals=face; wireframe=true' \
+//!     --panel 'caption=Averaged normals (Phong); shading=phong; normals=vertex' \
+//!     -o output/normals_overlay.png
+//! ```
 
 use phong_figures::figure::{Figure, Layout, NormalKind, Overlays, Panel, PanelSize};
 use phong_figures::output::PngCompression;
