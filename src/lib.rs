@@ -96,56 +96,152 @@ pub struct Frame {
 }
 
 /// [`render`], keeping the mesh and the stage timings.
+///
+/// The one pipeline of every frame, for the top-down map (sphere, ellipsoid, terrain from
+/// straight above) and the oblique terrain view alike: validate, mesh and normals, then the
+/// shading mode ([`shade`], the one place that dispatches on it) drawn by the view's rasteriser,
+/// then the outline composited over the background.
 pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
-    if oblique::is_oblique(scene) {
-        return oblique::render_frame(scene); // which validates the scene itself
-    }
+    let view = if oblique::is_oblique(scene) {
+        ViewKind::Oblique
+    } else {
+        ViewKind::Map
+    };
+    render_frame_in(scene, view)
+}
+
+/// How a frame's triangles reach the pixels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum ViewKind {
+    /// Orthographic, straight down −z: fills in any order, no depth test.
+    Map,
+    /// The terrain from `--elevation`/`--azimuth`: hidden surfaces removed.
+    Oblique,
+}
+
+/// [`render_frame`] in the given view (the oblique view may be forced on a map, for tests).
+pub(crate) fn render_frame_in(scene: &Scene, view: ViewKind) -> Result<Frame, Error> {
     scene.validate()?;
     let camera = scene.camera();
     let shader = Shader::new(scene);
     let mut times = StageTimes::default();
     let mut pixmap = raster::new_pixmap(camera)?;
-
-    if scene.shading == ShadingMode::Analytic {
-        let start = Instant::now();
-        let mask = raster::surface::outline_mask(camera, &scene.object)?;
-        raster::surface::draw_analytic(&mut pixmap, camera, &mask, &shader, &scene.object);
-        raster::composite(&mut pixmap, &mask, scene.background);
-        times.shade = start.elapsed();
-        return Ok(Frame {
-            pixmap,
-            mesh: None,
-            times,
-        });
-    }
-
-    let (mesh, face_normals, vertex_normals) =
-        object::timed_world_mesh(scene, &shader, &mut times)?;
+    // The mesh and its normals; the map's analytic mode needs none.
+    let meshed = match view {
+        ViewKind::Oblique => Some(oblique::timed_oblique_mesh(scene, &shader, &mut times)?),
+        ViewKind::Map if scene.shading.uses_mesh() => {
+            Some(object::timed_world_mesh(scene, &shader, &mut times)?)
+        }
+        ViewKind::Map => None,
+    };
 
     let start = Instant::now();
-    draw_mesh(
-        &mut pixmap,
-        scene,
-        &shader,
-        &mesh,
-        &face_normals,
-        &vertex_normals,
-    );
-    let mask = raster::silhouette_mask(camera, &mesh)?;
+    let mask = match &meshed {
+        None => {
+            let mask = raster::surface::outline_mask(camera, &scene.object)?;
+            raster::surface::draw_analytic(&mut pixmap, camera, &mask, &shader, &scene.object);
+            mask
+        }
+        Some((mesh, face_normals, vertex_normals)) => {
+            let target = match view {
+                ViewKind::Map => Target::Map,
+                ViewKind::Oblique => Target::Oblique(oblique::ObliqueRaster::new(scene, mesh)?),
+            };
+            shade(
+                &mut pixmap,
+                scene,
+                &shader,
+                (mesh, face_normals, vertex_normals),
+                &target,
+            )?;
+            target.outline(&mut pixmap, camera, mesh)?
+        }
+    };
     raster::composite(&mut pixmap, &mask, scene.background);
     times.shade = start.elapsed();
-    Ok(Frame {
-        pixmap,
-        mesh: Some(ShadedMesh {
+    // The analytic mode keeps no mesh (the oblique one drew through a dense depth mesh).
+    let mesh = meshed
+        .filter(|_| scene.shading.uses_mesh())
+        .map(|(mesh, face_normals, vertex_normals)| ShadedMesh {
             mesh,
             face_normals,
             vertex_normals,
-        }),
+        });
+    Ok(Frame {
+        pixmap,
+        mesh,
         times,
     })
 }
 
-/// Shades a mesh in the scene's (mesh-based) mode into `pixmap`, without compositing.
+/// The view's rasteriser: what each kind of shading is drawn with.
+pub(crate) enum Target {
+    /// Fills and the per-pixel pass of the top-down map.
+    Map,
+    /// The oblique view's regions and depths.
+    Oblique(oblique::ObliqueRaster),
+}
+
+impl Target {
+    /// The outline to composite with (the oblique view also fills its fringe pixels here).
+    fn outline(
+        &self,
+        pixmap: &mut tiny_skia::Pixmap,
+        camera: Camera,
+        mesh: &Mesh,
+    ) -> Result<tiny_skia::Mask, Error> {
+        match self {
+            Target::Map => raster::silhouette_mask(camera, mesh),
+            Target::Oblique(view) => view.outline(pixmap, camera),
+        }
+    }
+}
+
+/// The one place that dispatches on the shading mode: what each mode computes from the mesh
+/// (a colour per face, a colour per vertex, interpolated normals, the exact surface), drawn by
+/// `target`'s rasteriser. Does not composite.
+pub(crate) fn shade(
+    pixmap: &mut tiny_skia::Pixmap,
+    scene: &Scene,
+    shader: &Shader,
+    (mesh, face_normals, vertex_normals): (&Mesh, &[glam::Vec3], &[glam::Vec3]),
+    target: &Target,
+) -> Result<(), Error> {
+    let camera = scene.camera();
+    match (scene.shading, target) {
+        (ShadingMode::Flat, _) => {
+            let colours = raster::flat_colours(mesh, face_normals, shader);
+            match target {
+                Target::Map => raster::draw_flat(pixmap, camera, mesh, &colours, shader),
+                Target::Oblique(view) => view.draw_flat(pixmap, scene, mesh, &colours, shader),
+            }
+        }
+        (ShadingMode::Gouraud, _) => {
+            let colours = raster::gouraud_colours(mesh, vertex_normals, shader);
+            match target {
+                Target::Map => raster::draw_gouraud(pixmap, camera, mesh, &colours, shader),
+                Target::Oblique(view) => view.draw_gouraud(pixmap, &colours, shader),
+            }
+        }
+        (ShadingMode::Phong, Target::Map) => {
+            raster::draw_phong(pixmap, camera, mesh, vertex_normals, shader)
+        }
+        (ShadingMode::Phong, Target::Oblique(view)) => {
+            view.draw_phong(pixmap, mesh, vertex_normals, shader)
+        }
+        (ShadingMode::Analytic, Target::Map) => {
+            let mask = raster::surface::outline_mask(camera, &scene.object)?;
+            raster::surface::draw_analytic(pixmap, camera, &mask, shader, &scene.object);
+        }
+        (ShadingMode::Analytic, Target::Oblique(view)) => {
+            view.draw_analytic(pixmap, scene, mesh, shader)?
+        }
+    }
+    Ok(())
+}
+
+/// Shades a mesh in the scene's mode into `pixmap` as the top-down map draws it, without
+/// compositing (the analytic mode draws the exact surface).
 pub fn draw_mesh(
     pixmap: &mut tiny_skia::Pixmap,
     scene: &Scene,
@@ -154,21 +250,12 @@ pub fn draw_mesh(
     face_normals: &[glam::Vec3],
     vertex_normals: &[glam::Vec3],
 ) {
-    let camera = scene.camera();
-    match scene.shading {
-        ShadingMode::Flat => {
-            let colours = raster::flat_colours(mesh, face_normals, shader);
-            raster::draw_flat(pixmap, camera, mesh, &colours, shader);
-        }
-        ShadingMode::Gouraud => {
-            let colours = raster::gouraud_colours(mesh, vertex_normals, shader);
-            raster::draw_gouraud(pixmap, camera, mesh, &colours, shader);
-        }
-        ShadingMode::Phong => raster::draw_phong(pixmap, camera, mesh, vertex_normals, shader),
-        ShadingMode::Analytic => {
-            let mask = raster::surface::outline_mask(camera, &scene.object)
-                .expect("invariant broken: the mask has the pixmap's size");
-            raster::surface::draw_analytic(pixmap, camera, &mask, shader, &scene.object);
-        }
-    }
+    shade(
+        pixmap,
+        scene,
+        shader,
+        (mesh, face_normals, vertex_normals),
+        &Target::Map,
+    )
+    .expect("invariant broken: the mask has the pixmap's size");
 }

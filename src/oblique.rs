@@ -27,7 +27,7 @@ use crate::geometry::view::ViewTransform;
 use crate::raster::per_pixel::Planes;
 use crate::raster::{self, GouraudProgram, PixelProgram, Region, depth};
 use crate::triangulate::{self, Mesh};
-use crate::{Error, Frame, Scene, ShadedMesh, Shader, ShadingMode, StageTimes, object};
+use crate::{Error, Frame, Scene, Shader, ShadingMode, StageTimes, object};
 
 /// The fewest vertices of the analytic mode's dense depth mesh.
 pub const MIN_ANALYTIC_VERTICES: u32 = 4096;
@@ -40,7 +40,7 @@ pub fn oblique_mesh(scene: &Scene, shader: &Shader) -> Result<(Mesh, Vec<Vec3>, 
 
 /// [`oblique_mesh`], timing its stages into `times` (the dense mesh of the analytic mode counts
 /// as triangulation; it has no normals).
-fn timed_oblique_mesh(
+pub(crate) fn timed_oblique_mesh(
     scene: &Scene,
     shader: &Shader,
     times: &mut StageTimes,
@@ -177,66 +177,98 @@ pub fn seen_points(scene: &Scene) -> Result<Vec<Option<Vec3>>, Error> {
         .collect())
 }
 
-/// Renders the terrain in the scene's oblique view ([`crate::render_frame`] calls this for every
-/// view but the top-down map).
+/// Renders the terrain in the scene's oblique view, whatever the elevation (at 90° it is the
+/// map drawn through the depth buffer): [`crate::render_frame`]'s pipeline with this view forced.
 pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
-    scene.validate()?;
-    let camera = scene.camera();
-    let shader = Shader::new(scene);
-    let mut times = StageTimes::default();
-    let mut pixmap = raster::new_pixmap(camera)?;
+    crate::render_frame_in(scene, crate::ViewKind::Oblique)
+}
 
-    let (mesh, face_normals, vertex_normals) = timed_oblique_mesh(scene, &shader, &mut times)?;
+/// The oblique view's rasteriser: the mesh's triangles in view space (regions) and their depths.
+pub(crate) struct ObliqueRaster {
+    regions: Vec<Region>,
+    depths: Vec<f32>,
+}
 
-    let start = Instant::now();
-    let (regions, depths) = view_regions(scene, &mesh)?;
-    match scene.shading {
-        ShadingMode::Flat => {
-            let colours = raster::flat_colours(&mesh, &face_normals, &shader);
-            let order = depth::back_to_front(&mesh, scene.view.horizontal());
-            let ordered: Vec<Region> = order.iter().map(|&t| regions[t]).collect();
-            raster::draw_flat_regions(&mut pixmap, &ordered, &colours, &shader);
-        }
-        ShadingMode::Gouraud => {
-            let vertex_colours = raster::gouraud_colours(&mesh, &vertex_normals, &shader);
-            let program = GouraudProgram {
-                vertex_colours: &vertex_colours,
-                shader: &shader,
-            };
-            depth::draw_depth(&mut pixmap, &regions, &depths, &program);
-        }
-        ShadingMode::Phong => {
-            let program = ObliquePhong {
-                mesh: &mesh,
-                vertex_normals: &vertex_normals,
-                shader: &shader,
-            };
-            depth::draw_depth(&mut pixmap, &regions, &depths, &program);
-        }
-        ShadingMode::Analytic => {
-            let terrain = terrain_of(scene)?;
-            let program = ExactTerrain {
-                seen: SeenPoint { mesh: &mesh },
-                terrain: &terrain,
-                shader: &shader,
-            };
-            depth::draw_depth(&mut pixmap, &regions, &depths, &program);
-        }
+impl ObliqueRaster {
+    /// Projects `mesh` (the world mesh) into the scene's view.
+    pub(crate) fn new(scene: &Scene, mesh: &Mesh) -> Result<Self, Error> {
+        let (regions, depths) = view_regions(scene, mesh)?;
+        Ok(ObliqueRaster { regions, depths })
     }
-    let mask = depth::union_mask(camera, &regions)?;
-    depth::fill_fringe(&mut pixmap, &mask);
-    raster::composite(&mut pixmap, &mask, scene.background);
-    times.shade = start.elapsed();
-    let mesh = (scene.shading != ShadingMode::Analytic).then_some(ShadedMesh {
-        mesh,
-        face_normals,
-        vertex_normals,
-    });
-    Ok(Frame {
-        pixmap,
-        mesh,
-        times,
-    })
+
+    /// Flat: the triangles in an exact back-to-front order, filled over one another.
+    pub(crate) fn draw_flat(
+        &self,
+        pixmap: &mut tiny_skia::Pixmap,
+        scene: &Scene,
+        mesh: &Mesh,
+        colours: &[Vec3],
+        shader: &Shader,
+    ) {
+        let order = depth::back_to_front(mesh, scene.view.horizontal());
+        let ordered: Vec<Region> = order.iter().map(|&t| self.regions[t]).collect();
+        raster::draw_flat_regions(pixmap, &ordered, colours, shader);
+    }
+
+    /// Gouraud: vertex colours interpolated through the depth buffer.
+    pub(crate) fn draw_gouraud(
+        &self,
+        pixmap: &mut tiny_skia::Pixmap,
+        vertex_colours: &[Vec3],
+        shader: &Shader,
+    ) {
+        let program = GouraudProgram {
+            vertex_colours,
+            shader,
+        };
+        depth::draw_depth(pixmap, &self.regions, &self.depths, &program);
+    }
+
+    /// Phong: world normals and points interpolated through the depth buffer.
+    pub(crate) fn draw_phong(
+        &self,
+        pixmap: &mut tiny_skia::Pixmap,
+        mesh: &Mesh,
+        vertex_normals: &[Vec3],
+        shader: &Shader,
+    ) {
+        let program = ObliquePhong {
+            mesh,
+            vertex_normals,
+            shader,
+        };
+        depth::draw_depth(pixmap, &self.regions, &self.depths, &program);
+    }
+
+    /// Analytic: the exact height and normal where the dense mesh's depth test looks.
+    pub(crate) fn draw_analytic(
+        &self,
+        pixmap: &mut tiny_skia::Pixmap,
+        scene: &Scene,
+        mesh: &Mesh,
+        shader: &Shader,
+    ) -> Result<(), Error> {
+        let terrain = terrain_of(scene)?;
+        let program = ExactTerrain {
+            seen: SeenPoint { mesh },
+            terrain: &terrain,
+            shader,
+        };
+        depth::draw_depth(pixmap, &self.regions, &self.depths, &program);
+        Ok(())
+    }
+
+    /// The union of the projected triangles, after giving its fringe pixels a drawn neighbour's
+    /// colour.
+    pub(crate) fn outline(
+        &self,
+        pixmap: &mut tiny_skia::Pixmap,
+        camera: crate::Camera,
+    ) -> Result<tiny_skia::Mask, Error> {
+        let mask = depth::union_mask(camera, &self.regions)?;
+        depth::fill_fringe(pixmap, &mask);
+        Ok(mask)
+    }
 }
 
 /// Whether a scene is drawn by the oblique view (a terrain seen other than straight down).
