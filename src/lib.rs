@@ -160,13 +160,14 @@ pub(crate) fn render_frame_in(scene: &Scene, view: ViewKind) -> Result<Frame, Er
     raster::composite(&mut pixmap, &mask, scene.background);
     times.shade = start.elapsed();
     // The analytic mode keeps no mesh (the oblique one drew through a dense depth mesh).
-    let mesh = meshed
-        .filter(|_| scene.shading.uses_mesh())
-        .map(|(mesh, face_normals, vertex_normals)| ShadedMesh {
-            mesh,
-            face_normals,
-            vertex_normals,
-        });
+    let mesh =
+        meshed
+            .filter(|_| scene.shading.uses_mesh())
+            .map(|(mesh, face_normals, vertex_normals)| ShadedMesh {
+                mesh,
+                face_normals,
+                vertex_normals,
+            });
     Ok(Frame {
         pixmap,
         mesh,
@@ -180,6 +181,9 @@ pub(crate) enum Target {
     Map,
     /// The oblique view's regions and depths.
     Oblique(oblique::ObliqueRaster),
+    /// The top-down map's colours before rounding, one per pixel (NaN where no triangle
+    /// covers it), from the same pixel programs the map's pass runs: what `tradeoff` measures.
+    MapFloat(std::cell::RefCell<Vec<glam::Vec3>>),
 }
 
 impl Target {
@@ -191,7 +195,7 @@ impl Target {
         mesh: &Mesh,
     ) -> Result<tiny_skia::Mask, Error> {
         match self {
-            Target::Map => raster::silhouette_mask(camera, mesh),
+            Target::Map | Target::MapFloat(_) => raster::silhouette_mask(camera, mesh),
             Target::Oblique(view) => view.outline(pixmap, camera),
         }
     }
@@ -208,12 +212,16 @@ pub(crate) fn shade(
     target: &Target,
 ) -> Result<(), Error> {
     let camera = scene.camera();
+    let float = |out: &std::cell::RefCell<Vec<glam::Vec3>>, program: &dyn FloatPass| {
+        *out.borrow_mut() = program.run(camera, &raster::regions(camera, mesh));
+    };
     match (scene.shading, target) {
         (ShadingMode::Flat, _) => {
             let colours = raster::flat_colours(mesh, face_normals, shader);
             match target {
                 Target::Map => raster::draw_flat(pixmap, camera, mesh, &colours, shader),
                 Target::Oblique(view) => view.draw_flat(pixmap, scene, mesh, &colours, shader),
+                Target::MapFloat(out) => float(out, &raster::FlatProgram::new(&colours, shader)),
             }
         }
         (ShadingMode::Gouraud, _) => {
@@ -221,6 +229,13 @@ pub(crate) fn shade(
             match target {
                 Target::Map => raster::draw_gouraud(pixmap, camera, mesh, &colours, shader),
                 Target::Oblique(view) => view.draw_gouraud(pixmap, &colours, shader),
+                Target::MapFloat(out) => {
+                    let program = raster::GouraudProgram {
+                        vertex_colours: &colours,
+                        shader,
+                    };
+                    float(out, &program)
+                }
             }
         }
         (ShadingMode::Phong, Target::Map) => {
@@ -228,6 +243,22 @@ pub(crate) fn shade(
         }
         (ShadingMode::Phong, Target::Oblique(view)) => {
             view.draw_phong(pixmap, mesh, vertex_normals, shader)
+        }
+        (ShadingMode::Phong, Target::MapFloat(out)) => {
+            let program = raster::PhongProgram {
+                camera,
+                mesh,
+                vertex_normals,
+                shader,
+            };
+            float(out, &program)
+        }
+        (ShadingMode::Analytic, Target::MapFloat(_)) => {
+            return Err(Error::invalid(
+                "shading",
+                "analytic",
+                "the float pass is for the mesh modes; the analytic reference is exact",
+            ));
         }
         (ShadingMode::Analytic, Target::Map) => {
             let mask = raster::surface::outline_mask(camera, &scene.object)?;
@@ -258,4 +289,33 @@ pub fn draw_mesh(
         &Target::Map,
     )
     .expect("invariant broken: the mask has the pixmap's size");
+}
+
+/// A pixel program's float pass, object-safe so [`shade`] can hand any program over.
+trait FloatPass {
+    fn run(&self, camera: Camera, regions: &[raster::Region]) -> Vec<glam::Vec3>;
+}
+
+impl<P: raster::PixelProgram> FloatPass for P {
+    fn run(&self, camera: Camera, regions: &[raster::Region]) -> Vec<glam::Vec3> {
+        raster::shade_float(camera, regions, self)
+    }
+}
+
+/// The frame's colours before rounding (unclamped, NaN outside the mesh), one per pixel, by the
+/// same dispatch and pixel programs as the top-down map's render: for measuring.
+pub fn float_colours(scene: &Scene, mesh: &ShadedMesh) -> Result<Vec<glam::Vec3>, Error> {
+    let target = Target::MapFloat(Default::default());
+    let mut unused = raster::new_pixmap(Camera { size: 1 })?;
+    shade(
+        &mut unused,
+        scene,
+        &Shader::new(scene),
+        (&mesh.mesh, &mesh.face_normals, &mesh.vertex_normals),
+        &target,
+    )?;
+    match target {
+        Target::MapFloat(out) => Ok(out.into_inner()),
+        _ => unreachable!("the target is the float pass"),
+    }
 }

@@ -17,7 +17,6 @@ use glam::Vec3;
 use crate::measure::{self, error_stats};
 use crate::object;
 use crate::output::{PngCompression, encode_png};
-use crate::raster::{self, FlatProgram, GouraudProgram, PhongProgram};
 use crate::shading::lights::sum_terms;
 use crate::shading::scene_lights::effective_lights;
 use crate::shading::{Shader, linear_to_srgb, srgb_to_linear};
@@ -182,42 +181,18 @@ fn output_value(shader: &Shader, colour: Vec3) -> Vec3 {
     }
 }
 
-/// The frame's colours before rounding, one per pixel, from the same programs the render ran.
-fn float_colours(scene: &Scene, frame: &Frame) -> Vec<Vec3> {
-    let (camera, shader) = (scene.camera(), Shader::new(scene));
+/// The frame's colours before rounding, one per pixel, through the render's own dispatch and
+/// pixel programs ([`crate::float_colours`]), then written as the image is (tone, sRGB).
+fn float_colours(scene: &Scene, frame: &Frame) -> Result<Vec<Vec3>, Error> {
+    let shader = Shader::new(scene);
     let shaded = frame
         .mesh
         .as_ref()
         .expect("invariant broken: mesh modes keep their mesh");
-    let (mesh, normals) = (&shaded.mesh, &shaded.vertex_normals);
-    let regions = raster::regions(camera, mesh);
-    let colours = match scene.shading {
-        ShadingMode::Flat => {
-            let colours = raster::flat_colours(mesh, &shaded.face_normals, &shader);
-            raster::shade_float(camera, &regions, &FlatProgram::new(&colours, &shader))
-        }
-        ShadingMode::Gouraud => {
-            let vertex_colours = raster::gouraud_colours(mesh, normals, &shader);
-            let program = GouraudProgram {
-                vertex_colours: &vertex_colours,
-                shader: &shader,
-            };
-            raster::shade_float(camera, &regions, &program)
-        }
-        _ => {
-            let program = PhongProgram {
-                camera,
-                mesh,
-                vertex_normals: normals,
-                shader: &shader,
-            };
-            raster::shade_float(camera, &regions, &program)
-        }
-    };
-    colours
+    Ok(crate::float_colours(scene, shaded)?
         .into_iter()
         .map(|c| output_value(&shader, c))
-        .collect()
+        .collect())
 }
 
 /// RMSE in levels between two float images over the pixels `keep` selects (uncovered pixels,
@@ -265,7 +240,7 @@ pub fn measure(
             let highlight = error_stats(&frame.pixmap, &reference.image, |i, j| {
                 inside(i, j) && reference.highlight[j as usize * size + i as usize]
             });
-            let colours = float_colours(&scene, &frame);
+            let colours = float_colours(&scene, &frame)?;
             let mesh = &frame
                 .mesh
                 .as_ref()
