@@ -11,7 +11,7 @@ use phong_figures::shading::sun;
 use phong_figures::transform::NormalTransform;
 use phong_figures::{Background, Error, Scene, ShadingMode};
 
-use super::figure_args::{LayoutArgs, Normals as OverlayNormals, OverlayArgs, RunArgs};
+use super::figure_args::{FigureArgs, LayoutArgs, Normals as OverlayNormals, OverlayArgs, RunArgs};
 use super::scene_args::{Normals, Png, SceneArgs, Shading, Specular, Tone, object_of};
 use super::scene_file::{Loaded, OneOrMany, SceneFile, TripleOr, narrow3};
 
@@ -89,6 +89,21 @@ pub struct Flags<'a> {
     pub run: &'a RunArgs,
     pub sweep: Option<&'a str>,
     pub matches: &'a ArgMatches,
+}
+
+impl FigureArgs {
+    /// These flags as the input of [`Config::build`] (here, not beside the flags, so the flags
+    /// do not import the merge that reads them).
+    pub fn flags<'a>(&'a self, sweep: Option<&'a str>, matches: &'a ArgMatches) -> Flags<'a> {
+        Flags {
+            scene: &self.scene,
+            overlays: &self.overlays,
+            layout: Some(&self.layout),
+            run: &self.run,
+            sweep,
+            matches,
+        }
+    }
 }
 
 /// Parses `PARAM=VALUES` (`ambient=0..1:5`).

@@ -2,11 +2,10 @@
 
 use std::path::PathBuf;
 
-use clap::{ArgMatches, Args, ValueEnum};
+use clap::{Args, ValueEnum};
 use phong_figures::figure::NormalKind;
 
 use super::SceneArgs;
-use super::config::Flags;
 
 /// `--wireframe`, `--normals`, `--light-arrow`: drawn over every panel.
 #[derive(Args, Debug, Clone, Default)]
@@ -84,18 +83,4 @@ pub struct FigureArgs {
     /// The scene file.
     #[command(flatten)]
     pub run: RunArgs,
-}
-
-impl FigureArgs {
-    /// These flags as the input of [`Config::build`](super::config::Config::build).
-    pub fn flags<'a>(&'a self, sweep: Option<&'a str>, matches: &'a ArgMatches) -> Flags<'a> {
-        Flags {
-            scene: &self.scene,
-            overlays: &self.overlays,
-            layout: Some(&self.layout),
-            run: &self.run,
-            sweep,
-            matches,
-        }
-    }
 }
