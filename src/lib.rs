@@ -48,9 +48,12 @@ pub mod tradeoff;
 pub mod transform;
 pub mod triangulate;
 
-use std::time::{Duration, Instant};
+use std::time::Instant;
+
+mod frame;
 
 pub use error::Error;
+pub use frame::{Frame, ShadedMesh, StageTimes};
 pub use scene::{Background, Camera, DirectionalLight, Material, Scene, ShadingMode};
 pub use shading::Shader;
 pub use tiny_skia;
@@ -61,45 +64,11 @@ pub fn render(scene: &Scene) -> Result<tiny_skia::Pixmap, Error> {
     render_frame(scene).map(|frame| frame.pixmap)
 }
 
-/// How long each stage of one render took.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct StageTimes {
-    /// Sampling the visible hemisphere and triangulating it with spade.
-    pub triangulate: Duration,
-    /// Face and averaged vertex normals.
-    pub normals: Duration,
-    /// Lighting, rasterising and compositing over the background.
-    pub shade: Duration,
-}
-
-/// The mesh a frame was drawn from, with its normals, for overlays and measurements.
-#[derive(Clone, Debug, Default)]
-pub struct ShadedMesh {
-    /// The triangles.
-    pub mesh: Mesh,
-    /// One unit normal per triangle.
-    pub face_normals: Vec<glam::Vec3>,
-    /// One averaged unit normal per vertex (empty for flat shading, which does not need them).
-    pub vertex_normals: Vec<glam::Vec3>,
-}
-
-/// One rendered panel: its pixels, the mesh behind them (none for the analytic mode) and how
-/// long each stage took.
-#[derive(Clone, Debug)]
-pub struct Frame {
-    /// The image, premultiplied RGBA.
-    pub pixmap: tiny_skia::Pixmap,
-    /// The mesh and normals the image was shaded from; `None` in analytic mode.
-    pub mesh: Option<ShadedMesh>,
-    /// Stage timings of this render.
-    pub times: StageTimes,
-}
-
 /// [`render`], keeping the mesh and the stage timings.
 ///
 /// The one pipeline of every frame, for the top-down map (sphere, ellipsoid, terrain from
 /// straight above) and the oblique terrain view alike: validate, mesh and normals, then the
-/// shading mode ([`shade`], the one place that dispatches on it) drawn by the view's rasteriser,
+/// shading mode (`shade`, the one place that dispatches on it) drawn by the view's rasteriser,
 /// then the outline composited over the background.
 pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
     let view = if oblique::is_oblique(scene) {

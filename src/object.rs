@@ -158,7 +158,7 @@ pub fn world_mesh(scene: &Scene, model: Mesh, flat: bool) -> (Mesh, Vec<Vec3>, V
 pub fn timed_world_mesh(
     scene: &Scene,
     shader: &Shader,
-    times: &mut crate::StageTimes,
+    times: &mut crate::frame::StageTimes,
 ) -> Result<(Mesh, Vec<Vec3>, Vec<Vec3>), Error> {
     let start = std::time::Instant::now();
     let mesh = model_mesh(scene, shader)?;
@@ -172,10 +172,10 @@ pub fn timed_world_mesh(
 /// The scene's mesh in world space with its face normals and (unless `flat`) averaged vertex
 /// normals: what the mesh-based modes draw, for the outputs that need the mesh without a frame
 /// (SVG polygons, overlays on an analytic panel).
-pub fn shaded_mesh(scene: &Scene, flat: bool) -> Result<crate::ShadedMesh, Error> {
+pub fn shaded_mesh(scene: &Scene, flat: bool) -> Result<crate::frame::ShadedMesh, Error> {
     let model = model_mesh(scene, &Shader::new(scene))?;
     let (mesh, face_normals, vertex_normals) = world_mesh(scene, model, flat);
-    Ok(crate::ShadedMesh {
+    Ok(crate::frame::ShadedMesh {
         mesh,
         face_normals,
         vertex_normals,

@@ -22,12 +22,13 @@ use std::time::Instant;
 
 use glam::{DVec2, Vec3};
 
+use crate::frame::{Frame, StageTimes};
 use crate::geometry::terrain::{self, Terrain};
 use crate::geometry::view::ViewTransform;
 use crate::raster::per_pixel::Planes;
 use crate::raster::{self, GouraudProgram, PixelProgram, Region, depth};
 use crate::triangulate::{self, Mesh};
-use crate::{Error, Frame, Scene, Shader, ShadingMode, StageTimes, object};
+use crate::{Error, Scene, Shader, ShadingMode, object};
 
 /// The fewest vertices of the analytic mode's dense depth mesh.
 pub const MIN_ANALYTIC_VERTICES: u32 = 4096;

@@ -11,7 +11,7 @@ use tiny_skia::{
     Color, FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, Stroke, Transform,
 };
 
-use crate::ShadedMesh;
+use crate::frame::ShadedMesh;
 use crate::normals;
 use crate::scene::{Camera, Scene};
 use crate::triangulate::Mesh;

@@ -14,13 +14,14 @@ use std::time::{Duration, Instant};
 
 use glam::Vec3;
 
+use crate::frame::Frame;
 use crate::measure::{self, error_stats};
 use crate::object;
 use crate::output::{PngCompression, encode_png};
 use crate::shading::lights::sum_terms;
 use crate::shading::scene_lights::effective_lights;
 use crate::shading::{Shader, linear_to_srgb, srgb_to_linear};
-use crate::{Error, Frame, Scene, ShadingMode, render_frame};
+use crate::{Error, Scene, ShadingMode, render_frame};
 
 /// The modes a trade-off compares (analytic is the reference).
 pub const MODES: [ShadingMode; 3] = [ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong];
