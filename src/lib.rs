@@ -79,6 +79,13 @@ pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
     render_frame_in(scene, view)
 }
 
+/// Renders the terrain in the oblique view whatever the elevation (at 90° it is the map drawn
+/// through the depth buffer): [`render_frame`]'s pipeline with that view forced, for comparing
+/// the two views.
+pub fn render_oblique_frame(scene: &Scene) -> Result<Frame, Error> {
+    render_frame_in(scene, ViewKind::Oblique)
+}
+
 /// How a frame's triangles reach the pixels.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum ViewKind {

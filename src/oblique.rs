@@ -22,7 +22,7 @@ use std::time::Instant;
 
 use glam::{DVec2, Vec3};
 
-use crate::frame::{Frame, StageTimes};
+use crate::frame::StageTimes;
 use crate::geometry::terrain::{self, Terrain};
 use crate::geometry::view::ViewTransform;
 use crate::raster::per_pixel::Planes;
@@ -176,12 +176,6 @@ pub fn seen_points(scene: &Scene) -> Result<Vec<Option<Vec3>>, Error> {
         .into_iter()
         .map(|p| p.is_finite().then_some(p))
         .collect())
-}
-
-/// Renders the terrain in the scene's oblique view, whatever the elevation (at 90° it is the
-/// map drawn through the depth buffer): [`crate::render_frame`]'s pipeline with this view forced.
-pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
-    crate::render_frame_in(scene, crate::ViewKind::Oblique)
 }
 
 /// The oblique view's rasteriser: the mesh's triangles in view space (regions) and their depths.

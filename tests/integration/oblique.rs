@@ -279,7 +279,7 @@ fn elevation_90_is_the_top_down_map() {
         };
         assert_eq!(render(&map).unwrap().data(), render(&spun).unwrap().data());
         // The oblique path itself, forced at elevation 90, draws the same interior pixels.
-        let forced = oblique::render_frame(&map).unwrap().pixmap;
+        let forced = phong_figures::render_oblique_frame(&map).unwrap().pixmap;
         let top = render(&map).unwrap();
         let (mut same, mut total) = (0, 0);
         for j in 20..140 {
