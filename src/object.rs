@@ -194,7 +194,7 @@ pub fn world_mesh(scene: &Scene, model: Mesh, flat: bool) -> (Mesh, Vec<Vec3>, V
 pub fn timed_world_mesh(
     scene: &Scene,
     shader: &Shader,
-    times: &mut crate::StageTimes,
+    times: &mut crate::frame::StageTimes,
 ) -> Result<(Mesh, Vec<Vec3>, Vec<Vec3>), Error> {
     let start = std::time::Instant::now();
     let mesh = model_mesh(scene, shader)?;
@@ -211,7 +211,7 @@ pub fn timed_world_mesh(
 ///
 /// For the cube and the cylinder it is the triangles their camera sees, in view space (see
 /// [`crate::solid`]).
-pub fn shaded_mesh(scene: &Scene, flat: bool) -> Result<crate::ShadedMesh, Error> {
+pub fn shaded_mesh(scene: &Scene, flat: bool) -> Result<crate::frame::ShadedMesh, Error> {
     let model = model_mesh(scene, &Shader::new(scene))?;
     // A solid's vertex normals are the closed mesh's, so they are computed before culling.
     let world = world_mesh(scene, model, flat && scene.object.solid().is_none());
@@ -224,7 +224,7 @@ pub fn shaded_mesh(scene: &Scene, flat: bool) -> Result<crate::ShadedMesh, Error
         }
         None => world,
     };
-    Ok(crate::ShadedMesh {
+    Ok(crate::frame::ShadedMesh {
         mesh,
         face_normals,
         vertex_normals,
