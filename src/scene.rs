@@ -380,7 +380,9 @@ impl Scene {
                 return Err(Error::invalid(
                     name,
                     value,
-                    format!("{what} is an oblique view, which is for --object terrain, cube or cylinder"),
+                    format!(
+                        "{what} is an oblique view, which is for --object terrain, cube or cylinder"
+                    ),
                 ));
             }
             if let Some(v) = self.viewer {
