@@ -40,6 +40,7 @@ pub mod normals;
 pub mod object;
 pub mod oblique;
 pub mod output;
+pub mod pdf;
 pub mod raster;
 pub mod scene;
 pub mod shading;

@@ -1,4 +1,5 @@
-//! PNG encoding (8-bit RGBA with the resolution in a pHYs chunk) and atomic file writes.
+//! Output formats (chosen by the file's extension), PNG encoding (8-bit RGBA with the resolution
+//! in a pHYs chunk) and atomic file writes.
 
 use std::io::Write;
 use std::path::Path;
@@ -82,6 +83,194 @@ pub fn encode_png_with(
     Ok(bytes)
 }
 
+/// A file format a figure can be written in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Format {
+    /// 8-bit RGBA PNG, the resolution in its pHYs chunk.
+    Png,
+    /// SVG: vector shapes, per-pixel panels as embedded PNG rasters.
+    Svg,
+    /// PDF of the figure's physical size: the SVG's shapes as PDF paths.
+    Pdf,
+    /// Animated GIF (a sweep, one frame per value).
+    Gif,
+    /// Animated PNG (a sweep, one frame per value, lossless).
+    Apng,
+}
+
+impl Format {
+    /// Every format, in the order error messages list them.
+    pub const ALL: [Format; 5] = [
+        Format::Png,
+        Format::Svg,
+        Format::Pdf,
+        Format::Gif,
+        Format::Apng,
+    ];
+
+    /// The extension and `--format` name: `png`, `svg`, `pdf`, `gif`, `apng`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Format::Png => "png",
+            Format::Svg => "svg",
+            Format::Pdf => "pdf",
+            Format::Gif => "gif",
+            Format::Apng => "apng",
+        }
+    }
+
+    /// The format called `name` (any case), if any.
+    pub fn from_name(name: &str) -> Option<Format> {
+        Format::ALL
+            .into_iter()
+            .find(|f| f.name().eq_ignore_ascii_case(name))
+    }
+
+    /// Whether the format holds a sequence of frames.
+    pub fn is_animation(self) -> bool {
+        matches!(self, Format::Gif | Format::Apng)
+    }
+
+    /// The names of `formats` as a list for messages: `.png, .svg or .pdf`.
+    pub fn list(formats: &[Format]) -> String {
+        let names: Vec<String> = formats.iter().map(|f| format!(".{}", f.name())).collect();
+        match names.split_last() {
+            Some((last, [])) => last.clone(),
+            Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+            None => String::new(),
+        }
+    }
+
+    /// The format to write `path` in: `given` (`--format`) if any, else the one its extension
+    /// names. Refused, naming `--output` (or `flag`), unless the result is one of `allowed`:
+    /// bytes of one format are never written under another format's name.
+    pub fn for_path(
+        flag: &'static str,
+        path: &Path,
+        given: Option<Format>,
+        allowed: &[Format],
+    ) -> Result<Format, Error> {
+        let by_extension = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .and_then(Format::from_name);
+        let list = Format::list(allowed);
+        match given.or(by_extension) {
+            Some(format) if allowed.contains(&format) => Ok(format),
+            Some(format) if format.is_animation() => Err(Error::invalid(
+                flag,
+                path.display(),
+                format!(
+                    "a still figure cannot be written as .{} (animations are made by sweep); use {list}",
+                    format.name()
+                ),
+            )),
+            Some(format) => Err(Error::invalid(
+                flag,
+                path.display(),
+                format!(
+                    "this figure cannot be written as .{}; use {list}",
+                    format.name()
+                ),
+            )),
+            None => Err(Error::invalid(
+                flag,
+                path.display(),
+                format!("the extension names the format: {list} (or give --format)"),
+            )),
+        }
+    }
+}
+
+/// The still formats every figure writes.
+pub const STILL: [Format; 3] = [Format::Png, Format::Svg, Format::Pdf];
+
+/// The straight-alpha RGBA bytes of a pixmap (tiny-skia stores premultiplied).
+pub fn straight_rgba(pixmap: &Pixmap) -> Vec<u8> {
+    let mut rgba = Vec::with_capacity(pixmap.data().len());
+    for p in pixmap.pixels() {
+        let c = p.demultiply();
+        rgba.extend_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
+    }
+    rgba
+}
+
+/// Checks that an animation has frames, all of one size; returns that size.
+fn frame_size(frames: &[Pixmap], fps: u16) -> Result<(u32, u32), Error> {
+    let first = frames
+        .first()
+        .ok_or_else(|| Error::Encode("an animation needs at least one frame".into()))?;
+    let size = (first.width(), first.height());
+    if frames.iter().any(|f| (f.width(), f.height()) != size) {
+        return Err(Error::Encode("animation frames differ in size".into()));
+    }
+    if fps == 0 {
+        return Err(Error::invalid("fps", 0, "must be at least 1"));
+    }
+    Ok(size)
+}
+
+/// The GIF encoder's NeuQuant speed (1 best … 30 fastest); 10 is the `gif` crate's own choice.
+pub const GIF_SPEED: i32 = 10;
+
+/// Encodes frames as a looping animated GIF at `fps` frames per second.
+///
+/// Each frame gets its own 256-colour palette, chosen by NeuQuant from that frame's own pixels
+/// (the `image` crate's encoder), so a smooth highlight keeps its gradations. GIF counts delays
+/// in hundredths of a second: 8 fps is 12 cs a frame (8.3 fps). Fully transparent pixels stay
+/// transparent; GIF has no partial transparency.
+pub fn encode_gif(frames: &[Pixmap], fps: u16) -> Result<Vec<u8>, Error> {
+    use image::codecs::gif::{GifEncoder, Repeat};
+    let (width, height) = frame_size(frames, fps)?;
+    let error = |e: image::ImageError| Error::Encode(format!("GIF: {e}"));
+    let mut bytes = Vec::new();
+    {
+        let mut encoder = GifEncoder::new_with_speed(&mut bytes, GIF_SPEED);
+        encoder.set_repeat(Repeat::Infinite).map_err(error)?;
+        for frame in frames {
+            let rgba = image::RgbaImage::from_raw(width, height, straight_rgba(frame))
+                .ok_or_else(|| Error::Encode("GIF: frame buffer size".into()))?;
+            let delay = image::Delay::from_numer_denom_ms(1000, u32::from(fps));
+            encoder
+                .encode_frame(image::Frame::from_parts(rgba, 0, 0, delay))
+                .map_err(error)?;
+        }
+    }
+    Ok(bytes)
+}
+
+/// Encodes frames as a looping animated PNG at `fps` frames per second, `dpi` in its pHYs chunk.
+/// Frames are lossless: each decodes to the pixels [`encode_png`] would write for it.
+pub fn encode_apng(frames: &[Pixmap], dpi: f32, fps: u16) -> Result<Vec<u8>, Error> {
+    let (width, height) = frame_size(frames, fps)?;
+    let encode_error = |e: png::EncodingError| Error::Encode(format!("APNG: {e}"));
+    let mut bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut bytes, width, height);
+    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_deflate_compression(png::DeflateCompression::Level(3));
+    encoder.set_filter(png::Filter::Adaptive);
+    let per_metre = (dpi as f64 / 0.0254).round() as u32;
+    encoder.set_pixel_dims(Some(png::PixelDimensions {
+        xppu: per_metre,
+        yppu: per_metre,
+        unit: png::Unit::Meter,
+    }));
+    // 0 plays: loop forever.
+    encoder
+        .set_animated(frames.len() as u32, 0)
+        .map_err(encode_error)?;
+    encoder.set_frame_delay(1, fps).map_err(encode_error)?;
+    let mut writer = encoder.write_header().map_err(encode_error)?;
+    for frame in frames {
+        writer
+            .write_image_data(&straight_rgba(frame))
+            .map_err(encode_error)?;
+    }
+    writer.finish().map_err(encode_error)?;
+    Ok(bytes)
+}
+
 /// Checks, before any rendering, that `path` can be written: its directory exists.
 pub fn check_writable(path: &Path) -> Result<(), Error> {
     let dir = parent_dir(path);
@@ -148,6 +337,26 @@ fn parent_dir(path: &Path) -> &Path {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn formats_follow_the_extension_unless_given() {
+        let p = |s: &str| Path::new(s).to_path_buf();
+        let all = Format::ALL;
+        assert_eq!(
+            Format::for_path("output", &p("a.PDF"), None, &all).unwrap(),
+            Format::Pdf
+        );
+        assert_eq!(
+            Format::for_path("output", &p("a.jpg"), Some(Format::Svg), &all).unwrap(),
+            Format::Svg
+        );
+        for bad in ["a.jpg", "a", "a.png.bak", "a.gif"] {
+            let err = Format::for_path("output", &p(bad), None, &STILL).unwrap_err();
+            let text = err.to_string();
+            assert!(text.contains("--output") && text.contains(bad), "{text}");
+            assert!(text.contains(".png, .svg or .pdf"), "{text}");
+        }
+    }
 
     #[test]
     fn png_records_the_dpi_and_round_trips() {

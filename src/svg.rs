@@ -1,5 +1,5 @@
-//! SVG output: diagrams and flat-shaded renders as vector shapes, per-pixel renders as an
-//! embedded PNG.
+//! SVG output: any [`Drawing`] (a diagram, or a figure laid out by [`crate::figure::vector`]) as
+//! vector shapes, per-pixel panels as embedded PNGs.
 //!
 //! Text is written as glyph outline paths (from [`crate::figure::text`], the same outlines the
 //! PNG fills), not as `<text>` elements: an SVG with `<text font-family="DejaVu Sans">` looks
@@ -8,11 +8,7 @@
 //! onto them). Outlines are self-contained; each carries the string in an `aria-label`.
 //!
 //! The SVG's coordinates are the PNG's pixels (`viewBox`), and its `width` and `height` are the
-//! PNG's physical size (pixels ÷ dpi, in inches), so both print at the same size.
-//!
-//! Flat-shaded triangles are filled polygons clipped to the silhouette. Each is also stroked
-//! 0.5 px wide in its own colour: anti-aliasing renderers otherwise let the background show
-//! through every shared edge (each of two half-covered edge pixels blends with what is behind).
+//! PNG's physical size in millimetres (pixels ÷ dpi × 25.4), so both print at the same size.
 
 use std::fmt::Write;
 
@@ -21,8 +17,9 @@ use glam::Vec2;
 use tiny_skia::{Path, PathSegment};
 
 use crate::diagram::{Drawing, Item, Rgba, Shape};
-use crate::scene::{Background, Scene, ShadingMode};
-use crate::{Error, Shader, output};
+use crate::figure::{Figure, Overlays, vector};
+use crate::scene::{Background, Scene};
+use crate::{Error, output};
 
 /// A number as SVG text: at most three decimals, without trailing zeros.
 fn num(v: f32) -> String {
@@ -46,19 +43,21 @@ fn escape(text: &str) -> String {
         .replace('"', "&quot;")
 }
 
+/// A length in millimetres for `width`/`height`: five decimals, so the size a renderer derives
+/// from it scales the view by 1 ± 10⁻⁶.
+pub fn millimetres(px: u32, dpi: f32) -> String {
+    let text = format!("{:.5}", px as f64 / dpi as f64 * 25.4);
+    text.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
 /// The opening `<svg>` tag and, for an opaque background, a rectangle filling the view.
 fn header(width: u32, height: u32, dpi: f32, background: Background) -> String {
-    // Six decimals, so the size a renderer derives from it scales the view by 1 ± 10⁻⁶.
-    let inches = |px: u32| {
-        let text = format!("{:.6}", px as f64 / dpi as f64);
-        text.trim_end_matches('0').trim_end_matches('.').to_string()
-    };
     let mut out = format!(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" \
-         xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"{}in\" height=\"{}in\" \
+         xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"{}mm\" height=\"{}mm\" \
          viewBox=\"0 0 {width} {height}\">\n",
-        inches(width),
-        inches(height)
+        millimetres(width, dpi),
+        millimetres(height, dpi)
     );
     if let Some(rgb) = background.rgb8() {
         let fill = hex(rgb);
@@ -105,6 +104,9 @@ fn style(item: &Item) -> String {
             " stroke-width=\"{}\" stroke-linejoin=\"round\"",
             num(s.width)
         );
+        if matches!(item.shape, Shape::Path(_)) {
+            out += " stroke-linecap=\"round\"";
+        }
         if let Some([on, off]) = s.dash {
             let _ = write!(out, " stroke-dasharray=\"{} {}\"", num(on), num(off));
         }
@@ -112,11 +114,26 @@ fn style(item: &Item) -> String {
     out
 }
 
-/// One item as an SVG element.
-fn element(item: &Item) -> Result<String, Error> {
+/// One item as SVG elements, appended to `out`; `clips` counts the clip paths written so far
+/// (their ids).
+fn element(out: &mut String, item: &Item, clips: &mut usize) -> Result<(), Error> {
+    if let Shape::Clip { clip, items } = &item.shape {
+        *clips += 1;
+        let id = format!("clip{clips}");
+        let _ = writeln!(
+            out,
+            "<clipPath id=\"{id}\"><path d=\"{}\"/></clipPath><g clip-path=\"url(#{id})\">",
+            path_data(clip)
+        );
+        for item in items {
+            element(out, item, clips)?;
+        }
+        out.push_str("</g>\n");
+        return Ok(());
+    }
     let style = style(item);
     let point = |v: Vec2| format!("{} {}", num(v.x), num(v.y));
-    Ok(match &item.shape {
+    let text = match &item.shape {
         Shape::Polyline { points, closed } => {
             let tag = if *closed { "polygon" } else { "polyline" };
             let list: Vec<String> = points.iter().map(|&v| point(v)).collect();
@@ -146,8 +163,13 @@ fn element(item: &Item) -> Result<String, Error> {
             escape(text),
             path_data(outline)
         ),
+        Shape::Path(path) => format!("<path d=\"{}\"{style}/>", path_data(path)),
         Shape::Image { pixmap, origin } => image(pixmap, *origin)?,
-    })
+        Shape::Clip { .. } => unreachable!("handled above"),
+    };
+    out.push_str(&text);
+    out.push('\n');
+    Ok(())
 }
 
 /// An `<image>` holding `pixmap` as a base64 PNG, one image pixel per SVG unit.
@@ -163,7 +185,7 @@ fn image(pixmap: &tiny_skia::Pixmap, origin: Vec2) -> Result<String, Error> {
     ))
 }
 
-/// A diagram as an SVG document.
+/// A drawing (a diagram, or a figure's shapes) as an SVG document.
 pub fn drawing(drawing: &Drawing) -> Result<String, Error> {
     let mut out = header(
         drawing.width,
@@ -171,65 +193,28 @@ pub fn drawing(drawing: &Drawing) -> Result<String, Error> {
         drawing.dpi,
         drawing.background,
     );
+    let mut clips = 0;
     for item in &drawing.items {
-        out += &element(item)?;
-        out.push('\n');
+        element(&mut out, item, &mut clips)?;
     }
     out += "</svg>\n";
     Ok(out)
 }
 
-/// A rendered scene as an SVG document: flat shading as one polygon per triangle clipped to the
-/// silhouette, the per-pixel modes as their PNG raster embedded in an `<image>`.
+/// A figure as an SVG document, laid out as its PNG.
+pub fn figure(figure: &Figure) -> Result<String, Error> {
+    drawing(&vector::figure(figure)?)
+}
+
+/// One scene with its overlays as an SVG document of the scene's size: flat shading as one
+/// polygon per triangle clipped to the silhouette, the per-pixel modes as their PNG raster.
+pub fn render_with(scene: &Scene, overlays: Overlays) -> Result<String, Error> {
+    drawing(&vector::render(scene, overlays)?)
+}
+
+/// [`render_with`] without overlays.
 pub fn render(scene: &Scene) -> Result<String, Error> {
-    scene.validate()?;
-    // Polygons only where the top-down camera's projection is the picture: flat shading, seen
-    // from above (an oblique view's hidden surfaces are the renderer's; it is embedded).
-    if scene.shading != ShadingMode::Flat || crate::oblique::is_oblique(scene) {
-        let pixmap = crate::render(scene)?;
-        let mut out = header(scene.size, scene.size, scene.dpi, Background::Transparent);
-        out += &image(&pixmap, Vec2::ZERO)?;
-        out += "\n</svg>\n";
-        return Ok(out);
-    }
-    let camera = scene.camera();
-    let shaded = crate::object::shaded_mesh(scene, true)?;
-    let mesh = &shaded.mesh;
-    let shader = Shader::new(scene);
-    let colours = crate::raster::flat_colours(mesh, &shaded.face_normals, &shader);
-    let mut out = header(scene.size, scene.size, scene.dpi, scene.background);
-    let outline: Vec<String> = mesh
-        .silhouette_loop()
-        .into_iter()
-        .map(|v| {
-            let p = camera.project(mesh.positions[v as usize]);
-            format!("{} {}", num(p.x), num(p.y))
-        })
-        .collect();
-    let _ = writeln!(
-        out,
-        "<defs><clipPath id=\"silhouette\"><polygon points=\"{}\"/></clipPath></defs>",
-        outline.join(" ")
-    );
-    out += "<g clip-path=\"url(#silhouette)\" stroke-width=\"1\" stroke-linejoin=\"round\">\n";
-    for (t, colour) in colours.iter().enumerate() {
-        let corners = mesh.corners(t);
-        let colour = hex(shader.encode(*colour));
-        let points: Vec<String> = corners
-            .iter()
-            .map(|&c| {
-                let p = camera.project(c);
-                format!("{} {}", num(p.x), num(p.y))
-            })
-            .collect();
-        let points = points.join(" ");
-        let _ = writeln!(
-            out,
-            "<polygon points=\"{points}\" fill=\"{colour}\" stroke=\"{colour}\"/>"
-        );
-    }
-    out += "</g>\n</svg>\n";
-    Ok(out)
+    render_with(scene, Overlays::default())
 }
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{ArgMatches, Args};
-use phong_figures::{Error, figure};
+use phong_figures::{Error, figure, output};
 
 use super::config::Config;
 use super::figure_args::FigureArgs;
@@ -15,13 +15,19 @@ pub struct CompareArgs {
     /// The scene, overlays, layout and scene file; --shading takes a list [compare's default: flat,gouraud,phong].
     #[command(flatten)]
     pub figure: FigureArgs,
-    /// The PNG file to write.
+    /// The file to write: .png, .svg or .pdf (written atomically: a failed run leaves any old
+    /// file intact).
     #[arg(short, long, default_value = "compare.png")]
     pub output: PathBuf,
+    /// The format to write, whatever the file is called: png, svg or pdf [default: the
+    /// output's extension].
+    #[arg(long, value_name = "FORMAT", value_parser = figure_run::parse_format)]
+    pub format: Option<phong_figures::output::Format>,
 }
 
 /// Plans, then renders and writes the comparison.
 pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
+    let format = figure_run::format_of(&args.output, args.format, &output::STILL)?;
     let mut config = Config::build(args.figure.flags(None, matches))?;
     // Without --shading (here or in the file), compare the three mesh-based modes.
     if !config.shading_given {
@@ -38,7 +44,7 @@ pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
         let layout = config.layout(config.shadings.len());
         figure::compare(&config.scene, &config.shadings, layout, config.overlays)
     };
-    figure_run::write_figure(&config, &plan, &args.output)
+    figure_run::write_figure(&config, &plan, &args.output, format)
 }
 
 /// `--specular-model phong,blinn` or `--normal-transform naive,correct`: one panel per value, in

@@ -1,9 +1,10 @@
-//! `phong-figures diagram KIND`: the lecture's vector diagrams, as PNG or SVG.
+//! `phong-figures diagram KIND`: the lecture's vector diagrams, as PNG, SVG or PDF.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use phong_figures::diagram::{self, Drawing, Options};
+use phong_figures::output::Format;
 use phong_figures::scene::Background;
 use phong_figures::{Error, output};
 
@@ -46,9 +47,13 @@ pub struct DiagramArgs {
     /// Resolution recorded in the PNG (pHYs) and the SVG's physical size, in dots per inch.
     #[arg(long, default_value_t = 300.0, allow_hyphen_values = true)]
     pub dpi: f32,
-    /// The file to write: PNG, or SVG if it ends in .svg.
+    /// The file to write: .png, .svg or .pdf.
     #[arg(short, long, default_value = "diagram.png")]
     pub output: PathBuf,
+    /// The format to write, whatever the file is called: png, svg or pdf [default: the
+    /// output's extension].
+    #[arg(long, value_name = "FORMAT", value_parser = super::figure_run::parse_format)]
+    pub format: Option<Format>,
 }
 
 /// `diagram KIND`.
@@ -62,12 +67,6 @@ pub enum Kind {
     Normals,
     /// Directional, point, spot and area lights.
     Lights,
-}
-
-/// Whether a path names an SVG file (by its extension, any case).
-pub fn is_svg(path: &Path) -> bool {
-    path.extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("svg"))
 }
 
 /// Builds the diagram the flags describe (validating them).
@@ -94,16 +93,19 @@ pub fn build(args: &DiagramArgs) -> Result<Drawing, Error> {
     }
 }
 
-/// Validates, draws, and writes the PNG or SVG.
+/// Validates, draws, and writes the PNG, SVG or PDF.
 pub fn run(args: &DiagramArgs) -> Result<(), Error> {
+    let format = super::figure_run::format_of(&args.output, args.format, &output::STILL)?;
     output::check_writable(&args.output)?;
     let drawing = build(args)?;
-    let bytes = if is_svg(&args.output) {
-        phong_figures::svg::drawing(&drawing)?.into_bytes()
-    } else {
-        // Line art is small and quick to encode: always the smallest file.
-        let pixmap = drawing.to_pixmap()?;
-        output::encode_png(&pixmap, drawing.dpi, output::PngCompression::Best)?
+    let bytes = match format {
+        Format::Svg => phong_figures::svg::drawing(&drawing)?.into_bytes(),
+        Format::Pdf => phong_figures::pdf::drawing(&drawing)?,
+        _ => {
+            // Line art is small and quick to encode: always the smallest file.
+            let pixmap = drawing.to_pixmap()?;
+            output::encode_png(&pixmap, drawing.dpi, output::PngCompression::Best)?
+        }
     };
     output::write_atomic(&args.output, &bytes)
 }

@@ -1,11 +1,13 @@
 //! What every figure subcommand does once its [`Figure`] is planned: print the scene, or render
-//! it (with a progress bar when stderr is a terminal) and write the PNG atomically.
+//! it (with a progress bar when stderr is a terminal) and write it atomically in the format its
+//! file name (or `--format`) asks for.
 
 use std::io::IsTerminal;
 use std::path::Path;
 
-use phong_figures::figure::{Figure, RenderOptions};
-use phong_figures::{Error, output};
+use phong_figures::figure::{Figure, RenderOptions, vector};
+use phong_figures::output::Format;
+use phong_figures::{Error, output, pdf, svg};
 use tiny_skia::Pixmap;
 
 use super::config::Config;
@@ -23,8 +25,22 @@ pub fn print_scene(config: &Config, run: &RunArgs, subcommand: &str) -> Result<b
     Ok(true)
 }
 
+/// `--format`: a format's name, whatever the file is called.
+pub fn parse_format(text: &str) -> Result<Format, String> {
+    Format::from_name(text).ok_or_else(|| {
+        let names: Vec<&str> = Format::ALL.iter().map(|f| f.name()).collect();
+        format!("'{text}' is not a format; use {}", names.join(", "))
+    })
+}
+
+/// The format `path` will be written in (`--format`, else its extension), refused naming
+/// `--output` unless one of `allowed`. Called first, before any work.
+pub fn format_of(path: &Path, given: Option<Format>, allowed: &[Format]) -> Result<Format, Error> {
+    Format::for_path("output", path, given, allowed)
+}
+
 /// Renders every panel of `figure`, with a progress bar on stderr only when it is a terminal.
-fn render_panels(figure: &Figure) -> Result<Vec<Pixmap>, Error> {
+pub fn render_panels(figure: &Figure) -> Result<Vec<Pixmap>, Error> {
     let count = figure.panels.len() as u64;
     let bar = if std::io::stderr().is_terminal() && count > 1 {
         indicatif::ProgressBar::new(count)
@@ -42,11 +58,27 @@ fn render_panels(figure: &Figure) -> Result<Vec<Pixmap>, Error> {
     panels
 }
 
-/// Renders the figure and writes it to `path`.
-pub fn write_figure(config: &Config, figure: &Figure, path: &Path) -> Result<(), Error> {
+/// Renders the figure and writes it to `path` as a PNG, SVG or PDF.
+pub fn write_figure(
+    config: &Config,
+    figure: &Figure,
+    path: &Path,
+    format: Format,
+) -> Result<(), Error> {
     check(config, figure, path)?;
-    let (_, sheet) = render(figure)?;
-    write_png(config, &sheet, path)
+    match format {
+        Format::Png => {
+            let (_, sheet) = render(figure)?;
+            write_png(config, &sheet, path)
+        }
+        Format::Svg => output::write_atomic(path, svg::figure(figure)?.as_bytes()),
+        Format::Pdf => output::write_atomic(path, &pdf::drawing(&vector::figure(figure)?)?),
+        Format::Gif | Format::Apng => Err(Error::invalid(
+            "output",
+            path.display(),
+            "a still figure is written as .png, .svg or .pdf",
+        )),
+    }
 }
 
 /// What is refused before any rendering: an invalid panel scene (pointed at the scene file where

@@ -1,10 +1,12 @@
-//! `phong-figures sweep`: one panel per value of the shininess (or another material parameter).
+//! `phong-figures sweep`: one panel per value of the shininess (or another material parameter),
+//! on one sheet or as the frames of an animation.
 
 use std::path::PathBuf;
 
 use clap::{ArgMatches, Args};
 use phong_figures::figure::{SweepParam, sweep};
-use phong_figures::{Error, figure};
+use phong_figures::output::Format;
+use phong_figures::{Error, figure, output};
 
 use super::config::Config;
 use super::figure_args::FigureArgs;
@@ -27,13 +29,33 @@ pub struct SweepArgs {
     /// Also write each panel alone into this directory, as PARAM-VALUE.png (shininess-32.png).
     #[arg(long, value_name = "DIR")]
     pub each: Option<PathBuf>,
-    /// The PNG file to write.
+    /// The file to write: .png, .svg or .pdf (one sheet of panels), or .gif or .apng (an
+    /// animation, one frame per value, looping).
     #[arg(short, long, default_value = "sweep.png")]
     pub output: PathBuf,
+    /// The format to write, whatever the file is called: png, svg, pdf, gif or apng [default:
+    /// the output's extension].
+    #[arg(long, value_name = "FORMAT", value_parser = figure_run::parse_format)]
+    pub format: Option<Format>,
+    /// Frames per second of a .gif or .apng (1 to 50).
+    #[arg(long, default_value_t = 8, value_name = "N")]
+    pub fps: u16,
 }
+
+/// The most frames per second: GIF counts delays in hundredths of a second, and browsers slow
+/// down delays under 2 cs.
+pub const MAX_FPS: u16 = 50;
 
 /// Plans, then renders and writes the sweep (and the single panels with `--each`).
 pub fn run(args: &SweepArgs, matches: &ArgMatches) -> Result<(), Error> {
+    let format = figure_run::format_of(&args.output, args.format, &Format::ALL)?;
+    if !(1..=MAX_FPS).contains(&args.fps) {
+        return Err(Error::invalid(
+            "fps",
+            args.fps,
+            format!("a whole number from 1 to {MAX_FPS}"),
+        ));
+    }
     let mut config = Config::build(args.figure.flags(args.sweep.as_deref(), matches))?;
     config.single(true, false)?;
     // --shininess on the command line beats a shininess sweep read from the scene file.
@@ -85,9 +107,59 @@ pub fn run(args: &SweepArgs, matches: &ArgMatches) -> Result<(), Error> {
         }
         None => Vec::new(),
     };
-    let (panels, sheet) = figure_run::render(&plan)?;
-    for (panel, path) in panels.iter().zip(&each) {
-        figure_run::write_png(&config, panel, path)?;
+    if format.is_animation() {
+        return animate(&config, &plan, format, args, &each);
     }
-    figure_run::write_png(&config, &sheet, &args.output)
+    if !each.is_empty() || format == Format::Png {
+        let (panels, sheet) = figure_run::render(&plan)?;
+        for (panel, path) in panels.iter().zip(&each) {
+            figure_run::write_png(&config, panel, path)?;
+        }
+        if format == Format::Png {
+            return figure_run::write_png(&config, &sheet, &args.output);
+        }
+    }
+    figure_run::write_figure(&config, &plan, &args.output, format)
+}
+
+/// The animation: frame `k` is the one-panel figure of value `k` with its caption, the same
+/// pixels as `sweep` with that one value writes as a PNG. Frames render in parallel and are
+/// encoded in order.
+fn animate(
+    config: &Config,
+    plan: &figure::Figure,
+    format: Format,
+    args: &SweepArgs,
+    each: &[PathBuf],
+) -> Result<(), Error> {
+    use rayon::prelude::*;
+    let layout = config.layout(1);
+    let frames: Vec<figure::Figure> = plan
+        .panels
+        .iter()
+        .map(|p| figure::Figure::new(vec![p.clone()], layout, plan.overlays))
+        .collect();
+    let options = figure::RenderOptions {
+        serial: true,
+        progress: None,
+    };
+    let rendered = frames
+        .par_iter()
+        .map(|f| {
+            let panels = f.render_panels(&options)?;
+            let frame = f.compose(&panels)?;
+            Ok((panels.into_iter().next(), frame))
+        })
+        .collect::<Result<Vec<_>, Error>>()?;
+    for ((panel, _), path) in rendered.iter().zip(each) {
+        if let Some(panel) = panel {
+            figure_run::write_png(config, panel, path)?;
+        }
+    }
+    let pixmaps: Vec<tiny_skia::Pixmap> = rendered.into_iter().map(|(_, f)| f).collect();
+    let bytes = match format {
+        Format::Gif => output::encode_gif(&pixmaps, args.fps)?,
+        _ => output::encode_apng(&pixmaps, config.scene.dpi, args.fps)?,
+    };
+    output::write_atomic(&args.output, &bytes)
 }

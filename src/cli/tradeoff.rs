@@ -58,6 +58,10 @@ pub fn run(args: &TradeoffArgs) -> Result<(), Error> {
     if args.repeats == 0 {
         return Err(Error::invalid("repeats", 0, "must be at least 1"));
     }
+    if let Some(path) = &args.plot {
+        // The chart is drawn as pixels: PNG only, never PNG bytes under another name.
+        output::Format::for_path("plot", path, None, &[output::Format::Png])?;
+    }
     for path in args.csv.iter().chain(&args.plot) {
         output::check_writable(path)?;
     }

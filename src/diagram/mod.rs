@@ -69,6 +69,17 @@ pub enum Shape {
         /// The outlines, in pixels.
         outline: Path,
     },
+    /// Any path (an overlay's arrow or wireframe); a stroke has round caps and joins, the
+    /// overlays' pen.
+    Path(Path),
+    /// `items` drawn only inside `clip` (non-zero winding): a flat-shaded panel's triangles
+    /// inside its silhouette, a panel's overlays inside its frame.
+    Clip {
+        /// The clipping outline.
+        clip: Path,
+        /// What is drawn inside it, back to front.
+        items: Vec<Item>,
+    },
     /// A raster image placed with its top-left corner at `origin`, one image pixel per pixel.
     Image {
         /// The image (premultiplied, as tiny-skia stores it).

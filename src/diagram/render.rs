@@ -3,7 +3,7 @@
 
 use glam::Vec2;
 use tiny_skia::{
-    FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, StrokeDash, Transform,
+    FillRule, LineCap, LineJoin, Mask, Paint, Path, PathBuilder, Pixmap, StrokeDash, Transform,
 };
 
 use super::{Item, Rgba, Shape};
@@ -48,8 +48,8 @@ pub fn shape_path(shape: &Shape) -> Option<Path> {
             end,
         } => arc_path(&mut builder, *centre, *radius, *start, *end),
         Shape::Circle { centre, radius } => builder.push_circle(centre.x, centre.y, *radius),
-        Shape::Text { outline, .. } => return Some(outline.clone()),
-        Shape::Image { .. } => return None,
+        Shape::Text { outline, .. } | Shape::Path(outline) => return Some(outline.clone()),
+        Shape::Image { .. } | Shape::Clip { .. } => return None,
     }
     builder.finish()
 }
@@ -64,7 +64,29 @@ fn paint(colour: Rgba) -> Paint<'static> {
 
 /// Fills and strokes one item into `pixmap`.
 pub fn render_item(pixmap: &mut Pixmap, item: &Item) {
+    render_masked(pixmap, item, None);
+}
+
+/// [`render_item`] drawn only where `mask` (a clip) covers.
+fn render_masked(pixmap: &mut Pixmap, item: &Item, mask: Option<&Mask>) {
     let identity = Transform::identity();
+    if let Shape::Clip { clip, items } = &item.shape {
+        let Some(mut inner) = Mask::new(pixmap.width(), pixmap.height()) else {
+            return;
+        };
+        inner.fill_path(clip, FillRule::Winding, true, identity);
+        if let Some(outer) = mask {
+            // Nested clips: only where both cover (the mask's coverage times the outer's).
+            let outer = outer.data();
+            for (a, b) in inner.data_mut().iter_mut().zip(outer) {
+                *a = ((*a as u16 * *b as u16 + 127) / 255) as u8;
+            }
+        }
+        for item in items {
+            render_masked(pixmap, item, Some(&inner));
+        }
+        return;
+    }
     if let Shape::Image {
         pixmap: image,
         origin,
@@ -72,26 +94,30 @@ pub fn render_item(pixmap: &mut Pixmap, item: &Item) {
     {
         let paint = tiny_skia::PixmapPaint::default();
         let (x, y) = (origin.x.round() as i32, origin.y.round() as i32);
-        pixmap.draw_pixmap(x, y, image.as_ref(), &paint, identity, None);
+        pixmap.draw_pixmap(x, y, image.as_ref(), &paint, identity, mask);
         return;
     }
     let Some(path) = shape_path(&item.shape) else {
         return;
     };
     if let Some(fill) = item.fill {
-        pixmap.fill_path(&path, &paint(fill), FillRule::Winding, identity, None);
+        pixmap.fill_path(&path, &paint(fill), FillRule::Winding, identity, mask);
     }
     if let Some(s) = item.stroke {
         let stroke = tiny_skia::Stroke {
             width: s.width,
-            line_cap: LineCap::Butt,
+            line_cap: if matches!(item.shape, Shape::Path(_)) {
+                LineCap::Round
+            } else {
+                LineCap::Butt
+            },
             line_join: LineJoin::Round,
             dash: s
                 .dash
                 .and_then(|[on, off]| StrokeDash::new(vec![on, off], 0.0)),
             ..tiny_skia::Stroke::default()
         };
-        pixmap.stroke_path(&path, &paint(s.colour), &stroke, identity, None);
+        pixmap.stroke_path(&path, &paint(s.colour), &stroke, identity, mask);
     }
 }
 

@@ -23,6 +23,7 @@ pub mod overlay;
 mod sheet;
 pub mod sweep;
 pub mod text;
+pub mod vector;
 
 pub use layout::{Grid, Layout, PanelSize};
 pub use overlay::{NormalKind, Overlays};

@@ -54,6 +54,53 @@ impl Overlays {
     }
 }
 
+/// What overlays draw on: a [`Pixmap`] for PNG, or a recorder of the paths for vector output
+/// (`figure::vector`), so the SVG and PDF get the same strokes and fills as the PNG, as shapes.
+/// The methods are tiny-skia's own, so drawing code reads the same for both.
+pub trait Canvas {
+    /// Fills `path`, as [`Pixmap::fill_path`].
+    fn fill_path(
+        &mut self,
+        path: &tiny_skia::Path,
+        paint: &Paint,
+        fill_rule: FillRule,
+        transform: Transform,
+        mask: Option<&tiny_skia::Mask>,
+    );
+    /// Strokes `path`, as [`Pixmap::stroke_path`].
+    fn stroke_path(
+        &mut self,
+        path: &tiny_skia::Path,
+        paint: &Paint,
+        stroke: &Stroke,
+        transform: Transform,
+        mask: Option<&tiny_skia::Mask>,
+    );
+}
+
+impl Canvas for Pixmap {
+    fn fill_path(
+        &mut self,
+        path: &tiny_skia::Path,
+        paint: &Paint,
+        fill_rule: FillRule,
+        transform: Transform,
+        mask: Option<&tiny_skia::Mask>,
+    ) {
+        Pixmap::fill_path(self, path, paint, fill_rule, transform, mask);
+    }
+    fn stroke_path(
+        &mut self,
+        path: &tiny_skia::Path,
+        paint: &Paint,
+        stroke: &Stroke,
+        transform: Transform,
+        mask: Option<&tiny_skia::Mask>,
+    ) {
+        Pixmap::stroke_path(self, path, paint, stroke, transform, mask);
+    }
+}
+
 /// The light stroke over the dark outline.
 const INK: Color = Color::WHITE;
 /// The dark outline under every stroke.
@@ -67,7 +114,12 @@ fn light_ink() -> Color {
 
 /// Draws `overlays` over a panel rendered from `scene`. `mesh` is the frame's mesh; the analytic
 /// mode has none, so its overlays show the mesh the other modes would use at `scene.vertices`.
-pub fn draw(pixmap: &mut Pixmap, scene: &Scene, mesh: Option<&ShadedMesh>, overlays: Overlays) {
+pub fn draw(
+    pixmap: &mut impl Canvas,
+    scene: &Scene,
+    mesh: Option<&ShadedMesh>,
+    overlays: Overlays,
+) {
     if !overlays.any() {
         return;
     }
@@ -102,7 +154,7 @@ fn line_width(camera: Camera) -> f32 {
 }
 
 /// Strokes `path` with the dark outline, then the light line on top.
-fn stroke_twice(pixmap: &mut Pixmap, path: &tiny_skia::Path, width: f32, ink: Color) {
+fn stroke_twice(pixmap: &mut impl Canvas, path: &tiny_skia::Path, width: f32, ink: Color) {
     let mut paint = Paint {
         anti_alias: true,
         ..Paint::default()
@@ -120,7 +172,7 @@ fn stroke_twice(pixmap: &mut Pixmap, path: &tiny_skia::Path, width: f32, ink: Co
     pixmap.stroke_path(path, &paint, &stroke, Transform::identity(), None);
 }
 
-fn wireframe(pixmap: &mut Pixmap, camera: Camera, mesh: &Mesh, width: f32) {
+fn wireframe(pixmap: &mut impl Canvas, camera: Camera, mesh: &Mesh, width: f32) {
     let silhouette: std::collections::HashSet<[u32; 2]> =
         mesh.silhouette.iter().map(|e| e.vertices).collect();
     let mut builder = PathBuilder::new();
@@ -144,7 +196,7 @@ fn wireframe(pixmap: &mut Pixmap, camera: Camera, mesh: &Mesh, width: f32) {
 }
 
 fn normal_arrows(
-    pixmap: &mut Pixmap,
+    pixmap: &mut impl Canvas,
     camera: Camera,
     mesh: &ShadedMesh,
     kind: NormalKind,
@@ -180,7 +232,7 @@ fn normal_arrows(
 
 /// The light arrow: along the direction the light travels, ending on the surface point whose
 /// normal faces the light (N = L, the brightest diffuse point), labelled "L" at its tail.
-fn light_arrow(pixmap: &mut Pixmap, camera: Camera, scene: &Scene, width: f32) {
+fn light_arrow(pixmap: &mut impl Canvas, camera: Camera, scene: &Scene, width: f32) {
     let to_light = scene.light.to_light();
     // Where N = L, if that point is visible; otherwise the rim point nearest to it.
     let tip = if to_light.z >= 0.0 {
@@ -243,7 +295,7 @@ fn light_arrow(pixmap: &mut Pixmap, camera: Camera, scene: &Scene, width: f32) {
 
 /// An arrow from `from` to `to` (pixels): a shaft and a filled head, outlined. Arrows shorter than
 /// their own head show as a dot, the end-on view of a vector pointing at the viewer.
-pub fn arrow(pixmap: &mut Pixmap, from: Vec2, to: Vec2, width: f32, ink: Color) {
+pub fn arrow(pixmap: &mut impl Canvas, from: Vec2, to: Vec2, width: f32, ink: Color) {
     let delta = to - from;
     let head = (3.5 * width).max(4.0);
     let mut builder = PathBuilder::new();

@@ -178,7 +178,7 @@ impl Figure {
 }
 
 /// `size_px`, or smaller if `caption` would otherwise be wider than `width` pixels.
-fn fit(caption: &str, size_px: f32, width: f32) -> f32 {
+pub(crate) fn fit(caption: &str, size_px: f32, width: f32) -> f32 {
     let w = text::measure(caption, size_px).width;
     if w > width {
         size_px * width / w
@@ -188,7 +188,7 @@ fn fit(caption: &str, size_px: f32, width: f32) -> f32 {
 }
 
 /// Near-black text on light or transparent backgrounds, near-white on dark ones.
-fn text_colour(background: Background) -> Color {
+pub(crate) fn text_colour(background: Background) -> Color {
     let light = match background {
         Background::Colour(c) => c.dot(glam::Vec3::new(0.2126, 0.7152, 0.0722)) > 0.45,
         Background::Transparent => true,

@@ -1,0 +1,296 @@
+//! A figure as shapes: the list the SVG and PDF writers take ([`crate::svg`], [`crate::pdf`]).
+//!
+//! The same [`Drawing`] the diagrams use, built from a [`Figure`] and its [`Grid`], so the vector
+//! files are laid out exactly as the PNG ([`Figure::compose`]): each panel at
+//! [`Grid::panel_origin`], clipped to its square as the PNG's panel pixmap is; captions at
+//! [`Grid::caption_centre`] and signs at [`Grid::gap_centre`], as glyph outlines of the same size.
+//!
+//! What a panel becomes:
+//! - **flat shading, seen from above**: one filled polygon per triangle, in the colour the PNG
+//!   fills it with, inside the silhouette. Each is also stroked 1 px wide in its own colour
+//!   (half of it inside the triangle, half in its neighbour, and all of it clipped to the
+//!   silhouette): anti-aliasing renderers otherwise let the background show through every
+//!   shared edge, at any zoom;
+//! - **per-pixel modes** (Gouraud, Phong, analytic) and oblique views (whose hidden surfaces are
+//!   the renderer's): the panel's raster, embedded losslessly at its pixel size;
+//! - **overlays** (wireframe, normals, the light arrow and its label): the paths
+//!   [`overlay::draw`] strokes and fills on the PNG, recorded through [`Canvas`] instead of
+//!   rasterised, so they stay vector over either kind of panel.
+
+use glam::Vec2;
+use rayon::prelude::*;
+use tiny_skia::{FillRule, Paint, Path, PathBuilder, Rect, Shader, Transform};
+
+use crate::diagram::{Drawing, Item, Rgba, Shape, Stroke};
+use crate::figure::overlay::{self, Canvas, Overlays};
+use crate::figure::sheet::{fit, text_colour};
+use crate::figure::text::{self, Anchor};
+use crate::figure::{Figure, Grid};
+use crate::scene::{Background, Scene, ShadingMode};
+use crate::{Error, Shader as PhongShader};
+
+/// Records what overlays draw as [`Item`]s, moved by `offset` (the panel's origin on the sheet).
+struct Recorder {
+    items: Vec<Item>,
+    offset: Vec2,
+}
+
+impl Recorder {
+    fn place(&self, path: &Path, transform: Transform) -> Option<Path> {
+        let moved = transform.post_translate(self.offset.x, self.offset.y);
+        path.clone().transform(moved)
+    }
+}
+
+/// The colour of a solid paint, straight alpha (overlays paint only solid colours).
+fn paint_colour(paint: &Paint) -> Rgba {
+    match &paint.shader {
+        Shader::SolidColor(c) => {
+            let c = c.to_color_u8();
+            [c.red(), c.green(), c.blue(), c.alpha()]
+        }
+        _ => [0, 0, 0, 255],
+    }
+}
+
+impl Canvas for Recorder {
+    fn fill_path(
+        &mut self,
+        path: &Path,
+        paint: &Paint,
+        _fill_rule: FillRule,
+        transform: Transform,
+        _mask: Option<&tiny_skia::Mask>,
+    ) {
+        if let Some(path) = self.place(path, transform) {
+            self.items.push(Item {
+                shape: Shape::Path(path),
+                fill: Some(paint_colour(paint)),
+                stroke: None,
+            });
+        }
+    }
+
+    fn stroke_path(
+        &mut self,
+        path: &Path,
+        paint: &Paint,
+        stroke: &tiny_skia::Stroke,
+        transform: Transform,
+        _mask: Option<&tiny_skia::Mask>,
+    ) {
+        if let Some(path) = self.place(path, transform) {
+            self.items.push(Item {
+                shape: Shape::Path(path),
+                fill: None,
+                stroke: Some(Stroke {
+                    colour: paint_colour(paint),
+                    width: stroke.width,
+                    dash: None,
+                }),
+            });
+        }
+    }
+}
+
+/// A rectangle as a path.
+fn rect_path(x: f32, y: f32, w: f32, h: f32) -> Option<Path> {
+    Rect::from_xywh(x, y, w, h).map(PathBuilder::from_rect)
+}
+
+/// Whether a panel of `scene` is written as polygons (else as its raster).
+pub fn is_polygons(scene: &Scene) -> bool {
+    scene.shading == ShadingMode::Flat && !crate::oblique::is_oblique(scene)
+}
+
+/// One panel of `scene` (validated, at its panel size) with its top-left corner at `origin`:
+/// polygons or raster, then the overlays, all clipped to the panel's square. `background` is
+/// the sheet's: a panel on another background gets its own.
+pub fn panel(
+    scene: &Scene,
+    overlays: Overlays,
+    origin: Vec2,
+    background: Background,
+) -> Result<Item, Error> {
+    let size = scene.size as f32;
+    let mut items = Vec::new();
+    let mesh = if is_polygons(scene) {
+        if scene.background != background
+            && let Some([r, g, b]) = scene.background.rgb8()
+            && let Some(square) = rect_path(origin.x, origin.y, size, size)
+        {
+            items.push(Item {
+                shape: Shape::Path(square),
+                fill: Some([r, g, b, 255]),
+                stroke: None,
+            });
+        }
+        let shaded = crate::object::shaded_mesh(scene, true)?;
+        items.extend(triangles(scene, &shaded, origin));
+        Some(shaded)
+    } else {
+        let frame = crate::render_frame(scene)?;
+        items.push(Item {
+            shape: Shape::Image {
+                pixmap: frame.pixmap,
+                origin,
+            },
+            fill: None,
+            stroke: None,
+        });
+        frame.mesh
+    };
+    let mut recorder = Recorder {
+        items,
+        offset: origin,
+    };
+    overlay::draw(&mut recorder, scene, mesh.as_ref(), overlays);
+    let clip = rect_path(origin.x, origin.y, size, size)
+        .ok_or_else(|| Error::invalid("size", scene.size, "a panel must be at least 1 px"))?;
+    Ok(Item {
+        shape: Shape::Clip {
+            clip,
+            items: recorder.items,
+        },
+        fill: None,
+        stroke: None,
+    })
+}
+
+/// A flat-shaded mesh as one polygon per triangle, inside the silhouette (a [`Shape::Clip`]).
+fn triangles(scene: &Scene, shaded: &crate::ShadedMesh, origin: Vec2) -> Option<Item> {
+    let camera = scene.camera();
+    let mesh = &shaded.mesh;
+    let shader = PhongShader::new(scene);
+    let colours = crate::raster::flat_colours(mesh, &shaded.face_normals, &shader);
+    let project = |p| camera.project(p) + origin;
+    let mut outline = PathBuilder::new();
+    for (k, v) in mesh.silhouette_loop().into_iter().enumerate() {
+        let p = project(mesh.positions[v as usize]);
+        if k == 0 {
+            outline.move_to(p.x, p.y);
+        } else {
+            outline.line_to(p.x, p.y);
+        }
+    }
+    outline.close();
+    let polygons = colours
+        .iter()
+        .enumerate()
+        .map(|(t, &colour)| {
+            let [r, g, b] = shader.encode(colour);
+            let colour = [r, g, b, 255];
+            Item {
+                shape: Shape::Polyline {
+                    points: mesh.corners(t).map(project).to_vec(),
+                    closed: true,
+                },
+                fill: Some(colour),
+                stroke: Some(Stroke {
+                    colour,
+                    width: 1.0,
+                    dash: None,
+                }),
+            }
+        })
+        .collect();
+    Some(Item {
+        shape: Shape::Clip {
+            clip: outline.finish()?,
+            items: polygons,
+        },
+        fill: None,
+        stroke: None,
+    })
+}
+
+/// One scene alone (the `render` subcommand): a drawing of its panel size, without margins.
+pub fn render(scene: &Scene, overlays: Overlays) -> Result<Drawing, Error> {
+    scene.validate()?;
+    let item = panel(scene, overlays, Vec2::ZERO, scene.background)?;
+    Ok(Drawing {
+        width: scene.size,
+        height: scene.size,
+        background: scene.background,
+        dpi: scene.dpi,
+        items: vec![item],
+        arrows: Vec::new(),
+        labels: Vec::new(),
+    })
+}
+
+/// The whole figure: panels (in parallel, in order), captions and signs, placed as
+/// [`Figure::compose`] places them.
+pub fn figure(figure: &Figure) -> Result<Drawing, Error> {
+    let scenes = figure.panel_scenes()?;
+    let grid = figure.grid()?;
+    let background = figure
+        .panels
+        .first()
+        .map(|p| p.scene.background)
+        .unwrap_or_default();
+    let mut items = scenes
+        .par_iter()
+        .zip(&figure.panels)
+        .enumerate()
+        .map(|(k, (scene, p))| {
+            let (x, y) = grid.panel_origin(k as u32);
+            let overlays = p.overlays.unwrap_or(figure.overlays);
+            panel(scene, overlays, Vec2::new(x as f32, y as f32), background)
+        })
+        .collect::<Result<Vec<Item>, Error>>()?;
+    items.extend(labels(figure, &grid, background));
+    Ok(Drawing {
+        width: grid.width,
+        height: grid.height,
+        background,
+        dpi: figure.layout.dpi,
+        items,
+        arrows: Vec::new(),
+        labels: Vec::new(),
+    })
+}
+
+/// The captions and signs, as outlines (the sizes and places [`Figure::compose`] uses).
+fn labels(figure: &Figure, grid: &Grid, background: Background) -> Vec<Item> {
+    let ink = text_colour(background).to_color_u8();
+    let ink = [ink.red(), ink.green(), ink.blue(), ink.alpha()];
+    let caption_px = figure.layout.caption_px();
+    let size = figure
+        .panels
+        .iter()
+        .map(|p| fit(&p.caption, caption_px, 0.94 * grid.panel as f32))
+        .fold(caption_px, f32::min);
+    let mut placed: Vec<(&str, f32, (f32, f32))> = figure
+        .panels
+        .iter()
+        .enumerate()
+        .map(|(k, p)| (p.caption.as_str(), size, grid.caption_centre(k as u32)))
+        .collect();
+    let sign_px = (2.0 * caption_px).min(1.2 * grid.gap as f32);
+    for (k, sign) in figure
+        .signs
+        .iter()
+        .enumerate()
+        .take(figure.panels.len().saturating_sub(1))
+    {
+        if !(k as u32 + 1).is_multiple_of(grid.columns) {
+            let size = fit(sign, sign_px, 0.9 * grid.gap as f32);
+            placed.push((sign.as_str(), size, grid.gap_centre(k as u32)));
+        }
+    }
+    placed
+        .into_iter()
+        .filter_map(|(words, size, (x, y))| {
+            let outline = text::text_path(words, size, x, y, Anchor::Centre)?;
+            Some(Item {
+                shape: Shape::Text {
+                    text: words.to_string(),
+                    outline,
+                },
+                fill: Some(ink),
+                stroke: None,
+            })
+        })
+        .collect()
+}
