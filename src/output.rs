@@ -211,7 +211,7 @@ fn frame_size(frames: &[Pixmap], fps: u16) -> Result<(u32, u32), Error> {
 }
 
 /// The GIF encoder's NeuQuant speed (1 best … 30 fastest); 10 is the `gif` crate's own choice.
-pub const GIF_SPEED: i32 = 10;
+pub const GIF_SPEED: i32 = 1;
 
 /// Encodes frames as a looping animated GIF at `fps` frames per second.
 ///

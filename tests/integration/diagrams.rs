@@ -287,8 +287,8 @@ fn svg_renders_match_the_png_renders() {
                 svg.matches("<polygon").count(),
                 phong_figures::triangulate::sphere_mesh(60)
                     .unwrap()
-                    .num_triangles()
-                    + 1
+                    .num_triangles(),
+                "one polygon per triangle"
             );
         }
         let back = resvg_render(&svg, 128, 128);
@@ -343,7 +343,7 @@ fn diagram_command_writes_png_or_svg_with_the_dpi() {
         .success();
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(
-        text.contains("width=\"3in\" height=\"1in\"")
+        text.contains("width=\"76.2mm\" height=\"25.4mm\"")
             && text.contains("aria-label=\"θ = 45°, N·L = 0.71\"")
     );
 }

@@ -496,6 +496,8 @@ fn print_scene_has_a_key_for_every_scene_flag() {
         "print-scene",
         "threads",
         "each",
+        "format",
+        "fps",
         "width-cm",
         "color",
         "light-color",

@@ -6,6 +6,7 @@ mod cli_objects;
 mod diagrams;
 mod edges;
 mod figures;
+mod formats;
 mod grazing;
 mod highlight;
 mod light_types;

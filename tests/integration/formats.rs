@@ -1,0 +1,513 @@
+//! Output formats: the extension decides (or `--format`), SVG and PDF of every figure kind look
+//! like its PNG, the PDF page is the figure's physical size, animations have the right frames.
+
+use std::path::{Path, PathBuf};
+
+use crate::support::phong_figures;
+use phong_figures::tiny_skia::{Pixmap, Transform};
+
+/// The figure commands, each small and quick, without `-o`.
+fn figure_commands() -> Vec<(&'static str, Vec<&'static str>)> {
+    vec![
+        (
+            "render",
+            vec!["render", "--size", "128", "--vertices", "60"],
+        ),
+        (
+            "render-flat-overlays",
+            vec![
+                "render",
+                // Wide enough that every overlay line is at least 1 px (the wireframe is 0.6 ×
+                // size / 256): poppler, like Acrobat, widens thinner lines to one device pixel,
+                // which at 192 px made the PDF's wireframe visibly bolder than the PNG's.
+                "--size",
+                "448",
+                "--vertices",
+                "60",
+                "--shading",
+                "flat",
+                "--wireframe",
+                "--normals",
+                "face",
+                "--light-arrow",
+            ],
+        ),
+        (
+            "compare",
+            vec!["compare", "--size", "96", "--vertices", "60"],
+        ),
+        ("terms", vec!["terms", "--size", "96", "--vertices", "60"]),
+        (
+            "sweep",
+            vec![
+                "sweep",
+                "--size",
+                "96",
+                "--shininess",
+                "4,32",
+                "--shading",
+                "flat",
+                "--vertices",
+                "60",
+            ],
+        ),
+        ("diagram", vec!["diagram", "specular", "--size", "160"]),
+    ]
+}
+
+fn run(args: &[&str], out: &Path) {
+    phong_figures()
+        .args(args)
+        .arg("-o")
+        .arg(out)
+        .assert()
+        .success();
+}
+
+fn load_png(path: &Path) -> Pixmap {
+    Pixmap::load_png(path).unwrap()
+}
+
+/// SVG text rendered by resvg at `width`×`height`.
+fn resvg_render(svg: &str, width: u32, height: u32) -> Pixmap {
+    let tree = resvg::usvg::Tree::from_str(svg, &resvg::usvg::Options::default()).unwrap();
+    let mut pixmap = Pixmap::new(width, height).unwrap();
+    let (sx, sy) = (
+        width as f32 / tree.size().width(),
+        height as f32 / tree.size().height(),
+    );
+    resvg::render(&tree, Transform::from_scale(sx, sy), &mut pixmap.as_mut());
+    pixmap
+}
+
+/// Whether poppler's `pdftocairo` (the independent PDF renderer, from poppler-utils, beside
+/// `pdftoppm`) is installed. Not `pdftoppm` itself: its Splash backend draws an image one pixel
+/// wider than its box (measured: a 128 px panel's right edge moves 1 px), cairo draws it exactly.
+fn have_pdftoppm() -> bool {
+    std::process::Command::new("pdftocairo")
+        .arg("-v")
+        .output()
+        .is_ok()
+}
+
+/// A PDF rendered by poppler (cairo) at exactly `width`×`height` pixels, on white.
+fn pdftoppm(pdf: &Path, width: u32, height: u32) -> Pixmap {
+    let prefix = pdf.with_extension("");
+    let status = std::process::Command::new("pdftocairo")
+        .args(["-png", "-singlefile", "-scale-to-x"])
+        .arg(width.to_string())
+        .arg("-scale-to-y")
+        .arg(height.to_string())
+        .arg(pdf)
+        .arg(&prefix)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    load_png(&prefix.with_extension("png"))
+}
+
+/// `image` composited over white (pdftoppm renders on white paper).
+fn over_white(image: &Pixmap) -> Pixmap {
+    let mut white = Pixmap::new(image.width(), image.height()).unwrap();
+    white.fill(phong_figures::tiny_skia::Color::WHITE);
+    white.draw_pixmap(
+        0,
+        0,
+        image.as_ref(),
+        &Default::default(),
+        Transform::identity(),
+        None,
+    );
+    white
+}
+
+/// The fraction of pixels whose largest channel difference is over 16, and the largest
+/// difference of any channel's mean over `n`×`n` blocks.
+fn difference(a: &Pixmap, b: &Pixmap, n: u32) -> (f64, f32) {
+    assert_eq!((a.width(), a.height()), (b.width(), b.height()));
+    let pairs = a.data().chunks_exact(4).zip(b.data().chunks_exact(4));
+    let over = pairs
+        .filter(|(p, q)| p.iter().zip(*q).any(|(x, y)| x.abs_diff(*y) > 16))
+        .count();
+    let mean = |p: &Pixmap, bx: u32, by: u32, c: usize| {
+        let mut sum = 0.0;
+        for y in by * n..(by + 1) * n {
+            for x in bx * n..(bx + 1) * n {
+                sum += p.data()[4 * (y * p.width() + x) as usize + c] as f32;
+            }
+        }
+        sum / (n * n) as f32
+    };
+    let mut worst = 0.0f32;
+    for by in 0..a.height() / n {
+        for bx in 0..a.width() / n {
+            for c in 0..4 {
+                worst = worst.max((mean(a, bx, by, c) - mean(b, bx, by, c)).abs());
+            }
+        }
+    }
+    (over as f64 / (a.width() * a.height()) as f64, worst)
+}
+
+#[test]
+fn other_extensions_are_refused_before_any_work() {
+    let dir = tempfile::tempdir().unwrap();
+    for (name, args) in figure_commands() {
+        for bad in ["x.jpg", "x", "x.png.bak", "x.PDFX"] {
+            let out = dir.path().join(bad);
+            std::fs::write(&out, b"an older file").unwrap();
+            let assert = phong_figures()
+                .args(&args)
+                .arg("-o")
+                .arg(&out)
+                .assert()
+                .code(2);
+            let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+            assert_eq!(stderr.trim_end().lines().count(), 1, "{name}: {stderr}");
+            assert!(
+                stderr.contains("--output")
+                    && stderr.contains(bad)
+                    && stderr.contains(".png, .svg")
+                    && stderr.contains(".pdf"),
+                "{name} {bad}: {stderr}"
+            );
+            assert_eq!(std::fs::read(&out).unwrap(), b"an older file");
+        }
+        if name != "sweep" {
+            // A still figure is not an animation: refused, not written as one frame.
+            let out = dir.path().join("still.gif");
+            let assert = phong_figures()
+                .args(&args)
+                .arg("-o")
+                .arg(&out)
+                .assert()
+                .code(2);
+            let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+            assert!(stderr.contains("still figure"), "{name}: {stderr}");
+            assert!(!out.exists());
+        }
+    }
+    // Nothing left behind but the untouched old files.
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 4);
+    let plot = dir.path().join("chart.svg");
+    let assert = phong_figures()
+        .args(["tradeoff", "--size", "64", "--vertices", "25", "--plot"])
+        .arg(&plot)
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert!(
+        stderr.contains("--plot") && stderr.contains(".png"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn format_flag_overrides_the_extension() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("figure.dat");
+    let args = ["render", "--size", "64", "--vertices", "25", "-o"];
+    for (format, magic) in [
+        ("png", &b"\x89PNG"[..]),
+        ("svg", b"<?xml"),
+        ("pdf", b"%PDF"),
+    ] {
+        phong_figures()
+            .args(args)
+            .arg(&out)
+            .args(["--format", format])
+            .assert()
+            .success();
+        assert!(std::fs::read(&out).unwrap().starts_with(magic), "{format}");
+    }
+    phong_figures()
+        .args(args)
+        .arg(&out)
+        .args(["--format", "jpeg"])
+        .assert()
+        .code(2);
+}
+
+/// The physical size `width`×`height` pixels at `dpi` has, in millimetres.
+fn mm(px: u32, dpi: f32) -> f32 {
+    px as f32 / dpi * 25.4
+}
+
+/// The numbers after `key` up to the next `]`.
+fn numbers_after(text: &str, key: &str) -> Vec<f32> {
+    let start = text.find(key).unwrap_or_else(|| panic!("no {key}")) + key.len();
+    let end = start + text[start..].find(']').unwrap();
+    text[start..end]
+        .trim_start_matches('[')
+        .split_whitespace()
+        .map(|v| v.parse().unwrap())
+        .collect()
+}
+
+#[test]
+fn svg_and_pdf_of_every_figure_kind_look_like_its_png_at_its_physical_size() {
+    let dir = tempfile::tempdir().unwrap();
+    let pdf_renderer = have_pdftoppm();
+    if !pdf_renderer {
+        eprintln!(
+            "pdftocairo (poppler-utils) is not installed: the PDFs are checked for size only"
+        );
+    }
+    for (name, args) in figure_commands() {
+        let file = |ext: &str| -> PathBuf { dir.path().join(format!("{name}.{ext}")) };
+        for ext in ["png", "svg", "pdf"] {
+            run(&args, &file(ext));
+        }
+        let png = load_png(&file("png"));
+        let (w, h) = (png.width(), png.height());
+        // Every command here keeps the default 300 dpi.
+        let svg = std::fs::read_to_string(file("svg")).unwrap();
+        let width_mm: f32 = svg
+            .split("width=\"")
+            .nth(1)
+            .and_then(|s| s.split("mm\"").next())
+            .unwrap()
+            .parse()
+            .unwrap();
+        assert!((width_mm - mm(w, 300.0)).abs() < 1e-3, "{name}: {width_mm}");
+        let pdf = std::fs::read(file("pdf")).unwrap();
+        let text = String::from_utf8_lossy(&pdf);
+        let media = numbers_after(&text, "/MediaBox");
+        let points = |px: u32| px as f32 * 72.0 / 300.0;
+        assert_eq!(media.len(), 4);
+        assert!(
+            (media[2] - points(w)).abs() < 0.01 && (media[3] - points(h)).abs() < 0.01,
+            "{name}: MediaBox {media:?} for {w}×{h} px at 300 dpi"
+        );
+        let back = resvg_render(&svg, w, h);
+        let (over, blocks) = difference(&png, &back, 8);
+        eprintln!(
+            "{name} SVG: {:.3}% of pixels over 16, 8×8 blocks {blocks:.1}",
+            100.0 * over
+        );
+        assert!(over < 0.03 && blocks < 12.0, "{name} SVG: {over} {blocks}");
+        if pdf_renderer {
+            let back = pdftoppm(&file("pdf"), w, h);
+            let (over, blocks) = difference(&over_white(&png), &back, 16);
+            eprintln!(
+                "{name} PDF: {:.3}% of pixels over 16, 16×16 blocks {blocks:.1}",
+                100.0 * over
+            );
+            // Another rasteriser (cairo): anti-aliasing of edges and strokes differs pixel by pixel,
+            // while block means agree (measured: at most 4.3 % of pixels over 16, blocks ≤ 8.4).
+            assert!(over < 0.06 && blocks < 12.0, "{name} PDF: {over} {blocks}");
+        }
+    }
+}
+
+#[test]
+fn a_flat_renders_svg_keeps_its_overlays_as_vector() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = figure_commands().remove(1).1;
+    let out = dir.path().join("flat.svg");
+    run(&args, &out);
+    let svg = std::fs::read_to_string(&out).unwrap();
+    assert!(!svg.contains("<image"), "flat with overlays is all vector");
+    // Wireframe, normal arrows and the light arrow are round-capped stroked paths; the light is
+    // drawn in its yellow, the "L" label as a filled outline.
+    assert!(svg.matches("stroke-linecap=\"round\"").count() > 50);
+    assert!(svg.contains("#ffd60a"), "the light arrow's colour");
+    let plain: Vec<&str> = args
+        .iter()
+        .copied()
+        .filter(|a| !["--wireframe", "--light-arrow", "--normals", "face"].contains(a))
+        .collect();
+    let bare = dir.path().join("bare.svg");
+    run(&plain, &bare);
+    let bare = std::fs::read_to_string(&bare).unwrap();
+    assert!(!bare.contains("stroke-linecap=\"round\"") && !bare.contains("#ffd60a"));
+}
+
+/// The content streams of a PDF, inflated.
+fn content_streams(pdf: &[u8]) -> Vec<String> {
+    use std::io::Read;
+    let mut streams = Vec::new();
+    let mut rest = pdf;
+    while let Some(at) = find(rest, b"stream\n") {
+        let body = &rest[at + 7..];
+        let end = find(body, b"endstream").unwrap();
+        let mut text = Vec::new();
+        if flate2::read::ZlibDecoder::new(&body[..end])
+            .read_to_end(&mut text)
+            .is_ok()
+        {
+            streams.push(String::from_utf8_lossy(&text).into_owned());
+        }
+        rest = &body[end + 9..];
+    }
+    streams
+}
+
+fn find(haystack: &[u8], needle: &[u8]) -> Option<usize> {
+    haystack.windows(needle.len()).position(|w| w == needle)
+}
+
+#[test]
+fn a_flat_renders_pdf_has_one_filled_path_per_triangle_and_no_image() {
+    use phong_figures::{Background, Scene, ShadingMode};
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("flat.pdf");
+    let args = [
+        "render",
+        "--size",
+        "128",
+        "--vertices",
+        "60",
+        "--shading",
+        "flat",
+        "--background",
+        "transparent",
+    ];
+    run(&args, &out);
+    let pdf = std::fs::read(&out).unwrap();
+    assert!(find(&pdf, b"/Subtype/Image").is_none(), "no raster image");
+    assert!(find(&pdf, b"/Subtype /Image").is_none(), "no raster image");
+    let scene = Scene {
+        size: 128,
+        vertices: 60,
+        shading: ShadingMode::Flat,
+        background: Background::Transparent,
+        ..Scene::default()
+    };
+    let triangles = phong_figures::object::shaded_mesh(&scene, true)
+        .unwrap()
+        .mesh
+        .num_triangles();
+    let ops: Vec<String> = content_streams(&pdf)
+        .iter()
+        .flat_map(|s| s.split_whitespace().map(String::from).collect::<Vec<_>>())
+        .collect();
+    // Each triangle is filled and seam-stroked in one operation (B); nothing else is filled.
+    let filled = ops
+        .iter()
+        .filter(|op| ["f", "F", "f*", "B", "B*", "b", "b*"].contains(&op.as_str()))
+        .count();
+    assert_eq!(filled, triangles, "one filled path per triangle");
+    assert!(!ops.iter().any(|op| op == "Do"), "no XObject drawn");
+    // The same command writes the same bytes.
+    let again = dir.path().join("again.pdf");
+    run(&args, &again);
+    assert_eq!(std::fs::read(&again).unwrap(), pdf);
+}
+
+/// The PNG `sweep` writes for one value alone: what frame `value` of an animation must show.
+fn single_value_png(dir: &Path, args: &[&str], value: &str) -> Pixmap {
+    let out = dir.join(format!("one-{value}.png"));
+    phong_figures()
+        .args(args)
+        .args(["--shininess", value, "-o"])
+        .arg(&out)
+        .assert()
+        .success();
+    load_png(&out)
+}
+
+const SWEEP: [&str; 5] = ["sweep", "--size", "96", "--vertices", "200"];
+const VALUES: [&str; 4] = ["2", "8", "32", "128"];
+
+#[test]
+fn apng_frames_are_the_pngs_of_each_value_and_loop() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sweep.apng");
+    phong_figures()
+        .args(SWEEP)
+        .args(["--shininess", "2,8,32,128", "--fps", "10", "-o"])
+        .arg(&out)
+        .assert()
+        .success();
+    let file = std::fs::File::open(&out).unwrap();
+    let mut reader = png::Decoder::new(std::io::BufReader::new(file))
+        .read_info()
+        .unwrap();
+    let control = reader.info().animation_control().copied().unwrap();
+    assert_eq!(control.num_frames, VALUES.len() as u32);
+    assert_eq!(control.num_plays, 0, "loops forever");
+    let mut buffer = vec![0; reader.output_buffer_size().unwrap()];
+    for value in VALUES {
+        let info = reader.next_frame(&mut buffer).unwrap();
+        let fc = reader.info().frame_control().copied().unwrap();
+        assert_eq!((fc.delay_num, fc.delay_den), (1, 10));
+        let expected = single_value_png(dir.path(), &SWEEP, value);
+        let expected = phong_figures::output::straight_rgba(&expected);
+        assert_eq!(info.buffer_size(), expected.len());
+        assert!(
+            buffer[..info.buffer_size()] == expected[..],
+            "frame {value} is not the PNG of that value"
+        );
+    }
+}
+
+#[test]
+fn gif_frames_are_within_the_stated_error_of_the_pngs() {
+    use image::AnimationDecoder;
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sweep.gif");
+    phong_figures()
+        .args(SWEEP)
+        .args(["--shininess", "2,8,32,128", "--shading", "phong", "-o"])
+        .arg(&out)
+        .assert()
+        .success();
+    let bytes = std::fs::read(&out).unwrap();
+    // NETSCAPE2.0 application block, loop count 0: loops forever.
+    let at = find(&bytes, b"NETSCAPE2.0").expect("a looping animation");
+    assert_eq!(&bytes[at + 11..at + 15], &[3, 1, 0, 0]);
+    let decoder = image::codecs::gif::GifDecoder::new(std::io::Cursor::new(&bytes)).unwrap();
+    let frames = decoder.into_frames().collect_frames().unwrap();
+    assert_eq!(frames.len(), VALUES.len());
+    for (frame, value) in frames.iter().zip(VALUES) {
+        // 8 fps: GIF counts hundredths of a second, so 12 cs.
+        let (num, den) = frame.delay().numer_denom_ms();
+        assert_eq!(num / den, 120, "{value}");
+        let expected = single_value_png(dir.path(), &SWEEP, value);
+        let expected = phong_figures::output::straight_rgba(&expected);
+        let got = frame.buffer().as_raw();
+        assert_eq!(got.len(), expected.len());
+        let (mut sum, mut max, mut over8) = (0.0f64, 0u8, 0usize);
+        for (a, b) in got.chunks_exact(4).zip(expected.chunks_exact(4)) {
+            let mut worst = 0;
+            for c in 0..3 {
+                let d = a[c].abs_diff(b[c]);
+                sum += f64::from(d) * f64::from(d);
+                worst = worst.max(d);
+            }
+            max = max.max(worst);
+            over8 += usize::from(worst > 8);
+        }
+        let pixels = got.len() / 4;
+        let rmse = (sum / (3 * pixels) as f64).sqrt();
+        let over8 = over8 as f64 / pixels as f64;
+        eprintln!(
+            "GIF frame shininess {value}: RMSE {rmse:.2}, max {max} levels, {:.2}% of pixels over 8",
+            100.0 * over8
+        );
+        // The README's numbers: RMSE about 1 level; the largest errors on a few anti-aliased
+        // silhouette pixels, whose rare colours get no palette entry of their own.
+        assert!(
+            rmse < 1.5 && max <= 48 && over8 < 0.01,
+            "{value}: RMSE {rmse}, max {max}, over 8: {over8}"
+        );
+    }
+}
+
+#[test]
+fn bad_fps_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s.gif");
+    for fps in ["0", "51"] {
+        let assert = phong_figures()
+            .args(SWEEP)
+            .args(["--fps", fps, "-o"])
+            .arg(&out)
+            .assert()
+            .code(2);
+        let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+        assert!(stderr.contains("--fps"), "{stderr}");
+        assert!(!out.exists());
+    }
+}
