@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use clap::{ArgMatches, Args};
-use phong_figures::figure::{SweepParam, sweep};
+use phong_figures::figure::{SweepParam, animation, sweep};
 use phong_figures::output::Format;
 use phong_figures::{Error, figure, output};
 
@@ -123,8 +123,7 @@ pub fn run(args: &SweepArgs, matches: &ArgMatches) -> Result<(), Error> {
 }
 
 /// The animation: frame `k` is the one-panel figure of value `k` with its caption, the same
-/// pixels as `sweep` with that one value writes as a PNG. Frames render in parallel and are
-/// encoded in order.
+/// pixels as `sweep` with that one value writes as a PNG.
 fn animate(
     config: &Config,
     plan: &figure::Figure,
@@ -132,31 +131,11 @@ fn animate(
     args: &SweepArgs,
     each: &[PathBuf],
 ) -> Result<(), Error> {
-    use rayon::prelude::*;
-    let layout = config.layout(1);
-    let frames: Vec<figure::Figure> = plan
-        .panels
-        .iter()
-        .map(|p| figure::Figure::new(vec![p.clone()], layout, plan.overlays))
-        .collect();
-    let options = figure::RenderOptions {
-        serial: true,
-        progress: None,
-    };
-    let rendered = frames
-        .par_iter()
-        .map(|f| {
-            let panels = f.render_panels(&options)?;
-            let frame = f.compose(&panels)?;
-            Ok((panels.into_iter().next(), frame))
-        })
-        .collect::<Result<Vec<_>, Error>>()?;
-    for ((panel, _), path) in rendered.iter().zip(each) {
-        if let Some(panel) = panel {
-            figure_run::write_png(config, panel, path)?;
-        }
+    let frames = animation::render(&animation::frames(plan, config.layout(1)))?;
+    for (frame, path) in frames.iter().zip(each) {
+        figure_run::write_png(config, &frame.panel, path)?;
     }
-    let pixmaps: Vec<tiny_skia::Pixmap> = rendered.into_iter().map(|(_, f)| f).collect();
+    let pixmaps: Vec<tiny_skia::Pixmap> = frames.into_iter().map(|f| f.frame).collect();
     let bytes = match format {
         Format::Gif => output::encode_gif(&pixmaps, args.fps)?,
         _ => output::encode_apng(&pixmaps, config.scene.dpi, args.fps)?,

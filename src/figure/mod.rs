@@ -18,6 +18,7 @@
 //! # Ok(()) }
 //! ```
 
+pub mod animation;
 pub mod layout;
 pub mod overlay;
 mod sheet;

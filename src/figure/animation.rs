@@ -1,0 +1,54 @@
+//! A figure as an animation: one frame per panel, for the GIF and APNG writers
+//! ([`crate::output::encode_gif`], [`crate::output::encode_apng`]).
+//!
+//! Frame `k` is panel `k` alone as a one-panel figure with its caption (`shininess = 32`), so a
+//! slide says which value it shows, and each frame is exactly the PNG a one-value sweep writes.
+//! Frames render in parallel (rayon) and come back in order, byte-identical to a serial run.
+
+use rayon::prelude::*;
+use tiny_skia::Pixmap;
+
+use crate::Error;
+use crate::figure::{Figure, Layout, RenderOptions};
+
+/// The frames of `figure`: each panel alone, laid out by `layout` (its columns are ignored).
+pub fn frames(figure: &Figure, layout: Layout) -> Vec<Figure> {
+    let layout = Layout {
+        columns: Some(1),
+        ..layout
+    };
+    figure
+        .panels
+        .iter()
+        .map(|p| Figure::new(vec![p.clone()], layout, figure.overlays))
+        .collect()
+}
+
+/// One rendered frame: the panel alone (what `--each` writes) and the whole frame.
+#[derive(Clone, Debug)]
+pub struct Frame {
+    /// The panel with its overlays, without margins or caption.
+    pub panel: Pixmap,
+    /// The one-panel figure: panel, margins, caption.
+    pub frame: Pixmap,
+}
+
+/// Renders `frames` in parallel, in order.
+pub fn render(frames: &[Figure]) -> Result<Vec<Frame>, Error> {
+    // Each frame has one panel: parallel over frames, serial inside one.
+    let options = RenderOptions {
+        serial: true,
+        progress: None,
+    };
+    frames
+        .par_iter()
+        .map(|f| {
+            let mut panels = f.render_panels(&options)?;
+            let frame = f.compose(&panels)?;
+            let panel = panels
+                .pop()
+                .ok_or_else(|| Error::invalid("panels", 0, "a frame needs a panel"))?;
+            Ok(Frame { panel, frame })
+        })
+        .collect()
+}
