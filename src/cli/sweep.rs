@@ -22,8 +22,10 @@ pub struct SweepArgs {
     /// range (1..1024) [sweep's default: 1..256].
     #[command(flatten)]
     pub figure: FigureArgs,
-    /// Sweep another parameter instead: ambient, diffuse, specular or shininess, with a list or
-    /// range (ambient=0..1:5 is five values from 0 to 1).
+    /// Sweep another parameter instead: ambient, diffuse, specular, shininess, sun-azimuth,
+    /// sun-altitude, or the camera's azimuth or elevation (the sphere or a terrain; the lights
+    /// stay put), with a list or range (ambient=0..1:5 is five values from 0 to 1;
+    /// azimuth=0..350:36 one turn in 10° steps).
     #[arg(long, value_name = "PARAM=VALUES", allow_hyphen_values = true)]
     pub sweep: Option<String>,
     /// Also write each panel alone into this directory, as PARAM-VALUE.png (shininess-32.png).
@@ -77,8 +79,14 @@ pub fn run(args: &SweepArgs, matches: &ArgMatches) -> Result<(), Error> {
         config.sweep = Some((SweepParam::Shininess, values));
     }
     let (param, values) = config.sweep.clone().expect("set above");
-    // The scene itself keeps the first value, so a printed scene is self-consistent.
-    param.set(&mut config.scene, values[0]);
+    param.check(&config.scene)?;
+    // The scene itself keeps the first value, so a printed scene is self-consistent (but a
+    // sphere's orbit turns its lights, which must happen once, on each panel's scene).
+    let sphere_orbit =
+        param.is_camera() && matches!(config.scene.object, phong_figures::object::Object::Sphere);
+    if !sphere_orbit {
+        param.set(&mut config.scene, values[0]);
+    }
     if param == SweepParam::Shininess {
         config.shininess = vec![values[0]];
     }

@@ -4,12 +4,17 @@
 //! 1, 2, 4, … 1024, the natural steps for a specular exponent) or an evenly spaced range with a
 //! count (`0..1:5`: 0, 0.25, 0.5, 0.75, 1).
 
-use crate::Scene;
+use glam::Vec3;
+
+use crate::object::Object;
+use crate::shading::lights::LightKind;
+use crate::shading::sun;
+use crate::{Error, Scene};
 
 /// The most panels one sweep may have.
 pub const MAX_VALUES: usize = 64;
 
-/// A material parameter a sweep can vary.
+/// A parameter a sweep can vary: a material strength, the sun's angles or the camera's.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum SweepParam {
     /// ambientStrength.
@@ -20,15 +25,28 @@ pub enum SweepParam {
     Specular,
     /// The specular exponent.
     Shininess,
+    /// The sun's azimuth (degrees clockwise from north, up the image), its altitude kept.
+    SunAzimuth,
+    /// The sun's altitude above the horizon (degrees), its azimuth kept.
+    SunAltitude,
+    /// The camera's azimuth around the object (degrees, as the sun's); the lights stay fixed in
+    /// the world, so the highlight moves as the viewer does.
+    Azimuth,
+    /// The camera's elevation above the horizon (degrees, 90 straight down).
+    Elevation,
 }
 
 impl SweepParam {
     /// Every sweepable parameter.
-    pub const ALL: [SweepParam; 4] = [
+    pub const ALL: [SweepParam; 8] = [
         SweepParam::Ambient,
         SweepParam::Diffuse,
         SweepParam::Specular,
         SweepParam::Shininess,
+        SweepParam::SunAzimuth,
+        SweepParam::SunAltitude,
+        SweepParam::Azimuth,
+        SweepParam::Elevation,
     ];
 
     /// The name used in captions, on the command line and in file names.
@@ -38,6 +56,44 @@ impl SweepParam {
             SweepParam::Diffuse => "diffuse",
             SweepParam::Specular => "specular",
             SweepParam::Shininess => "shininess",
+            SweepParam::SunAzimuth => "sun-azimuth",
+            SweepParam::SunAltitude => "sun-altitude",
+            SweepParam::Azimuth => "azimuth",
+            SweepParam::Elevation => "elevation",
+        }
+    }
+
+    /// Whether this parameter is the camera's (an orbit).
+    pub fn is_camera(self) -> bool {
+        matches!(self, SweepParam::Azimuth | SweepParam::Elevation)
+    }
+
+    /// Checks that `scene` can be swept in this parameter: the sun's angles move the one
+    /// shorthand light (not a `--light` list); the camera orbits a terrain (seen obliquely) or
+    /// the sphere (whose lights turn into the camera's frame instead), not an ellipsoid.
+    pub fn check(self, scene: &Scene) -> Result<(), Error> {
+        let name = self.name();
+        match self {
+            SweepParam::SunAzimuth | SweepParam::SunAltitude if !scene.lights.is_empty() => {
+                Err(Error::invalid(
+                    "sweep",
+                    name,
+                    "the sun's angles move the single light of --light-dir/--sun-*, not a --light list",
+                ))
+            }
+            SweepParam::Azimuth | SweepParam::Elevation
+                if !matches!(scene.object, Object::Sphere | Object::Terrain { .. }) =>
+            {
+                Err(Error::invalid(
+                    "sweep",
+                    name,
+                    format!(
+                        "the camera orbits the sphere or a terrain, not the {}",
+                        scene.object.name()
+                    ),
+                ))
+            }
+            _ => Ok(()),
         }
     }
 
@@ -46,7 +102,7 @@ impl SweepParam {
         SweepParam::ALL.into_iter().find(|p| p.name() == name)
     }
 
-    /// Sets this parameter of `scene` to `value`.
+    /// Sets this parameter of `scene` to `value` (idempotent: setting twice is setting once).
     pub fn set(self, scene: &mut Scene, value: f32) {
         let m = &mut scene.material;
         match self {
@@ -54,6 +110,33 @@ impl SweepParam {
             SweepParam::Diffuse => m.diffuse = value,
             SweepParam::Specular => m.specular = value,
             SweepParam::Shininess => m.shininess = value,
+            SweepParam::SunAzimuth | SweepParam::SunAltitude => {
+                let (mut az, mut alt) = sun_angles(scene.light.to_light());
+                if self == SweepParam::SunAzimuth {
+                    az = value;
+                } else {
+                    alt = value;
+                }
+                scene.light.direction = -sun::to_sun(az, alt);
+            }
+            SweepParam::Azimuth | SweepParam::Elevation => {
+                let mut view = scene.view;
+                if self == SweepParam::Azimuth {
+                    view.azimuth = value;
+                } else {
+                    view.elevation = value;
+                }
+                if matches!(scene.object, Object::Sphere) {
+                    // The sphere is always drawn from above; seeing it from (elevation,
+                    // azimuth) is the same picture as turning the world (its lights and a
+                    // positioned viewer) into that camera's frame. Not idempotent: set once on
+                    // the scene whose lights are in the world.
+                    let frame = camera_frame(view);
+                    turn_lights(scene, |v| frame * v);
+                } else {
+                    scene.view = view;
+                }
+            }
         }
     }
 
@@ -65,7 +148,60 @@ impl SweepParam {
             SweepParam::Diffuse => m.diffuse,
             SweepParam::Specular => m.specular,
             SweepParam::Shininess => m.shininess,
+            SweepParam::SunAzimuth => sun_angles(scene.light.to_light()).0,
+            SweepParam::SunAltitude => sun_angles(scene.light.to_light()).1,
+            SweepParam::Azimuth => scene.view.azimuth,
+            SweepParam::Elevation => scene.view.elevation,
         }
+    }
+}
+
+/// The sun's azimuth and altitude in degrees of the unit vector towards it ([`sun::to_sun`]
+/// inverted).
+fn sun_angles(to_sun: Vec3) -> (f32, f32) {
+    let az = to_sun.x.atan2(to_sun.y).to_degrees().rem_euclid(360.0);
+    let alt = to_sun.z.clamp(-1.0, 1.0).asin().to_degrees();
+    (az, alt)
+}
+
+/// The rotation from world to camera coordinates for a camera at `view` looking at the origin:
+/// rows are the screen's right, the screen's up and the direction towards the camera. The
+/// default view, straight down from the south (elevation 90, azimuth 180), is the identity:
+/// right = +x, up = north = +y.
+fn camera_frame(view: crate::geometry::view::View) -> glam::Mat3 {
+    let az = view.azimuth - crate::geometry::view::DEFAULT_AZIMUTH_DEG;
+    let back = sun::to_sun(az, view.elevation);
+    let az = az.to_radians();
+    let right = Vec3::new(az.cos(), -az.sin(), 0.0);
+    let up = back.cross(right);
+    glam::Mat3::from_cols(right, up, back).transpose()
+}
+
+/// Applies `turn` to every light's direction and position, and to a positioned viewer.
+fn turn_lights(scene: &mut Scene, turn: impl Fn(Vec3) -> Vec3) {
+    scene.light.direction = turn(scene.light.direction);
+    for light in &mut scene.lights {
+        match &mut light.kind {
+            LightKind::Directional { direction } => *direction = turn(*direction),
+            LightKind::Point { position, .. } => *position = turn(*position),
+            LightKind::Spot {
+                position,
+                direction,
+                ..
+            } => {
+                *position = turn(*position);
+                *direction = turn(*direction);
+            }
+            LightKind::Area {
+                position, normal, ..
+            } => {
+                *position = turn(*position);
+                *normal = turn(*normal);
+            }
+        }
+    }
+    if let Some(viewer) = &mut scene.viewer {
+        *viewer = turn(*viewer);
     }
 }
 
@@ -187,9 +323,43 @@ mod tests {
         assert_eq!(file_name(SweepParam::Shininess, 128.0), "shininess-128.png");
         for p in SweepParam::ALL {
             assert_eq!(SweepParam::from_name(p.name()), Some(p));
+            if p.is_camera() {
+                continue; // a sphere's orbit turns its lights instead (tested below)
+            }
             let mut scene = Scene::default();
             p.set(&mut scene, 7.0);
-            assert_eq!(p.get(&scene), 7.0);
+            assert!((p.get(&scene) - 7.0).abs() < 1e-3, "{p:?}");
         }
+    }
+
+    #[test]
+    fn a_sphere_orbit_turns_the_light_into_the_camera_frame() {
+        let base = Scene::default();
+        let w = base.light.direction;
+        let mut start = base.clone();
+        SweepParam::Azimuth.set(&mut start, 180.0);
+        assert!(
+            start.light.direction.abs_diff_eq(w, 1e-5),
+            "the default view"
+        );
+        // A quarter turn (azimuth 270, straight down): the screen's right is the world's −y
+        // direction... each turn keeps the light's length and the viewer's axis component.
+        let mut quarter = base.clone();
+        SweepParam::Azimuth.set(&mut quarter, 270.0);
+        let c = quarter.light.direction;
+        assert!((c.length() - w.length()).abs() < 1e-5 && (c.z - w.z).abs() < 1e-5);
+        assert!((c.x * c.x + c.y * c.y - w.x * w.x - w.y * w.y).abs() < 1e-5);
+        assert!(
+            (c.x + w.y).abs() < 1e-5 && (c.y - w.x).abs() < 1e-5,
+            "{w} → {c}"
+        );
+        assert_eq!(
+            quarter.view, base.view,
+            "the sphere is still drawn from above"
+        );
+        let mut tilted = base.clone();
+        SweepParam::Elevation.set(&mut tilted, 30.0);
+        assert!((tilted.light.direction.length() - w.length()).abs() < 1e-5);
+        assert!(!tilted.light.direction.abs_diff_eq(w, 1e-3));
     }
 }
