@@ -210,30 +210,52 @@ fn frame_size(frames: &[Pixmap], fps: u16) -> Result<(u32, u32), Error> {
     Ok(size)
 }
 
-/// The GIF encoder's NeuQuant speed (1 best … 30 fastest); 10 is the `gif` crate's own choice.
-pub const GIF_SPEED: i32 = 1;
+/// The GIF encoder's NeuQuant speed (1 best … 30 fastest), the `gif` crate's own default.
+/// Measured by `examples/gif_palette.rs` (36 frames of 552×612 px, release, 2 shared cores
+/// under load): speed 1 takes 19.8 s for RMSE 0.59, speed 3 7.1 s for 0.77, speed 10 2.7 s for
+/// 0.89 levels; the error is hard to see at any of them, the time is not.
+pub const GIF_SPEED: i32 = 10;
 
 /// Encodes frames as a looping animated GIF at `fps` frames per second.
 ///
-/// Each frame gets its own 256-colour palette, chosen by NeuQuant from that frame's own pixels
-/// (the `image` crate's encoder), so a smooth highlight keeps its gradations. GIF counts delays
-/// in hundredths of a second: 8 fps is 12 cs a frame (8.3 fps). Fully transparent pixels stay
-/// transparent; GIF has no partial transparency.
+/// Each frame gets its own 256-colour palette, chosen by NeuQuant from that frame's own pixels,
+/// so a smooth highlight keeps its gradations. Frames are quantised in parallel (the `gif`
+/// crate's `Frame::from_rgba_speed`, what `image`'s GIF encoder calls one frame at a time) and
+/// written in order. GIF counts delays in hundredths of a second: 8 fps is 13 cs a frame.
+/// Fully transparent pixels stay transparent; GIF has no partial transparency.
 pub fn encode_gif(frames: &[Pixmap], fps: u16) -> Result<Vec<u8>, Error> {
-    use image::codecs::gif::{GifEncoder, Repeat};
+    encode_gif_with(frames, fps, GIF_SPEED)
+}
+
+/// [`encode_gif`] at another NeuQuant `speed`, for measuring the trade.
+pub fn encode_gif_with(frames: &[Pixmap], fps: u16, speed: i32) -> Result<Vec<u8>, Error> {
+    use rayon::prelude::*;
     let (width, height) = frame_size(frames, fps)?;
-    let error = |e: image::ImageError| Error::Encode(format!("GIF: {e}"));
+    let (w, h) = match (u16::try_from(width), u16::try_from(height)) {
+        (Ok(w), Ok(h)) => (w, h),
+        _ => {
+            return Err(Error::Encode(format!(
+                "GIF: a {width}×{height} frame is larger than GIF's 65535 px"
+            )));
+        }
+    };
+    let delay = ((100.0 / f64::from(fps)).round() as u16).max(1);
+    let quantised: Vec<gif::Frame<'static>> = frames
+        .par_iter()
+        .map(|frame| {
+            let mut rgba = straight_rgba(frame);
+            let mut frame = gif::Frame::from_rgba_speed(w, h, &mut rgba, speed.clamp(1, 30));
+            frame.delay = delay;
+            frame
+        })
+        .collect();
+    let error = |e: gif::EncodingError| Error::Encode(format!("GIF: {e}"));
     let mut bytes = Vec::new();
     {
-        let mut encoder = GifEncoder::new_with_speed(&mut bytes, GIF_SPEED);
-        encoder.set_repeat(Repeat::Infinite).map_err(error)?;
-        for frame in frames {
-            let rgba = image::RgbaImage::from_raw(width, height, straight_rgba(frame))
-                .ok_or_else(|| Error::Encode("GIF: frame buffer size".into()))?;
-            let delay = image::Delay::from_numer_denom_ms(1000, u32::from(fps));
-            encoder
-                .encode_frame(image::Frame::from_parts(rgba, 0, 0, delay))
-                .map_err(error)?;
+        let mut encoder = gif::Encoder::new(&mut bytes, w, h, &[]).map_err(error)?;
+        encoder.set_repeat(gif::Repeat::Infinite).map_err(error)?;
+        for frame in &quantised {
+            encoder.write_frame(frame).map_err(error)?;
         }
     }
     Ok(bytes)

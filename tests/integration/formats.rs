@@ -461,9 +461,9 @@ fn gif_frames_are_within_the_stated_error_of_the_pngs() {
     let frames = decoder.into_frames().collect_frames().unwrap();
     assert_eq!(frames.len(), VALUES.len());
     for (frame, value) in frames.iter().zip(VALUES) {
-        // 8 fps: GIF counts hundredths of a second, so 12 cs.
+        // 8 fps: GIF counts hundredths of a second, so 12.5 cs rounds to 13.
         let (num, den) = frame.delay().numer_denom_ms();
-        assert_eq!(num / den, 120, "{value}");
+        assert_eq!(num / den, 130, "{value}");
         let expected = single_value_png(dir.path(), &SWEEP, value);
         let expected = phong_figures::output::straight_rgba(&expected);
         let got = frame.buffer().as_raw();
@@ -486,10 +486,10 @@ fn gif_frames_are_within_the_stated_error_of_the_pngs() {
             "GIF frame shininess {value}: RMSE {rmse:.2}, max {max} levels, {:.2}% of pixels over 8",
             100.0 * over8
         );
-        // The README's numbers: RMSE about 1 level; the largest errors on a few anti-aliased
-        // silhouette pixels, whose rare colours get no palette entry of their own.
+        // The README's numbers: RMSE 2 to 2.5 levels on these small frames; the largest errors
+        // on a few anti-aliased silhouette pixels, whose rare colours get no palette entry.
         assert!(
-            rmse < 1.5 && max <= 48 && over8 < 0.01,
+            rmse < 3.0 && max <= 64 && over8 < 0.04,
             "{value}: RMSE {rmse}, max {max}, over 8: {over8}"
         );
     }
@@ -510,4 +510,62 @@ fn bad_fps_is_refused() {
         assert!(stderr.contains("--fps"), "{stderr}");
         assert!(!out.exists());
     }
+}
+
+#[test]
+fn a_sphere_seen_from_the_other_side_is_lit_from_the_other_side() {
+    // Half a turn of the camera around the vertical (azimuth 180 → 360) with the light fixed in
+    // the world is the same picture as the light turned half a turn the other way: the default
+    // light travels along (1, −1, −1), so from azimuth 360 it travels along (−1, 1, −1).
+    let dir = tempfile::tempdir().unwrap();
+    let each = dir.path().join("frames");
+    std::fs::create_dir(&each).unwrap();
+    phong_figures()
+        .args([
+            "sweep",
+            "--size",
+            "96",
+            "--sweep",
+            "azimuth=180,360",
+            "--each",
+        ])
+        .arg(&each)
+        .arg("-o")
+        .arg(dir.path().join("orbit.apng"))
+        .assert()
+        .success();
+    for (azimuth, light) in [("180", "1,-1,-1"), ("360", "-1,1,-1")] {
+        let frame = load_png(&each.join(format!("azimuth-{azimuth}.png")));
+        let out = dir.path().join(format!("render-{azimuth}.png"));
+        phong_figures()
+            .args(["render", "--size", "96", "--light-dir", light, "-o"])
+            .arg(&out)
+            .assert()
+            .success();
+        let render = load_png(&out);
+        let worst = frame
+            .data()
+            .iter()
+            .zip(render.data())
+            .map(|(a, b)| a.abs_diff(*b))
+            .max()
+            .unwrap();
+        assert!(
+            worst <= 1,
+            "azimuth {azimuth}: {worst} levels from --light-dir {light}"
+        );
+    }
+    // An ellipsoid is not symmetric: turning its lights would not be turning the camera.
+    phong_figures()
+        .args([
+            "sweep",
+            "--object",
+            "ellipsoid",
+            "--sweep",
+            "azimuth=0,90",
+            "-o",
+        ])
+        .arg(dir.path().join("e.png"))
+        .assert()
+        .code(2);
 }
