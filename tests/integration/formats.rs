@@ -569,3 +569,56 @@ fn a_sphere_seen_from_the_other_side_is_lit_from_the_other_side() {
         .assert()
         .code(2);
 }
+
+#[test]
+fn a_sun_sweep_frame_is_the_render_with_that_sun() {
+    // The default light travels along (1, −1, −1): a sun at azimuth 315°. Sweeping its altitude
+    // keeps the azimuth, so the 60° panel is `render --sun-azimuth 315 --sun-altitude 60`.
+    let dir = tempfile::tempdir().unwrap();
+    let each = dir.path().join("frames");
+    std::fs::create_dir(&each).unwrap();
+    phong_figures()
+        .args([
+            "sweep",
+            "--size",
+            "96",
+            "--sweep",
+            "sun-altitude=20,60",
+            "--each",
+        ])
+        .arg(&each)
+        .arg("-o")
+        .arg(dir.path().join("sun.gif"))
+        .assert()
+        .success();
+    let out = dir.path().join("render.png");
+    phong_figures()
+        .args([
+            "render",
+            "--size",
+            "96",
+            "--sun-azimuth",
+            "315",
+            "--sun-altitude",
+            "60",
+        ])
+        .arg("-o")
+        .arg(&out)
+        .assert()
+        .success();
+    let (frame, render) = (load_png(&each.join("sun-altitude-60.png")), load_png(&out));
+    let worst = frame
+        .data()
+        .iter()
+        .zip(render.data())
+        .map(|(a, b)| a.abs_diff(*b))
+        .max()
+        .unwrap();
+    assert!(worst <= 1, "{worst} levels from the render with that sun");
+    let low = load_png(&each.join("sun-altitude-20.png"));
+    assert_ne!(
+        low.data(),
+        frame.data(),
+        "the sun's altitude changes the picture"
+    );
+}
