@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{ArgMatches, Args};
-use phong_figures::{Error, figure};
+use phong_figures::{Error, figure, output};
 
 use serde::Deserialize;
 
@@ -33,9 +33,14 @@ pub struct CompareArgs {
     /// --panel 'caption=Face normals; shading=flat; normals=face'.
     #[arg(long, value_name = "KEY=VALUE; …", allow_hyphen_values = true)]
     pub panel: Vec<String>,
-    /// The PNG file to write.
+    /// The file to write: .png, .svg or .pdf (written atomically: a failed run leaves any old
+    /// file intact).
     #[arg(short, long, default_value = "compare.png")]
     pub output: PathBuf,
+    /// The format to write, whatever the file is called: png, svg or pdf [default: the
+    /// output's extension].
+    #[arg(long, value_name = "FORMAT", value_parser = figure_run::parse_format)]
+    pub format: Option<phong_figures::output::Format>,
 }
 
 /// The settings `compare` draws with, merged and checked (the `--panel`s among them); `serve`
@@ -96,12 +101,13 @@ pub fn plan(
 
 /// Plans, then renders and writes the comparison.
 pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
+    let format = figure_run::format_of(&args.output, args.format, &output::STILL)?;
     let config = configure(args, matches)?;
     if figure_run::print_scene(&config, &args.figure.run, "compare")? {
         return Ok(());
     }
     let plan = plan(args, matches, &config)?;
-    figure_run::write_figure(&config, &plan, &args.output)
+    figure_run::write_figure(&config, &plan, &args.output, format)
 }
 
 /// The scene-file keys that belong to the whole figure, never to one panel.

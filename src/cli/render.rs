@@ -3,7 +3,8 @@
 use std::path::PathBuf;
 
 use clap::{ArgMatches, Args};
-use phong_figures::figure::render_panel;
+use phong_figures::figure::{render_panel, vector};
+use phong_figures::output::Format;
 use phong_figures::{Error, output};
 
 use super::config::{Config, Flags};
@@ -31,10 +32,14 @@ pub struct RenderArgs {
     /// A caption under the picture (as --title: on a sheet with margins).
     #[arg(long, allow_hyphen_values = true)]
     pub caption: Option<String>,
-    /// The file to write: PNG, or SVG if it ends in .svg (written atomically: a failed run
-    /// leaves any old file intact).
+    /// The file to write: .png, .svg or .pdf (written atomically: a failed run leaves any old
+    /// file intact).
     #[arg(short, long, default_value = "figure.png")]
     pub output: PathBuf,
+    /// The format to write, whatever the file is called: png, svg or pdf [default: the
+    /// output's extension].
+    #[arg(long, value_name = "FORMAT", value_parser = figure_run::parse_format)]
+    pub format: Option<phong_figures::output::Format>,
     /// Print the mesh's vertex and triangle counts (for the cube and the cylinder: with face
     /// normals and with averaged or split normals, the lecture's indexed-draw point) and exit.
     #[arg(long)]
@@ -65,6 +70,7 @@ pub fn configure(args: &RenderArgs, matches: &ArgMatches) -> Result<Config, Erro
 
 /// Validates everything, then renders and writes the PNG.
 pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
+    let format = figure_run::format_of(&args.output, args.format, &output::STILL)?;
     let config = configure(args, matches)?;
     if figure_run::print_scene(&config, &args.run, "render")? {
         return Ok(());
@@ -76,12 +82,12 @@ pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
     let (title, caption) = (config.title.clone(), config.caption.clone());
     if title.is_some() || caption.is_some() {
         // A one-panel figure: the panel, its caption, the title, the sheet's margins.
-        if super::diagram::is_svg(&args.output) {
+        if format != Format::Png {
             let flag = if title.is_some() { "title" } else { "caption" };
             return Err(Error::invalid(
                 flag,
                 title.or(caption).unwrap_or_default(),
-                "a rendered SVG has no text yet; write a PNG, or leave out --title and --caption",
+                "a titled or captioned render is written as PNG only for now; write a PNG, or leave out --title and --caption",
             ));
         }
         let panel = phong_figures::figure::Panel {
@@ -95,16 +101,24 @@ pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
         };
         let mut plan = phong_figures::figure::Figure::new(vec![panel], layout, config.overlays);
         plan.title = config.title.clone().unwrap_or_default();
-        return figure_run::write_figure(&config, &plan, &args.output);
+        return figure_run::write_figure(&config, &plan, &args.output, format);
     }
     output::check_writable(&args.output)?;
     phong_figures::budget::check_scene(&config.scene, config.overlays)?;
-    if super::diagram::is_svg(&args.output) {
-        let svg = phong_figures::svg::render(&config.scene)?;
-        return output::write_atomic(&args.output, svg.as_bytes());
+    match format {
+        Format::Svg => {
+            let svg = phong_figures::svg::render_with(&config.scene, config.overlays)?;
+            output::write_atomic(&args.output, svg.as_bytes())
+        }
+        Format::Pdf => {
+            let drawing = vector::render(&config.scene, config.overlays)?;
+            output::write_atomic(&args.output, &phong_figures::pdf::drawing(&drawing)?)
+        }
+        _ => {
+            let pixmap = render_panel(&config.scene, config.overlays)?;
+            figure_run::write_png(&config, &pixmap, &args.output)
+        }
     }
-    let pixmap = render_panel(&config.scene, config.overlays)?;
-    figure_run::write_png(&config, &pixmap, &args.output)
 }
 
 /// `--width-cm` at `dpi` in whole pixels, refused by name when it is not a positive number or

@@ -10,7 +10,7 @@
 //! left is the mirror image of the one lit from the right (except for the letters of the label).
 
 use glam::{Vec2, Vec3};
-use tiny_skia::{Color, FillRule, LineJoin, Paint, PathBuilder, Pixmap, Stroke, Transform};
+use tiny_skia::{Color, FillRule, LineJoin, Paint, PathBuilder, Stroke, Transform};
 
 use crate::figure::overlay::{arrow, outline, stroke_twice};
 use crate::figure::text::{self, Anchor};
@@ -29,7 +29,7 @@ const FRAME: f32 = 0.98;
 
 /// Draws every light of `scene`; `width` is the arrow's stroke width in pixels. One light is
 /// labelled "L", several "L1", "L2", … in the scene's order.
-pub fn draw(pixmap: &mut Pixmap, camera: Camera, scene: &Scene, width: f32) {
+pub fn draw(pixmap: &mut impl super::overlay::Canvas, camera: Camera, scene: &Scene, width: f32) {
     let mut lights = effective_lights(scene);
     // A solid's frame is drawn in view space: its lights are turned into the view's basis
     // there (a tip is then the N = L point of the unit sphere about the solid's centre).
@@ -117,7 +117,13 @@ fn along(position: Vec3, dir: Vec3) -> Vec3 {
 
 /// A directional light: an arrow along the direction the light travels, ending on the surface
 /// point whose normal faces the light (the brightest diffuse point).
-fn directional(pixmap: &mut Pixmap, camera: Camera, to_light: Vec3, width: f32, name: &str) {
+fn directional(
+    pixmap: &mut impl super::overlay::Canvas,
+    camera: Camera,
+    to_light: Vec3,
+    width: f32,
+    name: &str,
+) {
     let tip = facing_point(to_light);
     // Long enough to read even when the light comes nearly from the viewer; if the tail would
     // leave the frame, the whole arrow slides back along the light's path, so it stays
@@ -141,7 +147,7 @@ fn directional(pixmap: &mut Pixmap, camera: Camera, to_light: Vec3, width: f32, 
 /// A light with a position: a marker there (pulled into the frame along the ray from the
 /// centre) and an arrow from it towards `tip`.
 fn positioned(
-    pixmap: &mut Pixmap,
+    pixmap: &mut impl super::overlay::Canvas,
     camera: Camera,
     position: Vec3,
     tip: Vec3,
@@ -168,7 +174,7 @@ fn positioned(
 }
 
 /// The bulb: a filled disc in the light's ink, outlined.
-fn marker(pixmap: &mut Pixmap, at: Vec2, width: f32) {
+fn marker(pixmap: &mut impl super::overlay::Canvas, at: Vec2, width: f32) {
     let mut builder = PathBuilder::new();
     builder.push_circle(at.x, at.y, (2.2 * width).max(3.0));
     if let Some(path) = builder.finish() {
@@ -189,7 +195,13 @@ fn marker(pixmap: &mut Pixmap, at: Vec2, width: f32) {
 }
 
 /// `name` beside the tail `from` of the arrow towards `to`, on the side away from the centre.
-fn label(pixmap: &mut Pixmap, camera: Camera, from: Vec2, to: Vec2, name: &str) {
+fn label(
+    pixmap: &mut impl super::overlay::Canvas,
+    camera: Camera,
+    from: Vec2,
+    to: Vec2,
+    name: &str,
+) {
     let label_px = (camera.size as f32 * 0.07).max(9.0);
     let dir = (to - from).normalize_or(Vec2::X);
     let centre = Vec2::splat(0.5 * camera.size as f32);

@@ -18,6 +18,7 @@
 //! # Ok(()) }
 //! ```
 
+pub mod animation;
 pub mod fit;
 pub mod layout;
 mod light_overlay;
@@ -25,6 +26,7 @@ pub mod overlay;
 mod sheet;
 pub mod sweep;
 pub mod text;
+pub mod vector;
 
 pub use layout::{Grid, Layout, PanelSize};
 pub use overlay::{NormalKind, Overlays};

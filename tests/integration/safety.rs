@@ -450,7 +450,7 @@ fn non_regular_outputs_are_refused_and_dash_is_standard_output() {
         eprintln!("skipped the FIFO case: mkfifo is not available");
     }
     // A character device (a copy of /dev/full) needs root to make.
-    let full = dir.path().join("full");
+    let full = dir.path().join("full.png");
     let made = std::process::Command::new("mknod")
         .arg(&full)
         .args(["c", "1", "7"])
@@ -465,11 +465,21 @@ fn non_regular_outputs_are_refused_and_dash_is_standard_output() {
     } else {
         eprintln!("skipped the device-node case: mknod needs root");
     }
-    let err = refused_with(&["render", "--size", "16", "-o", dir.path().to_str().unwrap()]);
+    let folder = dir.path().join("folder.png");
+    std::fs::create_dir(&folder).unwrap();
+    let err = refused_with(&["render", "--size", "16", "-o", folder.to_str().unwrap()]);
     assert!(err.contains("directory"), "{err}");
     // Standard output is a pipe here: /dev/stdout is refused, not replaced.
     if Path::new("/dev/stdout").exists() {
-        let err = refused_with(&["render", "--size", "16", "-o", "/dev/stdout"]);
+        let err = refused_with(&[
+            "render",
+            "--size",
+            "16",
+            "--format",
+            "png",
+            "-o",
+            "/dev/stdout",
+        ]);
         assert!(err.contains("regular file"), "{err}");
     }
     // Standard output.
