@@ -18,7 +18,7 @@
 use glam::{Vec2, Vec3};
 
 use super::blinn::SpecularModel;
-use super::phong::{PhongTerms, diffuse_factor};
+use super::phong::{PhongTerms, TermColours, diffuse_factor};
 use crate::scene::Material;
 
 /// The fall-off of a positioned light with distance d: 1 / (c + l·d + q·d²).
@@ -274,9 +274,34 @@ impl PreparedLight {
         }
     }
 
+    /// The diffuse and specular factors this light gives a point with unit normal `normal` seen
+    /// from `to_viewer`, each summed over the light's incidences with their intensities (the
+    /// specular one only when `specular` is on: the material has a specular strength).
+    #[inline]
+    pub fn factors(
+        &self,
+        specular_model: SpecularModel,
+        shininess: f32,
+        specular: bool,
+        point: Vec3,
+        normal: Vec3,
+        to_viewer: Vec3,
+    ) -> (f32, f32) {
+        let (mut diffuse_sum, mut specular_sum) = (0.0, 0.0);
+        self.for_each_incidence(point, |incidence| {
+            diffuse_sum += diffuse_factor(normal, incidence.to_light) * incidence.intensity;
+            if specular {
+                specular_sum +=
+                    specular_model.factor(normal, incidence.to_light, to_viewer, shininess)
+                        * incidence.intensity;
+            }
+        });
+        (diffuse_sum, specular_sum)
+    }
+
     /// The Phong terms this light gives a point with unit normal `normal` seen from `to_viewer`,
     /// with the material's strengths (its colour is applied later, by
-    /// [`PhongTerms::frag_colour`]).
+    /// [`PhongTerms::frag_colour`]): [`TermColours::terms`] of this light's [`factors`](Self::factors).
     pub fn terms(
         &self,
         material: &Material,
@@ -285,48 +310,55 @@ impl PreparedLight {
         normal: Vec3,
         to_viewer: Vec3,
     ) -> PhongTerms {
-        let (mut diffuse, mut specular) = (0.0, 0.0);
-        self.for_each_incidence(point, |incidence| {
-            diffuse += diffuse_factor(normal, incidence.to_light) * incidence.intensity;
-            if material.specular > 0.0 {
-                specular += specular_model.factor(
-                    normal,
-                    incidence.to_light,
-                    to_viewer,
-                    material.shininess,
-                ) * incidence.intensity;
-            }
-        });
-        PhongTerms {
-            ambient: self.colour * material.ambient,
-            diffuse: self.colour * diffuse * material.diffuse,
-            specular: self.colour * specular * material.specular,
-        }
+        let (diffuse, specular) = self.factors(
+            specular_model,
+            material.shininess,
+            material.specular > 0.0,
+            point,
+            normal,
+            to_viewer,
+        );
+        self.term_colours(material).terms(diffuse, specular)
+    }
+
+    /// lightColour times the material's strengths: this light's per-frame [`TermColours`].
+    pub fn term_colours(&self, material: &Material) -> TermColours {
+        TermColours::new(
+            self.colour,
+            material.ambient,
+            material.diffuse,
+            material.specular,
+        )
     }
 }
 
-/// The terms of several lights at one point, summed term by term.
+/// The terms of several lights at one point, summed term by term; `colours` holds each light's
+/// [`TermColours`] for `material` (computed once per frame), in the order of `lights`.
+#[inline]
 pub fn sum_terms(
     lights: &[PreparedLight],
+    colours: &[TermColours],
     material: &Material,
     specular_model: SpecularModel,
     point: Vec3,
     normal: Vec3,
     to_viewer: Vec3,
 ) -> PhongTerms {
-    let zero = PhongTerms {
-        ambient: Vec3::ZERO,
-        diffuse: Vec3::ZERO,
-        specular: Vec3::ZERO,
-    };
-    lights.iter().fold(zero, |sum, light| {
-        let t = light.terms(material, specular_model, point, normal, to_viewer);
-        PhongTerms {
-            ambient: sum.ambient + t.ambient,
-            diffuse: sum.diffuse + t.diffuse,
-            specular: sum.specular + t.specular,
-        }
-    })
+    let specular = material.specular > 0.0;
+    lights
+        .iter()
+        .zip(colours)
+        .fold(PhongTerms::ZERO, |sum, (light, colours)| {
+            let (diffuse, specular) = light.factors(
+                specular_model,
+                material.shininess,
+                specular,
+                point,
+                normal,
+                to_viewer,
+            );
+            sum.plus(colours.terms(diffuse, specular))
+        })
 }
 
 /// The unit vector from `point` to `source` and the distance; `None` when they coincide.

@@ -260,8 +260,11 @@ fn lights_add_term_by_term_and_each_brings_its_ambient() {
         specular: 0.5,
         ..matte()
     };
+    let lights = [red.clone(), spot.clone()];
+    let colours = lights.each_ref().map(|l| l.term_colours(&m));
     let sum = sum_terms(
-        &[red.clone(), spot.clone()],
+        &lights,
+        &colours,
         &m,
         SpecularModel::Blinn,
         Vec3::ZERO,
@@ -273,7 +276,16 @@ fn lights_add_term_by_term_and_each_brings_its_ambient() {
     assert!((sum.diffuse - Vec3::new(2.0, 1.0, 1.0)).length() < 1e-6);
     assert!((sum.specular - Vec3::new(1.0, 0.5, 0.5)).length() < 1e-6);
     assert!(
-        sum_terms(&[], &m, SpecularModel::Phong, Vec3::ZERO, Vec3::Z, Vec3::Z).ambient
+        sum_terms(
+            &[],
+            &[],
+            &m,
+            SpecularModel::Phong,
+            Vec3::ZERO,
+            Vec3::Z,
+            Vec3::Z
+        )
+        .ambient
             == Vec3::ZERO
     );
 }

@@ -11,11 +11,12 @@ pub mod tone;
 
 use glam::{Vec2, Vec3};
 
-pub use phong::{Lighting, PhongTerms};
+pub use phong::{Lighting, PhongTerms, TermColours};
 pub use scene_lights::SceneLights;
 pub use tone::ToneMap;
 
 use crate::scene::Scene;
+use lights::{Light, LightKind};
 
 /// Everything needed to turn a surface point and its normal into an output colour: the frame's
 /// [`Lighting`] plus the viewer and the colour space.
@@ -34,22 +35,13 @@ pub struct Shader {
     pub tone: ToneMap,
     /// The largest value the frame can produce, for [`ToneMap::Reinhard`].
     pub white: f32,
-    /// Per-frame constants of the lecture's terms (see [`FrameTerms`]).
-    frame: FrameTerms,
+    /// lightColour times each strength, computed once per frame.
+    colours: TermColours,
     /// The highlight can show only where 1 − V·R is below this (see [`Shader::highlight_may_show`]).
     highlight_cutoff: f32,
     /// Several lights or Blinn–Phong: the general path ([`SceneLights`]); `None` for the lecture's
     /// one directional light with Phong's specular term, shaded by the fast path here.
     many: Option<std::sync::Arc<SceneLights>>,
-}
-
-/// The parts of the Phong terms that are the same at every pixel of a frame, computed once:
-/// ambient = lightColour·ambientStrength, and the colours the diffuse and specular factors scale.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct FrameTerms {
-    ambient: Vec3,
-    diffuse_colour: Vec3,
-    specular_colour: Vec3,
 }
 
 /// The largest specular contribution, in 8-bit output levels, the shader may leave out.
@@ -70,12 +62,22 @@ impl Shader {
         };
         let m = &scene.material;
         let many = SceneLights::of(scene, decode);
-        let (light_colour, object_colour) = (decode(scene.light.colour), decode(m.colour));
+        // The lecture's one directional light, however it was given (the fast path shades with
+        // it); with several lights or Blinn–Phong, the single-light flags' light, as before.
+        let light = scene_lights::single_directional(scene).unwrap_or(Light {
+            colour: scene.light.colour,
+            ..Light::directional(scene.light.direction)
+        });
+        let (light_colour, object_colour) = (decode(light.colour), decode(m.colour));
+        let to_light = match light.kind {
+            LightKind::Directional { direction } => -direction.normalize(),
+            _ => unreachable!("invariant broken: the fast path's light is directional"),
+        };
         let white_light = many
             .as_ref()
             .map_or(light_colour, SceneLights::total_colour);
         let lighting = Lighting {
-            to_light: scene.light.to_light(),
+            to_light,
             light_colour,
             object_colour,
             ambient_strength: m.ambient,
@@ -98,11 +100,7 @@ impl Shader {
                 white_light,
                 m.ambient + m.diffuse + m.specular,
             ),
-            frame: FrameTerms {
-                ambient: lighting.light_colour * lighting.ambient_strength,
-                diffuse_colour: lighting.light_colour * lighting.diffuse_strength,
-                specular_colour: lighting.light_colour * lighting.specular_strength,
-            },
+            colours: lighting.term_colours(),
             highlight_cutoff: highlight_cutoff(&lighting, scene.linear),
             many: many.map(std::sync::Arc::new),
         }
@@ -139,23 +137,24 @@ impl Shader {
 
     /// fragColour at a surface point with unit normal `normal`, before clamping. Several lights or
     /// Blinn–Phong go through [`SceneLights::shade`]; the lecture's single directional light is
-    /// the same sum as [`Lighting::frag_colour`], with the per-frame constants hoisted and the specular power
-    /// skipped where [`Shader::highlight_may_show`] says it cannot show.
+    /// [`Lighting::frag_colour`]'s sum ([`TermColours::terms`]), with the per-frame colours
+    /// hoisted and the specular power skipped where [`Shader::highlight_may_show`] says it cannot
+    /// show.
     #[inline(always)]
     pub fn shade(&self, position: Vec3, normal: Vec3) -> Vec3 {
         let to_viewer = self.to_viewer(position);
         if let Some(many) = &self.many {
             return many.shade(position, normal, to_viewer);
         }
-        let (l, terms) = (self.lighting.to_light, &self.frame);
-        let diffuse = phong::diffuse_factor(normal, l) * terms.diffuse_colour;
+        let l = self.lighting.to_light;
         let specular = if self.highlight_may_show(normal, to_viewer) {
-            let shininess = self.lighting.shininess;
-            phong::specular_factor(normal, l, to_viewer, shininess) * terms.specular_colour
+            phong::specular_factor(normal, l, to_viewer, self.lighting.shininess)
         } else {
-            Vec3::ZERO
+            0.0
         };
-        self.lighting.object_colour * (terms.ambient + diffuse + specular)
+        self.colours
+            .terms(phong::diffuse_factor(normal, l), specular)
+            .frag_colour(self.lighting.object_colour)
     }
 
     /// The 8-bit output of a shaded value: brought into [0, 1] by the tone map (by default

@@ -72,9 +72,67 @@ pub struct PhongTerms {
 }
 
 impl PhongTerms {
+    /// No light at all: the start of a sum over lights.
+    pub const ZERO: PhongTerms = PhongTerms {
+        ambient: Vec3::ZERO,
+        diffuse: Vec3::ZERO,
+        specular: Vec3::ZERO,
+    };
+
     /// fragColour = objectColour · (ambient + diffuse + specular), before clamping.
+    #[inline(always)]
     pub fn frag_colour(&self, object_colour: Vec3) -> Vec3 {
         object_colour * (self.ambient + self.diffuse + self.specular)
+    }
+
+    /// The terms of two lights, summed term by term (the lecture adds lights' contributions).
+    #[inline(always)]
+    pub fn plus(self, other: PhongTerms) -> PhongTerms {
+        PhongTerms {
+            ambient: self.ambient + other.ambient,
+            diffuse: self.diffuse + other.diffuse,
+            specular: self.specular + other.specular,
+        }
+    }
+}
+
+/// lightColour times each strength: the part of one light's three terms that is the same at
+/// every point of a frame, computed once per frame rather than per pixel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TermColours {
+    /// lightColour · ambientStrength, the ambient term itself.
+    pub ambient: Vec3,
+    /// lightColour · diffuseStrength, what the diffuse factor scales.
+    pub diffuse: Vec3,
+    /// lightColour · specularStrength, what the specular factor scales.
+    pub specular: Vec3,
+}
+
+impl TermColours {
+    /// The constants of a light of colour `light_colour` on a material with these strengths.
+    pub fn new(
+        light_colour: Vec3,
+        ambient_strength: f32,
+        diffuse_strength: f32,
+        specular_strength: f32,
+    ) -> Self {
+        TermColours {
+            ambient: light_colour * ambient_strength,
+            diffuse: light_colour * diffuse_strength,
+            specular: light_colour * specular_strength,
+        }
+    }
+
+    /// The three terms at a point where the diffuse factor is `diffuse` and the specular factor
+    /// `specular` (for a light arriving from several directions, each already summed over them
+    /// with their intensities). Every shading path of the crate ends here: the one Phong sum.
+    #[inline(always)]
+    pub fn terms(&self, diffuse: f32, specular: f32) -> PhongTerms {
+        PhongTerms {
+            ambient: self.ambient,
+            diffuse: diffuse * self.diffuse,
+            specular: specular * self.specular,
+        }
     }
 }
 
@@ -99,23 +157,25 @@ pub struct Lighting {
 }
 
 impl Lighting {
+    /// lightColour times each strength: the per-frame constants of [`Lighting::terms`].
+    pub fn term_colours(&self) -> TermColours {
+        TermColours::new(
+            self.light_colour,
+            self.ambient_strength,
+            self.diffuse_strength,
+            self.specular_strength,
+        )
+    }
+
     /// The three terms at a point with unit normal `normal` seen from direction `to_viewer`.
     pub fn terms(&self, normal: Vec3, to_viewer: Vec3) -> PhongTerms {
-        let ambient = self.light_colour * self.ambient_strength;
-        let diffuse =
-            diffuse_factor(normal, self.to_light) * self.diffuse_strength * self.light_colour;
         let specular = if self.specular_strength > 0.0 {
             specular_factor(normal, self.to_light, to_viewer, self.shininess)
-                * self.specular_strength
-                * self.light_colour
         } else {
-            Vec3::ZERO
+            0.0
         };
-        PhongTerms {
-            ambient,
-            diffuse,
-            specular,
-        }
+        self.term_colours()
+            .terms(diffuse_factor(normal, self.to_light), specular)
     }
 
     /// fragColour at a point, before clamping.

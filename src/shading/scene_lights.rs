@@ -1,15 +1,19 @@
 //! The general lighting path: several lights of any kind, summed, with either specular model.
 //!
 //! [`Shader`](super::Shader) keeps its fast path for the lecture's case, one directional light and
-//! Phong's specular term, where L is computed once per frame. Every other scene is shaded here:
-//! each light's terms at the point (L computed per vertex or per pixel for point, spot and area
-//! lights, not at all for directional ones), summed term by term by [`sum_terms`], then
+//! Phong's specular term, where L is computed once per frame; the case is recognised from the
+//! lights themselves, so `--light-dir d` and `--light directional:dir=d` are the same light and
+//! give the same bytes. Every other scene is shaded here: each light's diffuse and specular
+//! factors at the point (L computed per vertex or per pixel for point, spot and area lights, not
+//! at all for directional ones), turned into its terms by the one Phong sum
+//! ([`TermColours::terms`]) with the per-frame colours hoisted, summed term by term, then
 //! fragColour = objectColour · (ambient + diffuse + specular).
 
 use glam::Vec3;
 
 use super::blinn::SpecularModel;
-use super::lights::{Light, PreparedLight, sum_terms};
+use super::lights::{Light, LightKind, PreparedLight, sum_terms};
+use super::phong::TermColours;
 use crate::scene::{Material, Scene};
 
 /// The lights of a frame, prepared once, with the material they light.
@@ -25,20 +29,23 @@ pub struct SceneLights {
     pub specular_model: SpecularModel,
     /// Whether any light has a position (then L depends on the surface point).
     pub positioned: bool,
+    /// Each light's colour times the material's strengths, in the order of `lights`.
+    term_colours: Vec<TermColours>,
 }
 
 impl SceneLights {
     /// The scene's lights, or `None` when the shader's single-directional-light Phong fast path
-    /// covers it. `decode` turns a stored colour into the frame's colour space.
+    /// covers it ([`single_directional`]). `decode` turns a stored colour into the frame's colour
+    /// space.
     pub fn of(scene: &Scene, decode: impl Fn(Vec3) -> Vec3) -> Option<SceneLights> {
-        if scene.lights.is_empty() && scene.specular_model == SpecularModel::Phong {
+        if single_directional(scene).is_some() {
             return None;
         }
         let lights = effective_lights(scene);
         let positioned = lights
             .iter()
-            .any(|l| !matches!(l.kind, super::lights::LightKind::Directional { .. }));
-        let lights = lights
+            .any(|l| !matches!(l.kind, LightKind::Directional { .. }));
+        let lights: Vec<PreparedLight> = lights
             .iter()
             .map(|light| {
                 let mut prepared = light.prepare(scene.area_samples);
@@ -46,12 +53,17 @@ impl SceneLights {
                 prepared
             })
             .collect();
+        let term_colours = lights
+            .iter()
+            .map(|l| l.term_colours(&scene.material))
+            .collect();
         Some(SceneLights {
             lights,
             material: scene.material,
             object_colour: decode(scene.material.colour),
             specular_model: scene.specular_model,
             positioned,
+            term_colours,
         })
     }
 
@@ -60,6 +72,7 @@ impl SceneLights {
     pub fn shade(&self, position: Vec3, normal: Vec3, to_viewer: Vec3) -> Vec3 {
         sum_terms(
             &self.lights,
+            &self.term_colours,
             &self.material,
             self.specular_model,
             position,
@@ -86,5 +99,22 @@ pub fn effective_lights(scene: &Scene) -> Vec<Light> {
         }]
     } else {
         scene.lights.clone()
+    }
+}
+
+/// The one light of the lecture's case, when the scene is lit by exactly one directional light
+/// with Phong's specular term (however it was spelled: the single-light flags or one `--light`).
+pub fn single_directional(scene: &Scene) -> Option<Light> {
+    if scene.specular_model != SpecularModel::Phong {
+        return None;
+    }
+    match effective_lights(scene).as_slice() {
+        [
+            light @ Light {
+                kind: LightKind::Directional { .. },
+                ..
+            },
+        ] => Some(*light),
+        _ => None,
     }
 }

@@ -206,3 +206,50 @@ fn blinn_uses_the_halfway_vector() {
         close(pixel(&image, i, j), want, 1, (i, j));
     }
 }
+
+/// Issue 11, item 7: the shorthand single light (`--light-dir`, `--light-colour`) and the same
+/// light spelled as `--light directional:…` are one light, shaded by one code path, so they give
+/// the same bytes, in every mode (at 128 px the two used to differ by one level on 69 pixels).
+#[test]
+fn the_shorthand_light_and_one_directional_light_give_the_same_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let render = |name: &str, args: &[&str]| {
+        let out = dir.path().join(name);
+        crate::support::phong_figures()
+            .args(["render", "--size", "128"])
+            .args(args)
+            .arg("-o")
+            .arg(&out)
+            .assert()
+            .success();
+        std::fs::read(&out).unwrap()
+    };
+    for shading in ["flat", "gouraud", "phong", "analytic"] {
+        for (d, colour) in [("1,-1,-1", "1,1,1"), ("-0.3,0.8,-1", "0.9,0.6,1.2")] {
+            let shorthand = render(
+                "short.png",
+                &[
+                    "--shading",
+                    shading,
+                    "--light-dir",
+                    d,
+                    "--light-colour",
+                    colour,
+                ],
+            );
+            let general = render(
+                "general.png",
+                &[
+                    "--shading",
+                    shading,
+                    "--light",
+                    &format!("directional:dir={d}:colour={colour}"),
+                ],
+            );
+            assert!(
+                shorthand == general,
+                "{shading}, dir {d}, colour {colour}: the two spellings differ"
+            );
+        }
+    }
+}
