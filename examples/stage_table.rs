@@ -22,8 +22,9 @@ fn main() {
 }
 
 /// Encoding time (median of REPEATS) and file size of a 1024 px, 6,400-vertex render of each mode
-/// for the png crate's settings: fdeflate, zlib levels 1–9, each with the adaptive filter, and
-/// fdeflate with the Up filter (png's `Fastest`).
+/// for the png crate's settings: fdeflate, zlib levels 1–9, each with the adaptive filter,
+/// fdeflate with the Up filter (png's `Fastest`), and zlib 2–3 with one fixed filter. The renders
+/// are opaque, so each is written as RGB.
 fn png_levels() {
     use png::{DeflateCompression, Filter};
     let mut settings = vec![
@@ -44,9 +45,13 @@ fn png_levels() {
     for (level, name) in (1..=9).zip(names) {
         settings.push((name, DeflateCompression::Level(level), Filter::Adaptive));
     }
+    // Balanced is zlib-3 with Paeth on every row; its neighbours for comparison.
+    settings.push(("zlib-2+paeth", DeflateCompression::Level(2), Filter::Paeth));
+    settings.push(("zlib-3+paeth", DeflateCompression::Level(3), Filter::Paeth));
+    settings.push(("zlib-3+up", DeflateCompression::Level(3), Filter::Up));
     println!();
     println!("PNG encoding at 1024 px, 6400 vertices: median ms / KB");
-    print!("{:<12}", "setting");
+    print!("{:<13}", "setting");
     for shading in ShadingMode::ALL {
         print!(" {:>17}", shading.name());
     }
@@ -64,7 +69,7 @@ fn png_levels() {
         })
         .collect();
     for (name, deflate, filter) in settings {
-        print!("{name:<12}");
+        print!("{name:<13}");
         for pixmap in &frames {
             let mut times = vec![];
             let mut size = 0;

@@ -1,4 +1,4 @@
-//! PNG encoding (8-bit RGBA with the resolution in a pHYs chunk) and atomic file writes.
+//! PNG encoding (8-bit RGB or RGBA with the resolution in a pHYs chunk) and atomic file writes.
 
 use std::io::Write;
 use std::path::Path;
@@ -10,34 +10,39 @@ use crate::Error;
 /// How hard the PNG encoder compresses: a trade of encoding time against file size only (the
 /// pixels are identical).
 ///
-/// Measured on a 1024 px Phong render (`examples/stage_table.rs`): fast 7 ms / 357 KB, balanced
-/// 24 ms / 209 KB, best 206 ms / 161 KB. zlib's own default, level 6, would take 73 ms for
-/// 180 KB: three times balanced's time for files 14 % smaller, and more than a whole render.
+/// Deflate is zlib-rs (the png crate's `zlib-rs` feature), whose levels 1–4 use zlib's quick
+/// match finder with hardware hashing; an image with no transparent pixel is written as RGB,
+/// a quarter less data to filter and compress. Measured on a 1024 px Phong render
+/// (`examples/stage_table.rs`, one thread, docs/speed-accuracy.md): see [`encode_png`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum PngCompression {
     /// fdeflate, the png crate's `Fast`: quick to write, larger files, for drafts.
     Fast,
-    /// zlib level 3 (not the png crate's `Balanced`, level 6; see above).
+    /// zlib level 3 with the Paeth filter on every row: about a third of the time of level 3 with
+    /// the adaptive filter, for files within 5 % of its size.
     #[default]
     Balanced,
-    /// zlib level 9: smallest files, slowest.
+    /// zlib level 9 with the adaptive per-row filter: smallest files, slowest.
     Best,
 }
 
-/// Encodes a pixmap as an 8-bit RGBA PNG with `dpi` recorded in its pHYs chunk (as pixels per
-/// metre). The same pixmap always encodes to the same bytes.
+/// Encodes a pixmap as an 8-bit PNG, RGB when every pixel is opaque and RGBA otherwise, with
+/// `dpi` recorded in its pHYs chunk (as pixels per metre). The same pixmap always encodes to the
+/// same bytes.
 pub fn encode_png(
     pixmap: &Pixmap,
     dpi: f32,
     compression: PngCompression,
 ) -> Result<Vec<u8>, Error> {
-    // All with the adaptive per-row filter, as every png crate preset above NoCompression.
-    let deflate = match compression {
-        PngCompression::Fast => png::DeflateCompression::FdeflateUltraFast,
-        PngCompression::Balanced => png::DeflateCompression::Level(3),
-        PngCompression::Best => png::DeflateCompression::Level(9),
+    let (deflate, filter) = match compression {
+        PngCompression::Fast => (
+            png::DeflateCompression::FdeflateUltraFast,
+            png::Filter::Adaptive,
+        ),
+        PngCompression::Balanced => (png::DeflateCompression::Level(3), png::Filter::Paeth),
+        PngCompression::Best => (png::DeflateCompression::Level(9), png::Filter::Adaptive),
     };
-    encode_png_with(pixmap, dpi, deflate, png::Filter::Adaptive)
+    encode_png_with(pixmap, dpi, deflate, filter)
 }
 
 /// [`encode_png`] with the `png` crate's own settings: for measuring what each level costs
@@ -49,9 +54,15 @@ pub fn encode_png_with(
     filter: png::Filter,
 ) -> Result<Vec<u8>, Error> {
     let (width, height) = (pixmap.width(), pixmap.height());
+    // Opaque pixels are stored unpremultiplied already (alpha 255 divides by one).
+    let opaque = pixmap.pixels().iter().all(|p| p.alpha() == 255);
     let mut bytes = Vec::new();
     let mut encoder = png::Encoder::new(&mut bytes, width, height);
-    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_color(if opaque {
+        png::ColorType::Rgb
+    } else {
+        png::ColorType::Rgba
+    });
     encoder.set_depth(png::BitDepth::Eight);
     encoder.set_deflate_compression(deflate);
     encoder.set_filter(filter);
@@ -66,11 +77,18 @@ pub fn encode_png_with(
     {
         // Stream row by row, un-premultiplying as we go, so no second full-size copy is made.
         let mut stream = writer.stream_writer().map_err(encode_error)?;
-        let mut row = vec![0u8; 4 * width as usize];
+        let channels = if opaque { 3 } else { 4 };
+        let mut row = vec![0u8; channels * width as usize];
         for source in pixmap.pixels().chunks_exact(width as usize) {
-            for (out, pixel) in row.chunks_exact_mut(4).zip(source) {
-                let c = pixel.demultiply();
-                out.copy_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
+            if opaque {
+                for (out, pixel) in row.chunks_exact_mut(3).zip(source) {
+                    out.copy_from_slice(&[pixel.red(), pixel.green(), pixel.blue()]);
+                }
+            } else {
+                for (out, pixel) in row.chunks_exact_mut(4).zip(source) {
+                    let c = pixel.demultiply();
+                    out.copy_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
+                }
             }
             stream
                 .write_all(&row)
@@ -163,6 +181,42 @@ mod tests {
         let p = image.get_pixel(2, 1).0;
         assert_eq!(p[3], 128);
         assert!((p[0] as i32 - 10).abs() <= 1 && (p[2] as i32 - 30).abs() <= 1);
+    }
+
+    #[test]
+    fn an_opaque_pixmap_is_written_as_rgb_with_the_same_pixels_at_every_setting() {
+        let mut pixmap = Pixmap::new(37, 5).unwrap();
+        for (k, pixel) in pixmap.pixels_mut().iter_mut().enumerate() {
+            let v = (k * 37 % 251) as u8;
+            *pixel = tiny_skia::PremultipliedColorU8::from_rgba(v, 255 - v, v / 2, 255).unwrap();
+        }
+        for compression in [
+            PngCompression::Fast,
+            PngCompression::Balanced,
+            PngCompression::Best,
+        ] {
+            let bytes = encode_png(&pixmap, 96.0, compression).unwrap();
+            let reader = png::Decoder::new(std::io::Cursor::new(&bytes))
+                .read_info()
+                .unwrap();
+            assert_eq!(
+                reader.info().color_type,
+                png::ColorType::Rgb,
+                "{compression:?}"
+            );
+            let image = image::load_from_memory(&bytes).unwrap().to_rgba8();
+            for (k, p) in image.pixels().enumerate() {
+                let v = (k * 37 % 251) as u8;
+                assert_eq!(p.0, [v, 255 - v, v / 2, 255], "{compression:?}, pixel {k}");
+            }
+        }
+        // One transparent pixel: RGBA again.
+        pixmap.pixels_mut()[3] = tiny_skia::PremultipliedColorU8::TRANSPARENT;
+        let bytes = encode_png(&pixmap, 96.0, PngCompression::Balanced).unwrap();
+        let reader = png::Decoder::new(std::io::Cursor::new(&bytes))
+            .read_info()
+            .unwrap();
+        assert_eq!(reader.info().color_type, png::ColorType::Rgba);
     }
 
     #[test]
