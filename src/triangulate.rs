@@ -7,6 +7,8 @@
 
 use std::collections::HashMap;
 
+use rustc_hash::{FxHashMap, FxHashSet};
+
 use glam::{DVec2, I64Vec2, Vec3};
 use spade::{DelaunayTriangulation, Point2, Triangulation};
 
@@ -189,44 +191,66 @@ pub fn triangulate(points: &[DVec2], lift: impl Fn(DVec2) -> Vec3) -> Result<Mes
 
 /// The finite points, keeping the first of any that lie within [`MERGE_DISTANCE`] of each other.
 /// Kept points are binned in cells of that size, so a near-duplicate is found in its own cell or
-/// one of the eight around it (a point just across a cell boundary included).
+/// one of the eight around it (a point just across a cell boundary included). The cells are keyed
+/// by FxHash (SipHash's resistance to chosen keys buys nothing here, and cost a third of the mesh
+/// stage), each holding the first kept point's index, later ones chained through `next`.
 fn merge_near_duplicates(points: &[DVec2]) -> Vec<Point2<f64>> {
+    const NONE: u32 = u32::MAX;
     let cell = |p: DVec2| (p / MERGE_DISTANCE).floor().as_i64vec2();
-    let mut kept: HashMap<I64Vec2, Vec<DVec2>> = HashMap::with_capacity(points.len());
-    let mut merged = Vec::with_capacity(points.len());
+    let mut first_in: FxHashMap<I64Vec2, u32> =
+        FxHashMap::with_capacity_and_hasher(points.len(), Default::default());
+    let mut kept: Vec<DVec2> = Vec::with_capacity(points.len());
+    let mut next: Vec<u32> = Vec::with_capacity(points.len());
     for &p in points.iter().filter(|p| p.is_finite()) {
         let c = cell(p);
         let near = (-1..=1).any(|dx| {
             (-1..=1).any(|dy| {
-                kept.get(&(c + I64Vec2::new(dx, dy)))
-                    .is_some_and(|cell| cell.iter().any(|q| q.distance(p) < MERGE_DISTANCE))
+                let mut at = first_in
+                    .get(&(c + I64Vec2::new(dx, dy)))
+                    .copied()
+                    .unwrap_or(NONE);
+                while at != NONE {
+                    if kept[at as usize].distance(p) < MERGE_DISTANCE {
+                        return true;
+                    }
+                    at = next[at as usize];
+                }
+                false
             })
         });
         if !near {
-            kept.entry(c).or_default().push(p);
-            merged.push(Point2::new(p.x, p.y));
+            let index = kept.len() as u32;
+            kept.push(p);
+            // Chain the new point in front of the cell's earlier ones.
+            next.push(first_in.insert(c, index).unwrap_or(NONE));
         }
     }
-    merged
+    kept.into_iter().map(|p| Point2::new(p.x, p.y)).collect()
 }
 
-/// The edges that belong to exactly one triangle, in a deterministic order.
+/// The edges that belong to exactly one triangle, in a deterministic order (by triangle, then
+/// by the edge's place in it).
 fn silhouette_edges(triangles: &[[u32; 3]]) -> Vec<SilhouetteEdge> {
-    let mut directed = HashMap::with_capacity(triangles.len() * 3);
-    for (t, tri) in triangles.iter().enumerate() {
+    let key = |a: u32, b: u32| (u64::from(a) << 32) | u64::from(b);
+    let mut directed: FxHashSet<u64> =
+        FxHashSet::with_capacity_and_hasher(triangles.len() * 3, Default::default());
+    for tri in triangles {
         for k in 0..3 {
-            directed.insert((tri[k], tri[(k + 1) % 3]), t as u32);
+            directed.insert(key(tri[k], tri[(k + 1) % 3]));
         }
     }
-    let mut edges: Vec<SilhouetteEdge> = directed
-        .iter()
-        .filter(|((a, b), _)| !directed.contains_key(&(*b, *a)))
-        .map(|(&(a, b), &triangle)| SilhouetteEdge {
-            vertices: [a, b],
-            triangle,
-        })
-        .collect();
-    edges.sort_by_key(|e| e.triangle);
+    let mut edges = Vec::new();
+    for (t, tri) in triangles.iter().enumerate() {
+        for k in 0..3 {
+            let (a, b) = (tri[k], tri[(k + 1) % 3]);
+            if !directed.contains(&key(b, a)) {
+                edges.push(SilhouetteEdge {
+                    vertices: [a, b],
+                    triangle: t as u32,
+                });
+            }
+        }
+    }
     edges
 }
 
