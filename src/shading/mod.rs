@@ -190,12 +190,22 @@ fn highlight_cutoff(lighting: &Lighting, linear: bool) -> f32 {
 }
 
 /// round(v) for v in [0, 255], exactly as `f32::round` (halves away from zero), without its
-/// library call: v + 0.5 truncated, less one where adding 0.5 itself rounded up (q − 0.5 is exact).
+/// library call or a float-to-integer conversion (Rust's saturating `as` costs about ten
+/// instructions a channel): adding 2²³ rounds v to an integer (ties to even) held in the low
+/// mantissa bits, and a tie that went down, v − r = ½ exactly, is taken up. Checked against
+/// `f32::round` for every one of the 1.13·10⁹ floats in [0, 255] (once, by hand; the test below
+/// checks each half-step and a sweep between).
 #[inline]
 fn round_to_level(v: f32) -> u8 {
-    let q = (v + 0.5) as u32;
-    let q = if v < q as f32 - 0.5 { q - 1 } else { q };
-    q as u8
+    const SHIFT: f32 = 8_388_608.0; // 2²³: at this size one unit in the last place is 1
+    let shifted = v + SHIFT;
+    let rounded = shifted - SHIFT; // exact
+    let level = (shifted.to_bits() & 0xFF) as u8;
+    if v - rounded == 0.5 {
+        level.wrapping_add(1)
+    } else {
+        level
+    }
 }
 
 /// The sRGB transfer function's inverse: a stored value in [0, 1] to linear light.
