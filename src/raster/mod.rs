@@ -286,6 +286,12 @@ pub fn composite(pixmap: &mut Pixmap, mask: &Mask, background: Background) {
                     pixel[3] = 255; // fully inside: the shaded colour stands
                     continue;
                 }
+                if m == 0 {
+                    // Fully outside: the background, as the mix below gives it ((255·b + 127)/255 = b).
+                    let alpha = if opaque { 255 } else { 0 };
+                    pixel.copy_from_slice(&[bg[0] as u8, bg[1] as u8, bg[2] as u8, alpha]);
+                    continue;
+                }
                 let m = m as u32;
                 let mix = |c: u8, b: u32| ((c as u32 * m + b * (255 - m) + 127) / 255) as u8;
                 let alpha = if opaque { 255 } else { m as u8 };
