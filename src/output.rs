@@ -10,10 +10,11 @@ use crate::Error;
 /// How hard the PNG encoder compresses: a trade of encoding time against file size only (the
 /// pixels are identical).
 ///
-/// Deflate is zlib-rs (the png crate's `zlib-rs` feature), whose levels 1–4 use zlib's quick
+/// Deflate is zlib-rs (the png crate's `zlib-rs` feature), whose low levels use zlib's quick
 /// match finder with hardware hashing; an image with no transparent pixel is written as RGB,
-/// a quarter less data to filter and compress. Measured on a 1024 px Phong render
-/// (`examples/stage_table.rs`, one thread, docs/speed-accuracy.md): see [`encode_png`].
+/// a quarter less data to filter and compress. On a 1024 px Phong render, against the former
+/// balanced setting (miniz_oxide level 3, adaptive filter, RGBA: 207 KB) in the same sitting:
+/// balanced 2.5–2.9× faster for 203 KB, best 123 KB instead of 160 KB (docs/speed-accuracy.md).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum PngCompression {
     /// fdeflate, the png crate's `Fast`: quick to write, larger files, for drafts.
