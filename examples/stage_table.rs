@@ -2,7 +2,8 @@
 //! 1024 px and two mesh sizes, on the current rayon pool (set `RAYON_NUM_THREADS=1` for one core),
 //! then the time and size of the PNG at each compression setting for 1024 px renders.
 //!
-//! `cargo run --release --example stage_table`
+//! `cargo run --release --example stage_table` (add `-- scaling` for how each stage grows with
+//! image size and vertex count, with fitted exponents)
 
 use std::time::{Duration, Instant};
 
@@ -17,8 +18,120 @@ fn median(mut xs: Vec<Duration>) -> f64 {
 }
 
 fn main() {
+    if std::env::args().any(|a| a == "scaling") {
+        scaling();
+        return;
+    }
     stages();
     png_levels();
+}
+
+/// Median ms of `f` over `repeats` runs after one cold run.
+fn median_of(repeats: usize, mut f: impl FnMut() -> Vec<Duration>) -> Vec<f64> {
+    f();
+    let runs: Vec<Vec<Duration>> = (0..repeats).map(|_| f()).collect();
+    (0..runs[0].len())
+        .map(|k| median(runs.iter().map(|r| r[k]).collect()))
+        .collect()
+}
+
+/// The least-squares slope of ln(ms) against ln(x): the exponent of ms ∝ xᵖ.
+fn exponent(points: &[(f64, f64)]) -> f64 {
+    let logs: Vec<(f64, f64)> = points.iter().map(|&(x, y)| (x.ln(), y.ln())).collect();
+    let n = logs.len() as f64;
+    let (mx, my) = (
+        logs.iter().map(|p| p.0).sum::<f64>() / n,
+        logs.iter().map(|p| p.1).sum::<f64>() / n,
+    );
+    let sxy: f64 = logs.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    let sxx: f64 = logs.iter().map(|p| (p.0 - mx) * (p.0 - mx)).sum();
+    sxy / sxx
+}
+
+/// How each stage grows: the shading pass and the encode against image size (6,400 vertices),
+/// the mesh and normals against vertex count (at 256 px), with the fitted exponent.
+/// `cargo run --release --example stage_table -- scaling` (set `RAYON_NUM_THREADS=1`).
+fn scaling() {
+    let sizes = [256u32, 512, 1024, 2048, 4096, 8192];
+    println!("image size (6400 vertices): median ms of 3 warm frames, shade / PNG balanced");
+    print!("{:<9}", "mode");
+    for size in sizes {
+        print!(" {size:>13}");
+    }
+    println!("  exponent shade / encode");
+    for shading in ShadingMode::ALL {
+        let rows: Vec<Vec<f64>> = sizes
+            .iter()
+            .map(|&size| {
+                let scene = Scene {
+                    size,
+                    vertices: 6400,
+                    shading,
+                    ..Scene::default()
+                };
+                median_of(3, || {
+                    let frame = render_frame(&scene).expect("the scene is valid");
+                    let start = Instant::now();
+                    let png = encode_png(&frame.pixmap, scene.dpi, PngCompression::Balanced);
+                    let encode = start.elapsed();
+                    std::hint::black_box(png.expect("encoding succeeds"));
+                    vec![frame.times.shade, encode]
+                })
+            })
+            .collect();
+        print!("{:<9}", shading.name());
+        for r in &rows {
+            print!(" {:>6.1}/{:>6.1}", r[0], r[1]);
+        }
+        let fit = |k: usize| {
+            let points: Vec<(f64, f64)> = sizes
+                .iter()
+                .zip(&rows)
+                .map(|(&s, r)| (s as f64, r[k]))
+                .collect();
+            exponent(&points)
+        };
+        println!(
+            "  {:.2} / {:.2} (in the side; 2 = per pixel)",
+            fit(0),
+            fit(1)
+        );
+    }
+    let counts = [25u32, 100, 400, 1600, 6400, 25600, 102_400];
+    println!();
+    println!("vertex count (256 px, Phong): median ms of 3 warm frames");
+    println!("{:>8} {:>10} {:>10}", "vertices", "mesh", "normals");
+    let rows: Vec<Vec<f64>> = counts
+        .iter()
+        .map(|&vertices| {
+            let scene = Scene {
+                size: 256,
+                vertices,
+                ..Scene::default()
+            };
+            let r = median_of(3, || {
+                let frame = render_frame(&scene).expect("the scene is valid");
+                vec![frame.times.triangulate, frame.times.normals]
+            });
+            println!("{vertices:>8} {:>10.3} {:>10.3}", r[0], r[1]);
+            r
+        })
+        .collect();
+    // Fitted over 400 vertices and more, where the fixed costs no longer dominate.
+    let fit = |k: usize| {
+        let points: Vec<(f64, f64)> = counts
+            .iter()
+            .zip(&rows)
+            .filter(|(n, _)| **n >= 400)
+            .map(|(&n, r)| (n as f64, r[k]))
+            .collect();
+        exponent(&points)
+    };
+    println!(
+        "exponent (400 vertices and up): mesh {:.2}, normals {:.2}",
+        fit(0),
+        fit(1)
+    );
 }
 
 /// Encoding time (median of REPEATS) and file size of a 1024 px, 6,400-vertex render of each mode
