@@ -149,6 +149,10 @@ fn reference(scene: &Scene) -> Result<Reference, Error> {
         Some(_) => Some(crate::solid::exact_surfaces(&scene)?),
         None => None,
     };
+    let term_colours: Vec<_> = lights
+        .iter()
+        .map(|l| l.term_colours(&scene.material))
+        .collect();
     let (mut colours, mut highlight) = (Vec::new(), Vec::new());
     for j in 0..size {
         for i in 0..size {
@@ -166,6 +170,7 @@ fn reference(scene: &Scene) -> Result<Reference, Error> {
             let to_viewer = shader.to_viewer(position);
             let terms = sum_terms(
                 &lights,
+                &term_colours,
                 &scene.material,
                 scene.specular_model,
                 position,
