@@ -123,6 +123,35 @@ pub fn sweep_values(text: &str) {
     }
 }
 
+/// A `--panel` value, over the default `compare` figure: refused in one line, or a panel whose
+/// scene validates or is refused in one line before any work (as `compare` checks it).
+pub fn panel(text: &str) {
+    let matches = Cli::command()
+        .try_get_matches_from(["phong-figures", "compare"])
+        .expect("the flags themselves parse");
+    let cli = Cli::from_arg_matches(&matches).expect("matches convert");
+    let sub = matches.subcommand().expect("a subcommand").1;
+    let Command::Compare(args) = &cli.command else {
+        unreachable!("invariant broken: parsed as compare")
+    };
+    match super::compare::parse_panel(text) {
+        Err(e) => one_line(&e, &text),
+        Ok(keys) => match Config::build_over(args.figure.flags(None, sub), Some(&keys)) {
+            Err(e) => one_line(&e, &text),
+            Ok(own) => {
+                for checked in [
+                    own.scene.validate(),
+                    phong_figures::figure::check_truthful(&own.scene),
+                ] {
+                    if let Err(e) = checked {
+                        one_line(&e, &text);
+                    }
+                }
+            }
+        },
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -205,6 +234,19 @@ mod tests {
         let seeds = corpus("light");
         for input in seeds.iter().chain(&mutations(&seeds, 200)) {
             light(&String::from_utf8_lossy(input));
+        }
+    }
+
+    #[test]
+    fn panels_from_the_corpus_and_mutations_hold_the_properties() {
+        let seeds = corpus("panel");
+        assert!(
+            seeds.len() >= 5,
+            "the corpus has only {} panels",
+            seeds.len()
+        );
+        for input in seeds.iter().chain(&mutations(&seeds, 100)) {
+            panel(&String::from_utf8_lossy(input));
         }
     }
 

@@ -2,7 +2,9 @@
 //! ([`crate::output::encode_gif`], [`crate::output::encode_apng`]).
 //!
 //! Frame `k` is panel `k` alone as a one-panel figure with its caption (`shininess = 32`), so a
-//! slide says which value it shows, and each frame is exactly the PNG a one-value sweep writes.
+//! slide says which value it shows. Every frame is cut to the rows all the frames' shapes cover,
+//! so they share one size; where the shape keeps its size (the sphere, a top-down terrain) each
+//! frame is exactly the PNG a one-value sweep writes.
 //! Frames render in parallel (rayon) and come back in order, byte-identical to a serial run.
 
 use rayon::prelude::*;
@@ -17,10 +19,18 @@ pub fn frames(figure: &Figure, layout: Layout) -> Vec<Figure> {
         columns: Some(1),
         ..layout
     };
+    // One size for every frame: each is cut to the rows all the sweep's shapes cover (an
+    // orbit of a terrain changes its shape's height from frame to frame).
+    let extent = figure
+        .extent
+        .unwrap_or_else(|| super::fit::extent(&figure.panels));
     figure
         .panels
         .iter()
-        .map(|p| Figure::new(vec![p.clone()], layout, figure.overlays))
+        .map(|p| Figure {
+            extent: Some(extent),
+            ..Figure::new(vec![p.clone()], layout, figure.overlays)
+        })
         .collect()
 }
 

@@ -51,15 +51,28 @@ pub fn shape_rows(scene: &Scene) -> (f32, f32) {
 /// The rows (first, count) of a `side`-pixel square panel that every panel of the figure is cut
 /// to; the whole square when any panel draws the light arrow.
 pub fn panel_rows(panels: &[Panel], light_arrow: bool, side: u32) -> (u32, u32) {
-    if light_arrow || panels.is_empty() {
+    if panels.is_empty() {
         return (0, side);
     }
-    let (lo, hi) = panels
+    rows_of(extent(panels), light_arrow, side)
+}
+
+/// The vertical extent (world units, y up) that covers the shapes of all `panels`.
+pub fn extent(panels: &[Panel]) -> (f32, f32) {
+    panels
         .iter()
         .map(|p| shape_rows(&p.scene))
         .fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), (lo, hi)| {
             (a.min(lo), b.max(hi))
-        });
+        })
+}
+
+/// The rows (first, count) of a `side`-pixel square panel that show the world rows `lo..hi`
+/// plus the sphere's margins; the whole square when a panel draws the light arrow.
+pub fn rows_of((lo, hi): (f32, f32), light_arrow: bool, side: u32) -> (u32, u32) {
+    if light_arrow || !(lo <= hi) {
+        return (0, side);
+    }
     // camera.project: row = side/2 − y·0.45·side.
     let s = side as f32;
     let top = (0.5 * s - hi * 0.45 * s - MARGIN * s).floor().max(0.0) as u32;

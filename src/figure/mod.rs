@@ -55,6 +55,7 @@ impl Figure {
             layout,
             overlays,
             title: String::new(),
+            extent: None,
         }
     }
 }
@@ -83,6 +84,10 @@ pub struct Figure {
     pub overlays: Overlays,
     /// The title over the whole figure; empty for none.
     pub title: String,
+    /// The vertical extent (world units, y up) every panel is cut to ([`fit`]); `None`: the one
+    /// its own panels' shapes cover. An animation's frames share their sweep's, so that every
+    /// frame has one size.
+    pub extent: Option<(f32, f32)>,
 }
 
 /// Refuses a scene whose picture would not show what its flags say: analytic shading lights the
@@ -185,6 +190,7 @@ pub fn terms(scene: &Scene, layout: Layout, overlays: Overlays) -> Figure {
         layout,
         overlays,
         title: String::new(),
+        extent: None,
     }
 }
 

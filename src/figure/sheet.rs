@@ -72,7 +72,10 @@ impl Figure {
             .panels
             .iter()
             .any(|p| p.overlays.unwrap_or(self.overlays).light_arrow);
-        super::fit::panel_rows(&self.panels, arrow, side)
+        match self.extent {
+            Some(extent) => super::fit::rows_of(extent, arrow, side),
+            None => super::fit::panel_rows(&self.panels, arrow, side),
+        }
     }
 
     /// The panels' scenes at the layout's panel size and dpi, each validated.

@@ -168,3 +168,45 @@ fn title_and_caption_are_drawn_and_take_room() {
     );
     assert!(captioned.height() > captioned.width());
 }
+
+/// An orbit of a terrain changes its shape's height from frame to frame; the frames of an
+/// animation are all cut to the rows every frame covers, so they share one size (the fitted
+/// panels of issue 11 item 12 had made them differ, and the writer refused them).
+#[test]
+fn an_orbit_of_a_fitted_shape_animates_with_frames_of_one_size() {
+    let dir = tempfile::tempdir().unwrap();
+    let each = dir.path().join("frames");
+    std::fs::create_dir(&each).unwrap();
+    phong_figures()
+        .args([
+            "sweep",
+            "--object",
+            "terrain",
+            "--terrain",
+            "crater",
+            "--elevation",
+            "35",
+            "--sweep",
+            "azimuth=0..270:4",
+            "--size",
+            "64",
+            "--each",
+        ])
+        .arg(&each)
+        .arg("-o")
+        .arg(dir.path().join("orbit.apng"))
+        .assert()
+        .success();
+    let sizes: Vec<(u32, u32)> = ["0", "90", "180", "270"]
+        .iter()
+        .map(|a| {
+            image::open(each.join(format!("azimuth-{a}.png")))
+                .unwrap()
+                .to_rgba8()
+                .dimensions()
+        })
+        .collect();
+    assert!(sizes.iter().all(|&s| s == sizes[0]), "{sizes:?}");
+    // Cut to the shapes, not left square: the oblique crater is wider than it is tall.
+    assert!(sizes[0].1 < sizes[0].0, "{sizes:?}");
+}
