@@ -169,6 +169,24 @@ impl Figure {
             );
         }
         let ink = text_colour(background);
+        for label in self.labels(&grid) {
+            let (x, y) = label.centre;
+            text::draw_text(
+                &mut sheet,
+                label.text,
+                label.size,
+                x,
+                y,
+                Anchor::Centre,
+                ink,
+            );
+        }
+        Ok(sheet)
+    }
+
+    /// The captions, the title and the signs, each with its size and centre on `grid`: what
+    /// [`compose`](Figure::compose) draws and the vector writers outline, in that order.
+    pub(crate) fn labels(&self, grid: &Grid) -> Vec<Label<'_>> {
         let caption_px = self.layout.caption_px();
         // One size for every caption: the point size, or less if the widest would not fit.
         let size = self
@@ -176,15 +194,23 @@ impl Figure {
             .iter()
             .map(|p| fit(&p.caption, caption_px, 0.94 * grid.panel as f32))
             .fold(caption_px, f32::min);
-        for (k, panel) in self.panels.iter().enumerate() {
-            let (x, y) = grid.caption_centre(k as u32);
-            text::draw_text(&mut sheet, &panel.caption, size, x, y, Anchor::Centre, ink);
-        }
+        let mut labels: Vec<Label> = self
+            .panels
+            .iter()
+            .enumerate()
+            .map(|(k, panel)| Label {
+                text: &panel.caption,
+                size,
+                centre: grid.caption_centre(k as u32),
+            })
+            .collect();
         if grid.title > 0 {
-            let (x, y) = grid.title_centre();
             let width = grid.width as f32 - 2.0 * grid.margin as f32;
-            let size = fit(&self.title, caption_px * TITLE_SCALE, width);
-            text::draw_text(&mut sheet, &self.title, size, x, y, Anchor::Centre, ink);
+            labels.push(Label {
+                text: &self.title,
+                size: fit(&self.title, caption_px * TITLE_SCALE, width),
+                centre: grid.title_centre(),
+            });
         }
         let sign_px = (2.0 * caption_px).min(1.2 * grid.gap as f32);
         for (k, sign) in self
@@ -195,12 +221,21 @@ impl Figure {
         {
             // Between two panels of one row, or in the gap after a row's end where the sum
             // wraps onto the next row.
-            let (x, y) = grid.gap_centre(k as u32);
-            let size = fit(sign, sign_px, 0.9 * grid.gap as f32);
-            text::draw_text(&mut sheet, sign, size, x, y, Anchor::Centre, ink);
+            labels.push(Label {
+                text: sign,
+                size: fit(sign, sign_px, 0.9 * grid.gap as f32),
+                centre: grid.gap_centre(k as u32),
+            });
         }
-        Ok(sheet)
+        labels
     }
+}
+
+/// One line of text on a figure sheet, centred on `centre`, `size` pixels to the em.
+pub(crate) struct Label<'a> {
+    pub text: &'a str,
+    pub size: f32,
+    pub centre: (f32, f32),
 }
 
 /// The rows `top .. top + height` of `pixmap` (all of it when that is every row).

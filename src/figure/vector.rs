@@ -2,8 +2,9 @@
 //!
 //! The same [`Drawing`] the diagrams use, built from a [`Figure`] and its [`Grid`], so the vector
 //! files are laid out exactly as the PNG ([`Figure::compose`]): each panel at
-//! [`Grid::panel_origin`], clipped to its square as the PNG's panel pixmap is; captions at
-//! [`Grid::caption_centre`] and signs at [`Grid::gap_centre`], as glyph outlines of the same size.
+//! [`Grid::panel_origin`], clipped to the rows the PNG crops it to ([`Figure::panel_rows`]);
+//! captions, title and signs where [`Figure::labels`] puts them, as glyph outlines of the same
+//! size.
 //!
 //! What a panel becomes:
 //! - **flat shading, seen from above**: one filled polygon per triangle, in the colour the PNG
@@ -23,7 +24,7 @@ use tiny_skia::{FillRule, Paint, Path, PathBuilder, Rect, Shader, Transform};
 
 use crate::diagram::{Drawing, Item, Rgba, Shape, Stroke};
 use crate::figure::overlay::{self, Canvas, Overlays};
-use crate::figure::sheet::{fit, text_colour};
+use crate::figure::sheet::text_colour;
 use crate::figure::text::{self, Anchor};
 use crate::figure::{Figure, Grid};
 use crate::scene::{Background, Scene, ShadingMode};
@@ -103,21 +104,26 @@ pub fn is_polygons(scene: &Scene) -> bool {
     scene.shading == ShadingMode::Flat && !crate::oblique::is_oblique(scene)
 }
 
-/// One panel of `scene` (validated, at its panel size) with its top-left corner at `origin`:
-/// polygons or raster, then the overlays, all clipped to the panel's square. `background` is
-/// the sheet's: a panel on another background gets its own.
+/// One panel of `scene` (validated, at its panel size): polygons or raster, then the overlays,
+/// clipped to the square's rows `top .. top + height` (the sheet's crop, [`Figure::panel_rows`])
+/// and placed with the first of them at `origin`. `background` is the sheet's: a panel on
+/// another background gets its own.
 pub fn panel(
     scene: &Scene,
     overlays: Overlays,
     origin: Vec2,
+    (top, height): (u32, u32),
     background: Background,
 ) -> Result<Item, Error> {
     let size = scene.size as f32;
+    let visible = rect_path(origin.x, origin.y, size, height as f32);
+    // Where the uncropped square's corner lands.
+    let origin = origin - Vec2::new(0.0, top as f32);
     let mut items = Vec::new();
     let mesh = if is_polygons(scene) {
         if scene.background != background
             && let Some([r, g, b]) = scene.background.rgb8()
-            && let Some(square) = rect_path(origin.x, origin.y, size, size)
+            && let Some(square) = visible.clone()
         {
             items.push(Item {
                 shape: Shape::Path(square),
@@ -145,7 +151,7 @@ pub fn panel(
         offset: origin,
     };
     overlay::draw(&mut recorder, scene, mesh.as_ref(), overlays);
-    let clip = rect_path(origin.x, origin.y, size, size)
+    let clip = visible
         .ok_or_else(|| Error::invalid("size", scene.size, "a panel must be at least 1 px"))?;
     Ok(Item {
         shape: Shape::Clip {
@@ -207,7 +213,13 @@ fn triangles(scene: &Scene, shaded: &crate::ShadedMesh, origin: Vec2) -> Option<
 /// One scene alone (the `render` subcommand): a drawing of its panel size, without margins.
 pub fn render(scene: &Scene, overlays: Overlays) -> Result<Drawing, Error> {
     scene.validate()?;
-    let item = panel(scene, overlays, Vec2::ZERO, scene.background)?;
+    let item = panel(
+        scene,
+        overlays,
+        Vec2::ZERO,
+        (0, scene.size),
+        scene.background,
+    )?;
     Ok(Drawing {
         width: scene.size,
         height: scene.size,
@@ -219,11 +231,12 @@ pub fn render(scene: &Scene, overlays: Overlays) -> Result<Drawing, Error> {
     })
 }
 
-/// The whole figure: panels (in parallel, in order), captions and signs, placed as
-/// [`Figure::compose`] places them.
+/// The whole figure: panels (in parallel, in order), cut to the sheet's rows, then captions,
+/// title and signs, placed as [`Figure::compose`] places them.
 pub fn figure(figure: &Figure) -> Result<Drawing, Error> {
     let scenes = figure.panel_scenes()?;
     let grid = figure.grid()?;
+    let (top, _) = figure.panel_rows(grid.panel);
     let background = figure
         .panels
         .first()
@@ -236,7 +249,14 @@ pub fn figure(figure: &Figure) -> Result<Drawing, Error> {
         .map(|(k, (scene, p))| {
             let (x, y) = grid.panel_origin(k as u32);
             let overlays = p.overlays.unwrap_or(figure.overlays);
-            panel(scene, overlays, Vec2::new(x as f32, y as f32), background)
+            let origin = Vec2::new(x as f32, y as f32);
+            panel(
+                scene,
+                overlays,
+                origin,
+                (top, grid.panel_height),
+                background,
+            )
         })
         .collect::<Result<Vec<Item>, Error>>()?;
     items.extend(labels(figure, &grid, background));
@@ -251,41 +271,20 @@ pub fn figure(figure: &Figure) -> Result<Drawing, Error> {
     })
 }
 
-/// The captions and signs, as outlines (the sizes and places [`Figure::compose`] uses).
+/// The captions, title and signs as outlines ([`Figure::labels`]: the sizes and places
+/// [`Figure::compose`] uses).
 fn labels(figure: &Figure, grid: &Grid, background: Background) -> Vec<Item> {
     let ink = text_colour(background).to_color_u8();
     let ink = [ink.red(), ink.green(), ink.blue(), ink.alpha()];
-    let caption_px = figure.layout.caption_px();
-    let size = figure
-        .panels
-        .iter()
-        .map(|p| fit(&p.caption, caption_px, 0.94 * grid.panel as f32))
-        .fold(caption_px, f32::min);
-    let mut placed: Vec<(&str, f32, (f32, f32))> = figure
-        .panels
-        .iter()
-        .enumerate()
-        .map(|(k, p)| (p.caption.as_str(), size, grid.caption_centre(k as u32)))
-        .collect();
-    let sign_px = (2.0 * caption_px).min(1.2 * grid.gap as f32);
-    for (k, sign) in figure
-        .signs
-        .iter()
-        .enumerate()
-        .take(figure.panels.len().saturating_sub(1))
-    {
-        if !(k as u32 + 1).is_multiple_of(grid.columns) {
-            let size = fit(sign, sign_px, 0.9 * grid.gap as f32);
-            placed.push((sign.as_str(), size, grid.gap_centre(k as u32)));
-        }
-    }
-    placed
+    figure
+        .labels(grid)
         .into_iter()
-        .filter_map(|(words, size, (x, y))| {
-            let outline = text::text_path(words, size, x, y, Anchor::Centre)?;
+        .filter_map(|label| {
+            let (x, y) = label.centre;
+            let outline = text::text_path(label.text, label.size, x, y, Anchor::Centre)?;
             Some(Item {
                 shape: Shape::Text {
-                    text: words.to_string(),
+                    text: label.text.to_string(),
                     outline,
                 },
                 fill: Some(ink),

@@ -244,60 +244,123 @@ fn numbers_after(text: &str, key: &str) -> Vec<f32> {
         .collect()
 }
 
-#[test]
-fn svg_and_pdf_of_every_figure_kind_look_like_its_png_at_its_physical_size() {
-    let dir = tempfile::tempdir().unwrap();
-    let pdf_renderer = have_pdftoppm();
-    if !pdf_renderer {
+/// The first number in `svg` after `key="`, before `mm"`.
+fn svg_mm(svg: &str, key: &str) -> f32 {
+    svg.split(&format!(" {key}=\""))
+        .nth(1)
+        .and_then(|s| s.split("mm\"").next())
+        .unwrap_or_else(|| panic!("no {key} in mm"))
+        .parse()
+        .unwrap()
+}
+
+/// Writes the figure of `args` (a 300 dpi command without `-o`) as PNG, SVG and PDF in `dir`
+/// and checks that the SVG and PDF pages are the PNG's physical size and, rendered back (resvg;
+/// poppler's cairo when `pdf_renderer`), look like the PNG.
+fn vector_matches_png(dir: &Path, name: &str, args: &[&str], pdf_renderer: bool) {
+    let file = |ext: &str| -> PathBuf { dir.join(format!("{name}.{ext}")) };
+    for ext in ["png", "svg", "pdf"] {
+        run(args, &file(ext));
+    }
+    let png = load_png(&file("png"));
+    let (w, h) = (png.width(), png.height());
+    let svg = std::fs::read_to_string(file("svg")).unwrap();
+    let (width_mm, height_mm) = (svg_mm(&svg, "width"), svg_mm(&svg, "height"));
+    assert!(
+        (width_mm - mm(w, 300.0)).abs() < 1e-3 && (height_mm - mm(h, 300.0)).abs() < 1e-3,
+        "{name}: SVG {width_mm}×{height_mm} mm for {w}×{h} px at 300 dpi"
+    );
+    let pdf = std::fs::read(file("pdf")).unwrap();
+    let text = String::from_utf8_lossy(&pdf);
+    let media = numbers_after(&text, "/MediaBox");
+    let points = |px: u32| px as f32 * 72.0 / 300.0;
+    assert_eq!(media.len(), 4);
+    assert!(
+        (media[2] - points(w)).abs() < 0.01 && (media[3] - points(h)).abs() < 0.01,
+        "{name}: MediaBox {media:?} for {w}×{h} px at 300 dpi"
+    );
+    let back = resvg_render(&svg, w, h);
+    let (over, blocks) = difference(&png, &back, 8);
+    eprintln!(
+        "{name} SVG: {:.3}% of pixels over 16, 8×8 blocks {blocks:.1}",
+        100.0 * over
+    );
+    assert!(over < 0.03 && blocks < 12.0, "{name} SVG: {over} {blocks}");
+    if pdf_renderer {
+        let back = pdftoppm(&file("pdf"), w, h);
+        let (over, blocks) = difference(&over_white(&png), &back, 16);
+        eprintln!(
+            "{name} PDF: {:.3}% of pixels over 16, 16×16 blocks {blocks:.1}",
+            100.0 * over
+        );
+        // Another rasteriser (cairo): anti-aliasing of edges and strokes differs pixel by pixel,
+        // while block means agree (measured: at most 4.3 % of pixels over 16, blocks ≤ 8.4).
+        assert!(over < 0.06 && blocks < 12.0, "{name} PDF: {over} {blocks}");
+    }
+}
+
+/// Whether the PDFs can be rendered back; says so when they cannot.
+fn pdf_renderer() -> bool {
+    let found = have_pdftoppm();
+    if !found {
         eprintln!(
             "pdftocairo (poppler-utils) is not installed: the PDFs are checked for size only"
         );
     }
+    found
+}
+
+#[test]
+fn svg_and_pdf_of_every_figure_kind_look_like_its_png_at_its_physical_size() {
+    let dir = tempfile::tempdir().unwrap();
+    let pdf_renderer = pdf_renderer();
     for (name, args) in figure_commands() {
-        let file = |ext: &str| -> PathBuf { dir.path().join(format!("{name}.{ext}")) };
-        for ext in ["png", "svg", "pdf"] {
-            run(&args, &file(ext));
-        }
-        let png = load_png(&file("png"));
-        let (w, h) = (png.width(), png.height());
-        // Every command here keeps the default 300 dpi.
-        let svg = std::fs::read_to_string(file("svg")).unwrap();
-        let width_mm: f32 = svg
-            .split("width=\"")
-            .nth(1)
-            .and_then(|s| s.split("mm\"").next())
-            .unwrap()
-            .parse()
-            .unwrap();
-        assert!((width_mm - mm(w, 300.0)).abs() < 1e-3, "{name}: {width_mm}");
-        let pdf = std::fs::read(file("pdf")).unwrap();
-        let text = String::from_utf8_lossy(&pdf);
-        let media = numbers_after(&text, "/MediaBox");
-        let points = |px: u32| px as f32 * 72.0 / 300.0;
-        assert_eq!(media.len(), 4);
-        assert!(
-            (media[2] - points(w)).abs() < 0.01 && (media[3] - points(h)).abs() < 0.01,
-            "{name}: MediaBox {media:?} for {w}×{h} px at 300 dpi"
-        );
-        let back = resvg_render(&svg, w, h);
-        let (over, blocks) = difference(&png, &back, 8);
-        eprintln!(
-            "{name} SVG: {:.3}% of pixels over 16, 8×8 blocks {blocks:.1}",
-            100.0 * over
-        );
-        assert!(over < 0.03 && blocks < 12.0, "{name} SVG: {over} {blocks}");
-        if pdf_renderer {
-            let back = pdftoppm(&file("pdf"), w, h);
-            let (over, blocks) = difference(&over_white(&png), &back, 16);
-            eprintln!(
-                "{name} PDF: {:.3}% of pixels over 16, 16×16 blocks {blocks:.1}",
-                100.0 * over
-            );
-            // Another rasteriser (cairo): anti-aliasing of edges and strokes differs pixel by pixel,
-            // while block means agree (measured: at most 4.3 % of pixels over 16, blocks ≤ 8.4).
-            assert!(over < 0.06 && blocks < 12.0, "{name} PDF: {over} {blocks}");
-        }
+        vector_matches_png(dir.path(), name, &args, pdf_renderer);
     }
+}
+
+/// The raster sheet crops a wide shape's panels to the rows it covers and sets a title over
+/// the figure ([`phong_figures::figure`]'s fit): the vector sheet has the same geometry.
+#[test]
+fn svg_and_pdf_keep_the_pngs_cropped_panels_and_title() {
+    let dir = tempfile::tempdir().unwrap();
+    let pdf_renderer = pdf_renderer();
+    let ellipsoid = [
+        "compare",
+        "--object",
+        "ellipsoid",
+        "--scale",
+        "2,1,0.5",
+        "--normal-transform",
+        "naive,correct",
+        "--size",
+        "200",
+    ];
+    let mut titled = ellipsoid.to_vec();
+    titled.extend(["--title", "Normal matrix"]);
+    let terms = [
+        "terms",
+        "--size",
+        "96",
+        "--vertices",
+        "60",
+        "--title",
+        "Phong terms",
+    ];
+    for (name, args) in [
+        ("ellipsoid", &ellipsoid[..]),
+        ("ellipsoid-titled", &titled[..]),
+        ("terms-titled", &terms[..]),
+    ] {
+        vector_matches_png(dir.path(), name, args, pdf_renderer);
+    }
+    // The crop and the title are there to be matched: a square panel would be 200 px tall.
+    let png = |name: &str| load_png(&dir.path().join(format!("{name}.png")));
+    let (plain, titled) = (png("ellipsoid"), png("ellipsoid-titled"));
+    assert!(plain.height() < 200, "{}", plain.height());
+    assert!(titled.height() > plain.height());
+    let svg = std::fs::read_to_string(dir.path().join("ellipsoid-titled.svg")).unwrap();
+    assert!(svg.contains("Normal matrix"), "the title is in the SVG");
 }
 
 #[test]
