@@ -3,7 +3,7 @@
 //! The same [`Drawing`] the diagrams use, built from a [`Figure`] and its [`Grid`], so the vector
 //! files are laid out exactly as the PNG ([`Figure::compose`]): each panel at
 //! [`Grid::panel_origin`], clipped to the rows the PNG crops it to ([`Figure::panel_rows`]);
-//! captions, title and signs where [`Figure::labels`] puts them, as glyph outlines of the same
+//! captions, title and signs where `Figure::labels` puts them, as glyph outlines of the same
 //! size.
 //!
 //! What a panel becomes:
