@@ -70,7 +70,7 @@ pub fn extent(panels: &[Panel]) -> (f32, f32) {
 /// The rows (first, count) of a `side`-pixel square panel that show the world rows `lo..hi`
 /// plus the sphere's margins; the whole square when a panel draws the light arrow.
 pub fn rows_of((lo, hi): (f32, f32), light_arrow: bool, side: u32) -> (u32, u32) {
-    if light_arrow || !(lo <= hi) {
+    if light_arrow || !(lo.is_finite() && hi.is_finite()) || lo > hi {
         return (0, side);
     }
     // camera.project: row = side/2 − y·0.45·side.
