@@ -37,7 +37,8 @@ async function init() {
   img.addEventListener('pointerdown', (e) => { img.setPointerCapture(e.pointerId); drag(e); });
   img.addEventListener('pointermove', (e) => { if (img.hasPointerCapture(e.pointerId)) drag(e); });
   $('export-png').addEventListener('click', exportPng);
-  $('export-svg').addEventListener('click', exportSvg);
+  $('export-svg').addEventListener('click', () => exportVector('svg'));
+  $('export-pdf').addEventListener('click', () => exportVector('pdf'));
   $('show-command').addEventListener('click', showCommand);
   schedule();
 }
@@ -258,14 +259,15 @@ function exportPng() {
   if (page.shown) download(page.shown.blob, 'figure.png');
 }
 
-async function exportSvg() {
+/// The SVG or PDF the command line writes for the figure on screen.
+async function exportVector(kind) {
   if (!page.shown) return;
-  const response = await fetch('/render.svg?' + page.shown.query);
+  const response = await fetch('/render.' + kind + '?' + page.shown.query);
   if (!response.ok) {
     $('error').textContent = (await response.text()).trim();
     return;
   }
-  download(await response.blob(), 'figure.svg');
+  download(await response.blob(), 'figure.' + kind);
 }
 
 /// The command line and scene file of the figure on screen.

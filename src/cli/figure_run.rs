@@ -76,6 +76,19 @@ pub fn write_figure(
     output::write_atomic(path, &figure_bytes(config, figure, format)?)
 }
 
+/// The bytes `render` writes for its one panel (no title or caption) as a PNG, SVG or PDF.
+pub fn render_bytes(config: &Config, format: Format) -> Result<Vec<u8>, Error> {
+    let (scene, overlays) = (&config.scene, config.overlays);
+    match format {
+        Format::Svg => Ok(svg::render_with(scene, overlays)?.into_bytes()),
+        Format::Pdf => pdf::drawing(&vector::render(scene, overlays)?),
+        _ => encode_png(
+            config,
+            &phong_figures::figure::render_panel(scene, overlays)?,
+        ),
+    }
+}
+
 /// The bytes of `figure` as a PNG, SVG or PDF, rendered.
 pub fn figure_bytes(config: &Config, figure: &Figure, format: Format) -> Result<Vec<u8>, Error> {
     match format {
@@ -113,12 +126,7 @@ pub fn render(figure: &Figure) -> Result<(Vec<Pixmap>, Pixmap), Error> {
     Ok((panels, sheet))
 }
 
-/// Encodes a pixmap at the configured dpi and compression and writes it atomically.
-pub fn write_png(config: &Config, pixmap: &Pixmap, path: &Path) -> Result<(), Error> {
-    output::write_atomic(path, &encode_png(config, pixmap)?)
-}
-
-/// The PNG bytes [`write_png`] writes.
+/// The PNG bytes of `pixmap` at the figure's resolution and PNG setting.
 pub fn encode_png(config: &Config, pixmap: &Pixmap) -> Result<Vec<u8>, Error> {
     output::encode_png(pixmap, config.scene.dpi, config.png.into())
 }

@@ -3,7 +3,6 @@
 use std::path::PathBuf;
 
 use clap::{ArgMatches, Args};
-use phong_figures::figure::{render_panel, vector};
 use phong_figures::output::Format;
 use phong_figures::{Error, output};
 
@@ -105,20 +104,7 @@ pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
     }
     output::check_writable(&args.output)?;
     phong_figures::budget::check_scene(&config.scene, config.overlays)?;
-    match format {
-        Format::Svg => {
-            let svg = phong_figures::svg::render_with(&config.scene, config.overlays)?;
-            output::write_atomic(&args.output, svg.as_bytes())
-        }
-        Format::Pdf => {
-            let drawing = vector::render(&config.scene, config.overlays)?;
-            output::write_atomic(&args.output, &phong_figures::pdf::drawing(&drawing)?)
-        }
-        _ => {
-            let pixmap = render_panel(&config.scene, config.overlays)?;
-            figure_run::write_png(&config, &pixmap, &args.output)
-        }
-    }
+    output::write_atomic(&args.output, &figure_run::render_bytes(&config, format)?)
 }
 
 /// `--width-cm` at `dpi` in whole pixels, refused by name when it is not a positive number or

@@ -194,17 +194,34 @@ fn render_png_is_what_the_command_it_names_writes() {
             "{query}: scene.toml differs"
         );
     }
-    // One panel has an SVG, the one render -o FIGURE.svg writes.
-    let svg = server.get("/render.svg?shading=flat&size=96");
-    assert_eq!(svg.status, 200);
-    let out = dir.path().join("flat.svg");
-    phong_figures()
-        .args(["render", "--shading=flat", "--size=96", "-o"])
-        .arg(&out)
-        .assert()
-        .success();
-    assert!(std::fs::read(out).unwrap() == svg.body);
-    assert_eq!(server.get("/render.svg?shading=flat,phong").status, 400);
+    // SVG and PDF: the bytes the command line writes, for one panel (render, overlays and all)
+    // and for a comparison.
+    for (query, argv) in [
+        (
+            "shading=flat&size=96&wireframe=true",
+            vec!["render", "--shading=flat", "--size=96", "--wireframe"],
+        ),
+        (
+            "shading=flat,phong&size=64",
+            vec!["compare", "--shading=flat,phong", "--size=64"],
+        ),
+    ] {
+        for kind in ["svg", "pdf"] {
+            let reply = server.get(&format!("/render.{kind}?{query}"));
+            assert_eq!(reply.status, 200, "{kind} {query}: {}", reply.text());
+            let out = dir.path().join(format!("figure.{kind}"));
+            phong_figures()
+                .args(&argv)
+                .arg("-o")
+                .arg(&out)
+                .assert()
+                .success();
+            assert!(
+                std::fs::read(out).unwrap() == reply.body,
+                "{kind} {query}: not the command line's bytes"
+            );
+        }
+    }
 }
 
 #[test]

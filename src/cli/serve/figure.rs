@@ -5,6 +5,7 @@
 use clap::{CommandFactory, FromArgMatches};
 use phong_figures::Error;
 use phong_figures::figure::{self, Grid};
+use phong_figures::output::Format;
 use phong_figures::shading::lights::{Light, LightKind};
 
 use super::Limits;
@@ -137,24 +138,14 @@ fn within(planned: &Planned, limits: &Limits) -> Result<(), Error> {
     Ok(())
 }
 
-/// The PNG the command line writes for this figure.
-pub fn png(planned: &Planned) -> Result<Vec<u8>, String> {
+/// The bytes the command line writes for this figure as a PNG, SVG or PDF (the same function
+/// `render` and `compare` write through).
+pub fn still(planned: &Planned, format: Format) -> Result<Vec<u8>, String> {
     let line = |e: Error| format!("error: {e}");
-    let pixmap = match &planned.figure {
-        None => {
-            figure::render_panel(&planned.config.scene, planned.config.overlays).map_err(line)?
-        }
-        Some(f) => figure_run::render(f).map_err(line)?.1,
-    };
-    figure_run::encode_png(&planned.config, &pixmap).map_err(line)
-}
-
-/// The SVG `render -o FIGURE.svg` writes; comparisons have none.
-pub fn svg(planned: &Planned) -> Result<String, String> {
-    if planned.figure.is_some() {
-        return Err("error: SVG is written for one panel (render); this figure has several".into());
+    match &planned.figure {
+        None => figure_run::render_bytes(&planned.config, format).map_err(line),
+        Some(f) => figure_run::figure_bytes(&planned.config, f, format).map_err(line),
     }
-    phong_figures::svg::render(&planned.config.scene).map_err(|e| format!("error: {e}"))
 }
 
 /// The scene file `--print-scene` prints for this figure.

@@ -56,7 +56,13 @@ fn entry(arg: &Arg, render: bool, limits: &Limits) -> String {
         .iter()
         .map(|v| v.to_string_lossy().into_owned())
         .collect();
-    let default = default.join(",");
+    // The page opens on one Phong panel, quick to follow while the light is dragged; compare's
+    // own default (flat,gouraud,phong) is a tick away.
+    let default = if name == "shading" {
+        "phong".to_string()
+    } else {
+        default.join(",")
+    };
     let switch = !arg.get_action().takes_values();
     let words: Vec<String> = if switch {
         Vec::new()

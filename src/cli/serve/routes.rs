@@ -4,7 +4,8 @@
 //! |---|---|
 //! | `/` | the page (`web/index.html`), `/app.js`, `/style.css` |
 //! | `/render.png?QUERY` | the PNG `phong-figures …` writes for the query |
-//! | `/render.svg?QUERY` | the SVG `render -o FIGURE.svg` writes (one panel only) |
+//! | `/render.svg?QUERY` | the SVG `render`/`compare -o FIGURE.svg` writes |
+//! | `/render.pdf?QUERY` | the PDF `render`/`compare -o FIGURE.pdf` writes |
 //! | `/scene.toml?QUERY` | the scene file `--print-scene` prints |
 //! | `/command?QUERY` | the command line that writes the same PNG |
 //! | `/params` | every parameter, as JSON |
@@ -13,6 +14,8 @@ use std::net::TcpStream;
 use std::time::Instant;
 
 use super::http::{self, Request, Response};
+use phong_figures::output::Format;
+
 use super::{Limits, figure, params, query};
 
 const INDEX: &str = include_str!("../../../web/index.html");
@@ -48,7 +51,7 @@ fn answer(request: &Request, limits: &Limits) -> Response {
         "/app.js" => text(APP, "text/javascript; charset=utf-8"),
         "/style.css" => text(STYLE, "text/css; charset=utf-8"),
         "/params" => text(&params::json(limits), "application/json"),
-        "/render.png" | "/render.svg" | "/scene.toml" | "/command" => {
+        "/render.png" | "/render.svg" | "/render.pdf" | "/scene.toml" | "/command" => {
             figure_answer(path, query, limits)
         }
         _ => Response::text(404, format!("error: no page {path}; see / for the page")),
@@ -70,8 +73,17 @@ fn figure_answer(path: &str, query: &str, limits: &Limits) -> Response {
         let planned = figure::plan(&invocation, limits)?;
         let layout = figure::layout_header(&planned);
         Ok(match path {
-            "/render.png" => (figure::png(&planned)?, "image/png", layout),
-            "/render.svg" => (figure::svg(&planned)?.into_bytes(), "image/svg+xml", layout),
+            "/render.png" => (figure::still(&planned, Format::Png)?, "image/png", layout),
+            "/render.svg" => (
+                figure::still(&planned, Format::Svg)?,
+                "image/svg+xml",
+                layout,
+            ),
+            "/render.pdf" => (
+                figure::still(&planned, Format::Pdf)?,
+                "application/pdf",
+                layout,
+            ),
             _ => (
                 figure::scene_toml(&planned)?.into_bytes(),
                 "text/plain; charset=utf-8",
