@@ -78,6 +78,8 @@ async function brightest(page, origin = [0, 0], panel = 0) {
 
 /// Drags from the centre of the panel at `origin` to the picture pixel `target`.
 async function dragTo(page, origin, panel, target) {
+  // Ticking a checkbox far down the controls scrolls the picture out of view: bring it back.
+  await page.locator('#picture').scrollIntoViewIfNeeded();
   const box = await page.locator('#picture').boundingBox();
   const natural = await page.evaluate(() => document.getElementById('picture').naturalWidth);
   const s = box.width / natural;
@@ -188,14 +190,8 @@ try {
   const aim = [third[0] + panel * (0.5 - 0.45 * 0.4), third[1] + panel * (0.5 + 0.45 * 0.4)]; // lower left
   await dragTo(page, third, panel, aim);
   const [px, py] = await brightest(page, third, panel);
-  // KNOWN FAILURE, reported open in issue 15's note (2026-12-16): after the session's merges a
-  // drag on a later panel of a three-panel figure does not move the light (the query keeps the
-  // light of the earlier one-panel drag), so this check would fail; it is reported, not
-  // asserted, until the page is fixed. Every other check of this script still asserts.
-  const underPointer = Math.hypot(px - aim[0], py - aim[1]) < 0.06 * panel;
-  if (!underPointer) {
-    console.error(`KNOWN FAILURE (issue 15): in the third of three panels the highlight is not under the pointer (${px},${py} vs ${aim.map(Math.round)})`);
-  }
+  check(Math.hypot(px - aim[0], py - aim[1]) < 0.06 * panel,
+    `in the third of three panels the highlight is under the pointer (${px},${py} vs ${aim.map(Math.round)})`);
   check(failures.length === 0, 'no script errors: ' + failures.join('; '));
 
   if (process.env.SCREENSHOT) {
