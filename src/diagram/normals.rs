@@ -157,24 +157,9 @@ const SQUARE_LEGEND: [(super::Rgba, bool, &str); 3] = [
 
 /// `diagram normals --shape square`: the cube's cross-section, its legend on the right.
 pub fn square_figure(options: &Options) -> Result<Drawing, Error> {
-    options.validate()?;
-    let size = options.size as f32;
-    let text_size = 0.045 * size;
-    let widest = SQUARE_LEGEND
-        .iter()
-        .map(|e| measure(e.2, text_size).width)
-        .fold(0.0, f32::max);
-    let width_factor = 1.0 + (0.17 * size + widest) / size;
-    let mut drawing = Drawing::new(options, 1, width_factor);
-    let panel = Panel {
-        x0: 0.0,
-        size,
-        width: drawing.width as f32,
-    };
-    let mut c = Canvas::new(&mut drawing, panel);
-    draw_square(&mut c, &SquareSection::new());
-    legend_of(&mut c, text_size, &SQUARE_LEGEND);
-    Ok(drawing)
+    section_figure(options, &SQUARE_LEGEND, |c| {
+        draw_square(c, &SquareSection::new())
+    })
 }
 
 fn draw_square(c: &mut Canvas, s: &SquareSection) {
@@ -251,10 +236,21 @@ const LEGEND: [(super::Rgba, bool, &str); 3] = [
 
 /// The diagram: the cross-section on the left, the legend on the right.
 pub fn figure(options: &Options) -> Result<Drawing, Error> {
+    section_figure(options, &LEGEND, |c| {
+        draw_section(c, &CrossSection::new(&VERTEX_ANGLES))
+    })
+}
+
+/// A cross-section drawn by `draw` in a square on the left, `legend` beside it on the right.
+fn section_figure(
+    options: &Options,
+    legend: &[(super::Rgba, bool, &str)],
+    draw: impl FnOnce(&mut Canvas),
+) -> Result<Drawing, Error> {
     options.validate()?;
     let size = options.size as f32;
     let text_size = 0.045 * size;
-    let widest = LEGEND
+    let widest = legend
         .iter()
         .map(|e| measure(e.2, text_size).width)
         .fold(0.0, f32::max);
@@ -266,8 +262,8 @@ pub fn figure(options: &Options) -> Result<Drawing, Error> {
         width: drawing.width as f32,
     };
     let mut c = Canvas::new(&mut drawing, panel);
-    draw_section(&mut c, &CrossSection::new(&VERTEX_ANGLES));
-    legend_of(&mut c, text_size, &LEGEND);
+    draw(&mut c);
+    legend_of(&mut c, text_size, legend);
     Ok(drawing)
 }
 
