@@ -606,13 +606,7 @@ fn a_sphere_seen_from_the_other_side_is_lit_from_the_other_side() {
             .assert()
             .success();
         let render = load_png(&out);
-        let worst = frame
-            .data()
-            .iter()
-            .zip(render.data())
-            .map(|(a, b)| a.abs_diff(*b))
-            .max()
-            .unwrap();
+        let worst = crate::support::max_difference(frame.data(), render.data());
         assert!(
             worst <= 1,
             "azimuth {azimuth}: {worst} levels from --light-dir {light}"
@@ -670,13 +664,7 @@ fn a_sun_sweep_frame_is_the_render_with_that_sun() {
         .assert()
         .success();
     let (frame, render) = (load_png(&each.join("sun-altitude-60.png")), load_png(&out));
-    let worst = frame
-        .data()
-        .iter()
-        .zip(render.data())
-        .map(|(a, b)| a.abs_diff(*b))
-        .max()
-        .unwrap();
+    let worst = crate::support::max_difference(frame.data(), render.data());
     assert!(worst <= 1, "{worst} levels from the render with that sun");
     let low = load_png(&each.join("sun-altitude-20.png"));
     assert_ne!(

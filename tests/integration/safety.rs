@@ -207,10 +207,7 @@ fn render_rgba(args: &[&str]) -> Vec<u8> {
     image::open(&out).unwrap().to_rgba8().into_raw()
 }
 
-fn max_difference(a: &[u8], b: &[u8]) -> u8 {
-    assert_eq!(a.len(), b.len());
-    a.iter().zip(b).map(|(x, y)| x.abs_diff(*y)).max().unwrap()
-}
+use super::support::max_difference;
 
 /// Item 6.
 #[test]

@@ -46,3 +46,13 @@ pub fn refused(args: &[&str], flag: &str) {
     assert_eq!(std::fs::read(&out).unwrap(), b"an older, good figure");
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
 }
+
+/// The largest difference between two images' bytes, channel by channel, in 8-bit levels.
+pub fn max_difference(a: &[u8], b: &[u8]) -> u8 {
+    assert_eq!(a.len(), b.len(), "the images differ in size");
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| x.abs_diff(*y))
+        .max()
+        .unwrap_or(0)
+}
