@@ -70,20 +70,11 @@ pub fn render(scene: &Scene) -> Result<tiny_skia::Pixmap, Error> {
 /// [`render`], keeping the mesh and the stage timings.
 ///
 /// The one pipeline of every frame, for the top-down map (sphere, ellipsoid, terrain from
-/// straight above) and the oblique terrain view alike: validate, mesh and normals, then the
-/// shading mode (`shade`, the one place that dispatches on it) drawn by the view's rasteriser,
-/// then the outline composited over the background.
+/// straight above), the oblique terrain view and the solids (cube, cylinder) alike: validate,
+/// mesh and normals, then the shading mode (`shade`, the one place that dispatches on it) drawn
+/// by the view's rasteriser ([`Target`]), then the outline composited over the background.
 pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
-    // The cube and the cylinder: meshed, culled and lit in their own view space.
-    if scene.object.solid().is_some() {
-        return solid::render_frame(scene); // which validates the scene itself
-    }
-    let view = if oblique::is_oblique(scene) {
-        ViewKind::Oblique
-    } else {
-        ViewKind::Map
-    };
-    render_frame_in(scene, view)
+    render_frame_in(scene, ViewKind::of(scene))
 }
 
 /// Renders the terrain in the oblique view whatever the elevation (at 90° it is the map drawn
@@ -100,57 +91,90 @@ pub(crate) enum ViewKind {
     Map,
     /// The terrain from `--elevation`/`--azimuth`: hidden surfaces removed.
     Oblique,
+    /// The cube or the cylinder from their camera: back faces culled, lit in world space,
+    /// rasterised in view space ([`solid`]).
+    Solid,
 }
+
+impl ViewKind {
+    /// The view a scene is drawn in.
+    pub(crate) fn of(scene: &Scene) -> ViewKind {
+        if scene.object.solid().is_some() {
+            ViewKind::Solid
+        } else if oblique::is_oblique(scene) {
+            ViewKind::Oblique
+        } else {
+            ViewKind::Map
+        }
+    }
+}
+
+/// The mesh stage of a frame in `view`: the mesh and its normals, in world space (for a solid
+/// the triangles its camera sees); `None` where the mode needs no mesh (analytic on the map and
+/// on a solid).
+fn mesh_stage(
+    scene: &Scene,
+    shader: &Shader,
+    view: ViewKind,
+    times: &mut StageTimes,
+) -> Result<Option<NormalMesh>, Error> {
+    Ok(match view {
+        ViewKind::Oblique => Some(oblique::timed_oblique_mesh(scene, shader, times)?),
+        _ if !scene.shading.uses_mesh() => None,
+        ViewKind::Solid => Some(solid::seen_mesh(scene, shader, times)?.0),
+        ViewKind::Map => Some(object::timed_world_mesh(scene, shader, times)?),
+    })
+}
+
+/// A mesh with its face normals and (possibly empty) vertex normals.
+type NormalMesh = (Mesh, Vec<glam::Vec3>, Vec<glam::Vec3>);
 
 /// [`render_frame`] in the given view (the oblique view may be forced on a map, for tests).
 pub(crate) fn render_frame_in(scene: &Scene, view: ViewKind) -> Result<Frame, Error> {
     scene.validate()?;
+    // A solid's camera filled in (its default view), so V is that camera's.
+    let seen;
+    let scene = if view == ViewKind::Solid {
+        seen = solid::seen_scene(scene);
+        &seen
+    } else {
+        scene
+    };
     let camera = scene.camera();
     let shader = Shader::new(scene);
     let mut times = StageTimes::default();
     let mut pixmap = raster::new_pixmap(camera)?;
-    // The mesh and its normals; the map's analytic mode needs none.
-    let meshed = match view {
-        ViewKind::Oblique => Some(oblique::timed_oblique_mesh(scene, &shader, &mut times)?),
-        ViewKind::Map if scene.shading.uses_mesh() => {
-            Some(object::timed_world_mesh(scene, &shader, &mut times)?)
-        }
-        ViewKind::Map => None,
-    };
+    let meshed = mesh_stage(scene, &shader, view, &mut times)?;
+    let empty = NormalMesh::default();
+    let (mesh, face_normals, vertex_normals) = meshed.as_ref().unwrap_or(&empty);
 
     let start = Instant::now();
-    let mask = match &meshed {
-        None => {
-            let mask = raster::surface::outline_mask(camera, &scene.object)?;
-            raster::surface::draw_analytic(&mut pixmap, camera, &mask, &shader, &scene.object);
-            mask
-        }
-        Some((mesh, face_normals, vertex_normals)) => {
-            let target = match view {
-                ViewKind::Map => Target::Map,
-                ViewKind::Oblique => Target::Oblique(oblique::ObliqueRaster::new(scene, mesh)?),
-            };
-            shade(
-                &mut pixmap,
-                scene,
-                &shader,
-                (mesh, face_normals, vertex_normals),
-                &target,
-            )?;
-            target.outline(&mut pixmap, camera, mesh)?
-        }
-    };
+    let target = Target::new(scene, view, mesh)?;
+    shade(
+        &mut pixmap,
+        scene,
+        &shader,
+        (mesh, face_normals, vertex_normals),
+        &target,
+    )?;
+    let (mask, to_frame) = target.outline(&mut pixmap, camera, mesh)?;
     raster::composite(&mut pixmap, &mask, scene.background);
     times.shade = start.elapsed();
-    // The analytic mode keeps no mesh (the oblique one drew through a dense depth mesh).
-    let mesh =
-        meshed
-            .filter(|_| scene.shading.uses_mesh())
-            .map(|(mesh, face_normals, vertex_normals)| ShadedMesh {
+    // The analytic mode keeps no mesh (the oblique one drew through a dense depth mesh); a
+    // solid's is handed on in view space, where the overlays draw it.
+    let mesh = meshed
+        .filter(|_| scene.shading.uses_mesh())
+        .map(|meshed| {
+            let (mesh, face_normals, vertex_normals) = match &to_frame {
+                Some(transform) => geometry::solid::in_view(transform, meshed),
+                None => meshed,
+            };
+            ShadedMesh {
                 mesh,
                 face_normals,
                 vertex_normals,
-            });
+            }
+        });
     Ok(Frame {
         pixmap,
         mesh,
@@ -158,35 +182,91 @@ pub(crate) fn render_frame_in(scene: &Scene, view: ViewKind) -> Result<Frame, Er
     })
 }
 
-/// The view's rasteriser: what each kind of shading is drawn with.
-pub(crate) enum Target {
-    /// Fills and the per-pixel pass of the top-down map.
-    Map,
+/// The view's rasteriser (what each kind of shading is drawn with), and optionally the float
+/// pass instead of the pixels.
+pub(crate) struct Target {
+    raster: Raster,
+    /// When set, the colours before rounding, one per pixel (NaN where no triangle covers it),
+    /// from the same pixel programs the view's pass runs, instead of drawing: what `tradeoff`
+    /// measures.
+    float: Option<std::cell::RefCell<Vec<glam::Vec3>>>,
+}
+
+/// The three rasterisers.
+enum Raster {
+    /// Fills and the per-pixel pass of the top-down map; the analytic mode's outline.
+    Map { outline: Option<tiny_skia::Mask> },
     /// The oblique view's regions and depths.
     Oblique(oblique::ObliqueRaster),
-    /// The top-down map's colours before rounding, one per pixel (NaN where no triangle
-    /// covers it), from the same pixel programs the map's pass runs: what `tradeoff` measures.
-    MapFloat(std::cell::RefCell<Vec<glam::Vec3>>),
+    /// A solid's culled triangles in view space, or its exact outline (analytic).
+    Solid(solid::SolidRaster),
 }
 
 impl Target {
-    /// The outline to composite with (the oblique view also fills its fringe pixels here).
-    fn outline(
+    /// The rasteriser of `view` for `mesh` (empty where the mode needs none).
+    pub(crate) fn new(scene: &Scene, view: ViewKind, mesh: &Mesh) -> Result<Target, Error> {
+        let analytic = scene.shading == ShadingMode::Analytic;
+        let raster = match view {
+            ViewKind::Map => Raster::Map {
+                outline: analytic
+                    .then(|| raster::surface::outline_mask(scene.camera(), &scene.object))
+                    .transpose()?,
+            },
+            ViewKind::Oblique => Raster::Oblique(oblique::ObliqueRaster::new(scene, mesh)?),
+            ViewKind::Solid => Raster::Solid(solid::SolidRaster::new(scene, mesh)?),
+        };
+        Ok(Target {
+            raster,
+            float: None,
+        })
+    }
+
+    /// The same rasteriser running the float pass.
+    fn float(self) -> Target {
+        Target {
+            float: Some(Default::default()),
+            ..self
+        }
+    }
+
+    /// Runs `program` as the float pass if this target is one: then true.
+    fn run_float<P: raster::PixelProgram>(
         &self,
+        camera: Camera,
+        mesh: &Mesh,
+        program: &P,
+    ) -> bool {
+        let Some(out) = &self.float else {
+            return false;
+        };
+        *out.borrow_mut() = match &self.raster {
+            Raster::Map { .. } => raster::shade_float(camera, &raster::regions(camera, mesh), program),
+            Raster::Oblique(view) => view.shade_float(camera, program),
+            Raster::Solid(view) => view.depth().shade_float(camera, program),
+        };
+        true
+    }
+
+    /// The outline to composite with (the oblique views also fill their fringe pixels here),
+    /// and for a solid the view transform its frame's mesh is handed on in.
+    fn outline(
+        self,
         pixmap: &mut tiny_skia::Pixmap,
         camera: Camera,
         mesh: &Mesh,
-    ) -> Result<tiny_skia::Mask, Error> {
-        match self {
-            Target::Map | Target::MapFloat(_) => raster::silhouette_mask(camera, mesh),
-            Target::Oblique(view) => view.outline(pixmap, camera),
-        }
+    ) -> Result<(tiny_skia::Mask, Option<geometry::view::ViewTransform>), Error> {
+        Ok(match self.raster {
+            Raster::Map { outline: Some(mask) } => (mask, None),
+            Raster::Map { outline: None } => (raster::silhouette_mask(camera, mesh)?, None),
+            Raster::Oblique(view) => (view.outline(pixmap, camera)?, None),
+            Raster::Solid(view) => view.outline(pixmap, camera)?,
+        })
     }
 }
 
 /// The one place that dispatches on the shading mode: what each mode computes from the mesh
 /// (a colour per face, a colour per vertex, interpolated normals, the exact surface), drawn by
-/// `target`'s rasteriser. Does not composite.
+/// `target`'s rasteriser (or run as its float pass). Does not composite.
 pub(crate) fn shade(
     pixmap: &mut tiny_skia::Pixmap,
     scene: &Scene,
@@ -195,61 +275,80 @@ pub(crate) fn shade(
     target: &Target,
 ) -> Result<(), Error> {
     let camera = scene.camera();
-    let float = |out: &std::cell::RefCell<Vec<glam::Vec3>>, program: &dyn FloatPass| {
-        *out.borrow_mut() = program.run(camera, &raster::regions(camera, mesh));
-    };
-    match (scene.shading, target) {
-        (ShadingMode::Flat, _) => {
+    match scene.shading {
+        ShadingMode::Flat => {
             let colours = raster::flat_colours(mesh, face_normals, shader);
-            match target {
-                Target::Map => raster::draw_flat(pixmap, camera, mesh, &colours, shader),
-                Target::Oblique(view) => view.draw_flat(pixmap, scene, mesh, &colours, shader),
-                Target::MapFloat(out) => float(out, &raster::FlatProgram::new(&colours, shader)),
+            if target.run_float(camera, mesh, &raster::FlatProgram::new(&colours, shader)) {
+                return Ok(());
+            }
+            match &target.raster {
+                Raster::Map { .. } => raster::draw_flat(pixmap, camera, mesh, &colours, shader),
+                Raster::Oblique(view) => view.draw_flat(pixmap, scene, mesh, &colours, shader),
+                Raster::Solid(view) => view.draw_flat(pixmap, mesh, &colours, shader),
             }
         }
-        (ShadingMode::Gouraud, _) => {
+        ShadingMode::Gouraud => {
             let colours = raster::gouraud_colours(mesh, vertex_normals, shader);
-            match target {
-                Target::Map => raster::draw_gouraud(pixmap, camera, mesh, &colours, shader),
-                Target::Oblique(view) => view.draw_gouraud(pixmap, &colours, shader),
-                Target::MapFloat(out) => {
-                    let program = raster::GouraudProgram {
-                        vertex_colours: &colours,
-                        shader,
-                    };
-                    float(out, &program)
-                }
-            }
-        }
-        (ShadingMode::Phong, Target::Map) => {
-            raster::draw_phong(pixmap, camera, mesh, vertex_normals, shader)
-        }
-        (ShadingMode::Phong, Target::Oblique(view)) => {
-            view.draw_phong(pixmap, mesh, vertex_normals, shader)
-        }
-        (ShadingMode::Phong, Target::MapFloat(out)) => {
-            let program = raster::PhongProgram {
-                camera,
-                mesh,
-                vertex_normals,
+            let program = raster::GouraudProgram {
+                vertex_colours: &colours,
                 shader,
             };
-            float(out, &program)
+            if target.run_float(camera, mesh, &program) {
+                return Ok(());
+            }
+            match &target.raster {
+                Raster::Map { .. } => raster::draw_gouraud(pixmap, camera, mesh, &colours, shader),
+                Raster::Oblique(view) => view.draw_depth(pixmap, &program),
+                Raster::Solid(view) => view.depth().draw_depth(pixmap, &program),
+            }
         }
-        (ShadingMode::Analytic, Target::MapFloat(_)) => {
+        ShadingMode::Phong => match &target.raster {
+            Raster::Map { .. } => {
+                let program = raster::PhongProgram {
+                    camera,
+                    mesh,
+                    vertex_normals,
+                    shader,
+                };
+                if !target.run_float(camera, mesh, &program) {
+                    raster::draw_phong(pixmap, camera, mesh, vertex_normals, shader)
+                }
+            }
+            // Lit in world space, rasterised in view space: the world normal and point
+            // interpolated through the depth buffer.
+            Raster::Oblique(_) | Raster::Solid(_) => {
+                let program = oblique::ObliquePhong {
+                    mesh,
+                    vertex_normals,
+                    shader,
+                };
+                if !target.run_float(camera, mesh, &program) {
+                    match &target.raster {
+                        Raster::Oblique(view) => view.draw_depth(pixmap, &program),
+                        Raster::Solid(view) => view.depth().draw_depth(pixmap, &program),
+                        Raster::Map { .. } => unreachable!("matched above"),
+                    }
+                }
+            }
+        },
+        ShadingMode::Analytic if target.float.is_some() => {
             return Err(Error::invalid(
                 "shading",
                 "analytic",
                 "the float pass is for the mesh modes; the analytic reference is exact",
             ));
         }
-        (ShadingMode::Analytic, Target::Map) => {
-            let mask = raster::surface::outline_mask(camera, &scene.object)?;
-            raster::surface::draw_analytic(pixmap, camera, &mask, shader, &scene.object);
-        }
-        (ShadingMode::Analytic, Target::Oblique(view)) => {
-            view.draw_analytic(pixmap, scene, mesh, shader)?
-        }
+        ShadingMode::Analytic => match &target.raster {
+            Raster::Map { outline } => {
+                let mask = match outline {
+                    Some(mask) => mask,
+                    None => &raster::surface::outline_mask(camera, &scene.object)?,
+                };
+                raster::surface::draw_analytic(pixmap, camera, mask, shader, &scene.object);
+            }
+            Raster::Oblique(view) => view.draw_analytic(pixmap, scene, mesh, shader)?,
+            Raster::Solid(view) => view.draw_analytic(pixmap, scene, shader),
+        },
     }
     Ok(())
 }
@@ -269,36 +368,54 @@ pub fn draw_mesh(
         scene,
         shader,
         (mesh, face_normals, vertex_normals),
-        &Target::Map,
+        &Target {
+            raster: Raster::Map { outline: None },
+            float: None,
+        },
     )
     .expect("invariant broken: the mask has the pixmap's size");
-}
-
-/// A pixel program's float pass, object-safe so [`shade`] can hand any program over.
-trait FloatPass {
-    fn run(&self, camera: Camera, regions: &[raster::Region]) -> Vec<glam::Vec3>;
-}
-
-impl<P: raster::PixelProgram> FloatPass for P {
-    fn run(&self, camera: Camera, regions: &[raster::Region]) -> Vec<glam::Vec3> {
-        raster::shade_float(camera, regions, self)
-    }
 }
 
 /// The frame's colours before rounding (unclamped, NaN outside the mesh), one per pixel, by the
 /// same dispatch and pixel programs as the top-down map's render: for measuring.
 pub fn float_colours(scene: &Scene, mesh: &ShadedMesh) -> Result<Vec<glam::Vec3>, Error> {
-    let target = Target::MapFloat(Default::default());
+    let target = Target {
+        raster: Raster::Map { outline: None },
+        float: None,
+    };
+    float_pass(scene, (&mesh.mesh, &mesh.face_normals, &mesh.vertex_normals), target)
+}
+
+/// The frame's colours before rounding (unclamped, NaN where no triangle covers the pixel
+/// centre), one per pixel, through [`render_frame`]'s own stages (mesh, normals, the view's
+/// rasteriser) with the float pass as target: for measuring any view, the solids' included.
+pub fn frame_float_colours(scene: &Scene) -> Result<Vec<glam::Vec3>, Error> {
+    scene.validate()?;
+    let view = ViewKind::of(scene);
+    let seen;
+    let scene = if view == ViewKind::Solid {
+        seen = solid::seen_scene(scene);
+        &seen
+    } else {
+        scene
+    };
+    let shader = Shader::new(scene);
+    let meshed = mesh_stage(scene, &shader, view, &mut StageTimes::default())?;
+    let (mesh, face, vertex) = meshed.unwrap_or_default();
+    let target = Target::new(scene, view, &mesh)?;
+    float_pass(scene, (&mesh, &face, &vertex), target)
+}
+
+fn float_pass(
+    scene: &Scene,
+    mesh: (&Mesh, &[glam::Vec3], &[glam::Vec3]),
+    target: Target,
+) -> Result<Vec<glam::Vec3>, Error> {
+    let target = target.float();
     let mut unused = raster::new_pixmap(Camera { size: 1 })?;
-    shade(
-        &mut unused,
-        scene,
-        &Shader::new(scene),
-        (&mesh.mesh, &mesh.face_normals, &mesh.vertex_normals),
-        &target,
-    )?;
-    match target {
-        Target::MapFloat(out) => Ok(out.into_inner()),
-        _ => unreachable!("the target is the float pass"),
-    }
+    shade(&mut unused, scene, &Shader::new(scene), mesh, &target)?;
+    Ok(target
+        .float
+        .expect("invariant broken: the target is the float pass")
+        .into_inner())
 }

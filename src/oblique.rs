@@ -26,7 +26,7 @@ use crate::frame::StageTimes;
 use crate::geometry::terrain::{self, Terrain};
 use crate::geometry::view::ViewTransform;
 use crate::raster::per_pixel::Planes;
-use crate::raster::{self, GouraudProgram, PixelProgram, Region, depth};
+use crate::raster::{self, PixelProgram, Region, depth};
 use crate::triangulate::{self, Mesh};
 use crate::{Error, Scene, Shader, ShadingMode, object};
 
@@ -70,7 +70,16 @@ fn terrain_of(scene: &Scene) -> Result<Terrain, Error> {
 /// The view's regions (one per triangle, no skirts) and each vertex's view depth.
 pub fn view_regions(scene: &Scene, mesh: &Mesh) -> Result<(Vec<Region>, Vec<f32>), Error> {
     let transform = ViewTransform::of_terrain(scene.view, &terrain_of(scene)?);
-    let camera = scene.camera();
+    Ok(project(scene.camera(), mesh, &transform))
+}
+
+/// Each triangle of a world mesh as a screen region through `transform` (no skirts), and each
+/// vertex's view depth (larger is nearer).
+pub(crate) fn project(
+    camera: crate::Camera,
+    mesh: &Mesh,
+    transform: &ViewTransform,
+) -> (Vec<Region>, Vec<f32>) {
     let view: Vec<Vec3> = mesh.positions.iter().map(|&p| transform.apply(p)).collect();
     let regions = (0..mesh.num_triangles())
         .map(|t| Region {
@@ -79,7 +88,7 @@ pub fn view_regions(scene: &Scene, mesh: &Mesh) -> Result<(Vec<Region>, Vec<f32>
             carriers: mesh.triangles[t],
         })
         .collect();
-    Ok((regions, view.iter().map(|v| v.z).collect()))
+    (regions, view.iter().map(|v| v.z).collect())
 }
 
 /// Phong shading in the oblique view: the world normals and world surface point interpolated.
@@ -201,38 +210,45 @@ impl ObliqueRaster {
         shader: &Shader,
     ) {
         let order = depth::back_to_front(mesh, scene.view.horizontal());
+        self.draw_flat_in(pixmap, &order, colours, shader);
+    }
+
+    /// A mesh from `transform`'s camera: its regions and depths.
+    pub(crate) fn through(camera: crate::Camera, mesh: &Mesh, transform: &ViewTransform) -> Self {
+        let (regions, depths) = project(camera, mesh, transform);
+        ObliqueRaster { regions, depths }
+    }
+
+    /// Flat fills in the given order of triangles (far to near), over one another.
+    pub(crate) fn draw_flat_in(
+        &self,
+        pixmap: &mut tiny_skia::Pixmap,
+        order: &[usize],
+        colours: &[Vec3],
+        shader: &Shader,
+    ) {
         let ordered: Vec<Region> = order.iter().map(|&t| self.regions[t]).collect();
         raster::draw_flat_regions(pixmap, &ordered, colours, shader);
     }
 
-    /// Gouraud: vertex colours interpolated through the depth buffer.
-    pub(crate) fn draw_gouraud(
-        &self,
-        pixmap: &mut tiny_skia::Pixmap,
-        vertex_colours: &[Vec3],
-        shader: &Shader,
-    ) {
-        let program = GouraudProgram {
-            vertex_colours,
-            shader,
-        };
-        depth::draw_depth(pixmap, &self.regions, &self.depths, &program);
+    /// Each vertex's view depth (larger is nearer).
+    pub(crate) fn depths(&self) -> &[f32] {
+        &self.depths
     }
 
-    /// Phong: world normals and points interpolated through the depth buffer.
-    pub(crate) fn draw_phong(
+    /// A per-pixel program (Gouraud's colours, Phong's world normals and points) through the
+    /// depth buffer.
+    pub(crate) fn draw_depth<P: PixelProgram>(&self, pixmap: &mut tiny_skia::Pixmap, program: &P) {
+        depth::draw_depth(pixmap, &self.regions, &self.depths, program);
+    }
+
+    /// [`ObliqueRaster::draw_depth`]'s colours before rounding (the float pass).
+    pub(crate) fn shade_float<P: PixelProgram>(
         &self,
-        pixmap: &mut tiny_skia::Pixmap,
-        mesh: &Mesh,
-        vertex_normals: &[Vec3],
-        shader: &Shader,
-    ) {
-        let program = ObliquePhong {
-            mesh,
-            vertex_normals,
-            shader,
-        };
-        depth::draw_depth(pixmap, &self.regions, &self.depths, &program);
+        camera: crate::Camera,
+        program: &P,
+    ) -> Vec<Vec3> {
+        depth::shade_float_depth(camera, &self.regions, &self.depths, program)
     }
 
     /// Analytic: the exact height and normal where the dense mesh's depth test looks.

@@ -14,17 +14,15 @@
 //! ([`Solid::hit`](crate::geometry::solid::Solid::hit)), and the outline is the convex hull of the
 //! projected rims ([`surface::convex_mask`]).
 
-use std::time::Instant;
-
 use glam::{DVec3, Vec2, Vec3};
 
 pub use crate::geometry::solid::DEFAULT_VIEW;
 use crate::geometry::solid::{self, NormalMesh, Solid};
 use crate::geometry::view::ViewTransform;
-use crate::oblique::ObliquePhong;
-use crate::raster::{self, GouraudProgram, Region, depth, surface};
+use crate::oblique::ObliqueRaster;
+use crate::raster::{depth, surface};
 use crate::triangulate::Mesh;
-use crate::{Error, Frame, Scene, ShadedMesh, Shader, ShadingMode, StageTimes, object};
+use crate::{Error, Scene, Shader, ShadingMode, StageTimes, object};
 
 /// The solids' default sun, (azimuth, altitude) in degrees as `--sun-azimuth`/`--sun-altitude`
 /// give them: on the camera's side, from the upper left of the default view, so the three faces
@@ -75,20 +73,6 @@ pub fn seen_mesh(
     Ok((seen, solid::view_transform(solid, scale, scene.view)))
 }
 
-/// Each triangle's screen region and each vertex's view depth (larger is nearer).
-fn regions(scene: &Scene, mesh: &Mesh, transform: &ViewTransform) -> (Vec<Region>, Vec<f32>) {
-    let camera = scene.camera();
-    let view: Vec<Vec3> = mesh.positions.iter().map(|&p| transform.apply(p)).collect();
-    let regions = (0..mesh.num_triangles())
-        .map(|t| Region {
-            corners: mesh.triangles[t].map(|v| camera.project(view[v as usize])),
-            triangle: t,
-            carriers: mesh.triangles[t],
-        })
-        .collect();
-    (regions, view.iter().map(|v| v.z).collect())
-}
-
 /// The exact surface point and world normal the pixel centre at view (x, y) sees, if any.
 pub fn exact_seen(
     solid: Solid,
@@ -106,88 +90,108 @@ pub fn exact_seen(
     Some(((p * scale).as_vec3(), n.as_vec3()))
 }
 
-/// Renders the cube or the cylinder ([`crate::render_frame`] calls this for them). The frame's
-/// mesh is in view space, so the overlays draw it with the ordinary projection.
-pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
-    scene.validate()?;
-    let scene = &seen_scene(scene);
-    let (solid, scale) = solid_of(scene)?;
-    let camera = scene.camera();
-    let shader = Shader::new(scene);
-    let mut times = StageTimes::default();
-    let mut pixmap = raster::new_pixmap(camera)?;
+/// The solids' rasteriser in [`crate::render_frame`]'s pipeline: the culled triangles in view
+/// space with their depths (flat fills far to near, Gouraud and Phong through the depth buffer),
+/// or for the analytic mode the exact solid ray-cast inside its convex outline.
+pub(crate) struct SolidRaster {
+    solid: Solid,
+    scale: Vec3,
+    transform: ViewTransform,
+    depth: ObliqueRaster,
+    /// The analytic mode's outline: the convex hull of the projected rims.
+    exact_outline: Option<tiny_skia::Mask>,
+}
 
-    if scene.shading == ShadingMode::Analytic {
-        let start = Instant::now();
+impl SolidRaster {
+    /// The rasteriser for the seen scene ([`seen_scene`]) and the world mesh its camera sees
+    /// ([`seen_mesh`]; empty for the analytic mode).
+    pub(crate) fn new(scene: &Scene, mesh: &Mesh) -> Result<SolidRaster, Error> {
+        let (solid, scale) = solid_of(scene)?;
+        let camera = scene.camera();
         let transform = solid::view_transform(solid, scale, scene.view);
-        let outline: Vec<Vec2> = solid
-            .outline_points()
-            .iter()
-            .map(|&p| camera.project(transform.apply(p * scale)))
-            .collect();
-        let mask = surface::convex_mask(camera, &outline)?;
+        let exact_outline = if scene.shading == ShadingMode::Analytic {
+            let outline: Vec<Vec2> = solid
+                .outline_points()
+                .iter()
+                .map(|&p| camera.project(transform.apply(p * scale)))
+                .collect();
+            Some(surface::convex_mask(camera, &outline)?)
+        } else {
+            None
+        };
+        Ok(SolidRaster {
+            solid,
+            scale,
+            transform,
+            depth: ObliqueRaster::through(camera, mesh, &transform),
+            exact_outline,
+        })
+    }
+
+    /// The triangles' regions and depths, for the per-pixel modes.
+    pub(crate) fn depth(&self) -> &ObliqueRaster {
+        &self.depth
+    }
+
+    /// Flat: far to near by the centroid's depth (index on ties: deterministic). A convex
+    /// solid's front faces never overlap, so the order matters only for a mesh not quite convex.
+    pub(crate) fn draw_flat(
+        &self,
+        pixmap: &mut tiny_skia::Pixmap,
+        mesh: &Mesh,
+        colours: &[Vec3],
+        shader: &Shader,
+    ) {
+        let order = far_to_near(mesh, self.depth.depths());
+        self.depth.draw_flat_in(pixmap, &order, colours, shader);
+    }
+
+    /// Analytic: each pixel's ray against the exact solid.
+    pub(crate) fn draw_analytic(
+        &self,
+        pixmap: &mut tiny_skia::Pixmap,
+        scene: &Scene,
+        shader: &Shader,
+    ) {
+        let mask = self
+            .exact_outline
+            .as_ref()
+            .expect("invariant broken: the analytic mode's raster has its outline");
         let d = scene.view.to_camera();
-        surface::draw_seen(&mut pixmap, camera, &mask, &shader, |xy| {
-            exact_seen(solid, scale, &transform, d, xy)
-        });
-        depth::fill_fringe(&mut pixmap, &mask);
-        raster::composite(&mut pixmap, &mask, scene.background);
-        times.shade = start.elapsed();
-        return Ok(Frame {
-            pixmap,
-            mesh: None,
-            times,
+        let (solid, scale, transform) = (self.solid, self.scale, &self.transform);
+        surface::draw_seen(pixmap, scene.camera(), mask, shader, |xy| {
+            exact_seen(solid, scale, transform, d, xy)
         });
     }
 
-    let ((mesh, face_normals, vertex_normals), transform) = seen_mesh(scene, &shader, &mut times)?;
-    let start = Instant::now();
-    let (regions, depths) = regions(scene, &mesh, &transform);
-    match scene.shading {
-        ShadingMode::Flat => {
-            let colours = raster::flat_colours(&mesh, &face_normals, &shader);
-            // Far to near by the centroid's depth (index on ties): deterministic.
-            let key = |t: usize| {
-                let [a, b, c] = mesh.triangles[t].map(|v| depths[v as usize]);
-                a + b + c
-            };
-            let mut order: Vec<usize> = (0..regions.len()).collect();
-            order.sort_by(|&s, &t| key(s).total_cmp(&key(t)).then(s.cmp(&t)));
-            let ordered: Vec<Region> = order.iter().map(|&t| regions[t]).collect();
-            raster::draw_flat_regions(&mut pixmap, &ordered, &colours, &shader);
-        }
-        ShadingMode::Gouraud => {
-            let vertex_colours = raster::gouraud_colours(&mesh, &vertex_normals, &shader);
-            let program = GouraudProgram {
-                vertex_colours: &vertex_colours,
-                shader: &shader,
-            };
-            depth::draw_depth(&mut pixmap, &regions, &depths, &program);
-        }
-        _ => {
-            let program = ObliquePhong {
-                mesh: &mesh,
-                vertex_normals: &vertex_normals,
-                shader: &shader,
-            };
-            depth::draw_depth(&mut pixmap, &regions, &depths, &program);
-        }
+    /// The outline (after giving its fringe pixels a drawn neighbour's colour) and the view
+    /// transform the frame's mesh is handed on in.
+    pub(crate) fn outline(
+        self,
+        pixmap: &mut tiny_skia::Pixmap,
+        camera: crate::Camera,
+    ) -> Result<(tiny_skia::Mask, Option<ViewTransform>), Error> {
+        let mask = match self.exact_outline {
+            Some(mask) => {
+                depth::fill_fringe(pixmap, &mask);
+                mask
+            }
+            None => self.depth.outline(pixmap, camera)?,
+        };
+        Ok((mask, Some(self.transform)))
     }
-    let mask = depth::union_mask(camera, &regions)?;
-    depth::fill_fringe(&mut pixmap, &mask);
-    raster::composite(&mut pixmap, &mask, scene.background);
-    times.shade = start.elapsed();
-    let (mesh, face_normals, vertex_normals) =
-        solid::in_view(&transform, (mesh, face_normals, vertex_normals));
-    Ok(Frame {
-        pixmap,
-        mesh: Some(ShadedMesh {
-            mesh,
-            face_normals,
-            vertex_normals,
-        }),
-        times,
-    })
+}
+
+/// The triangles far to near by their centroid's view depth (`depths`: one per vertex), index on
+/// ties: the painter's order of a solid's flat fills.
+pub fn far_to_near(mesh: &Mesh, depths: &[f32]) -> Vec<usize> {
+    let key = |t: usize| {
+        let [a, b, c] = mesh.triangles[t].map(|v| depths[v as usize]);
+        a + b + c
+    };
+    let mut order: Vec<usize> = (0..mesh.num_triangles()).collect();
+    order.sort_by(|&s, &t| key(s).total_cmp(&key(t)).then(s.cmp(&t)));
+    order
 }
 
 /// The vertex counts the lecture's "indexed draws" point is about, for the whole closed solid at
@@ -285,38 +289,4 @@ pub fn interior(scene: &Scene) -> Result<Vec<bool>, Error> {
             (-1..=1).all(|dj| (-1..=1).all(|di| hit(i + 2 * di, j + 2 * dj)))
         })
         .collect())
-}
-
-/// A mesh mode's colours before clamping and rounding, one per pixel (NaN where no triangle
-/// covers the pixel centre), from the programs [`render_frame`] runs: for measurements.
-pub fn shade_float(scene: &Scene) -> Result<Vec<Vec3>, Error> {
-    let scene = &seen_scene(scene);
-    let shader = Shader::new(scene);
-    let ((mesh, face_normals, vertex_normals), transform) =
-        seen_mesh(scene, &shader, &mut StageTimes::default())?;
-    let (regions, depths) = regions(scene, &mesh, &transform);
-    let camera = scene.camera();
-    Ok(match scene.shading {
-        ShadingMode::Flat => {
-            let colours = raster::flat_colours(&mesh, &face_normals, &shader);
-            let program = raster::FlatProgram::new(&colours, &shader);
-            depth::shade_float_depth(camera, &regions, &depths, &program)
-        }
-        ShadingMode::Gouraud => {
-            let vertex_colours = raster::gouraud_colours(&mesh, &vertex_normals, &shader);
-            let program = GouraudProgram {
-                vertex_colours: &vertex_colours,
-                shader: &shader,
-            };
-            depth::shade_float_depth(camera, &regions, &depths, &program)
-        }
-        _ => {
-            let program = ObliquePhong {
-                mesh: &mesh,
-                vertex_normals: &vertex_normals,
-                shader: &shader,
-            };
-            depth::shade_float_depth(camera, &regions, &depths, &program)
-        }
-    })
 }

@@ -270,7 +270,7 @@ pub fn measure(
             });
             let colours = if solid {
                 let shader = Shader::new(&scene);
-                let float = crate::solid::shade_float(&scene)?;
+                let float = crate::frame_float_colours(&scene)?;
                 float
                     .into_iter()
                     .map(|c| output_value(&shader, c))
