@@ -278,7 +278,7 @@ fn oblique_scene(shading: ShadingMode) -> Scene {
         },
         ..Scene::default()
     };
-    scene.view.elevation = 30.0;
+    scene.view = phong_figures::scene::given_view(&scene.object, Some(30.0), None);
     scene
 }
 

@@ -50,10 +50,10 @@ fn main() -> Result<(), Error> {
             preset: TerrainPreset::Crater,
             seed: 1,
         },
-        view: View {
+        view: Some(View {
             elevation: 35.0,
             azimuth: 0.0,
-        },
+        }),
         light: sun::sun_directional(sun::DEFAULT_AZIMUTH_DEG, sun::DEFAULT_ALTITUDE_DEG),
         ..Scene::default()
     };

@@ -28,10 +28,10 @@ fn main() -> Result<(), phong_figures::Error> {
             seed: 1,
         },
         light: sun_directional(315.0, 45.0),
-        view: View {
+        view: Some(View {
             elevation: 30.0,
             azimuth: 200.0,
-        },
+        }),
         ..Scene::default()
     };
     scene.material.ambient = 0.25;

@@ -50,6 +50,7 @@ pub mod svg;
 pub mod tradeoff;
 pub mod transform;
 pub mod triangulate;
+pub mod viewpoint;
 
 use std::time::Instant;
 
@@ -132,14 +133,8 @@ type NormalMesh = (Mesh, Vec<glam::Vec3>, Vec<glam::Vec3>);
 /// [`render_frame`] in the given view (the oblique view may be forced on a map, for tests).
 pub(crate) fn render_frame_in(scene: &Scene, view: ViewKind) -> Result<Frame, Error> {
     scene.validate()?;
-    // A solid's camera filled in (its default view), so V is that camera's.
-    let seen;
-    let scene = if view == ViewKind::Solid {
-        seen = solid::seen_scene(scene);
-        &seen
-    } else {
-        scene
-    };
+    // The camera filled in (the object's default view), the sphere's world turned into it.
+    let scene = &viewpoint::seen(scene);
     let camera = scene.camera();
     let shader = Shader::new(scene);
     let mut times = StageTimes::default();
@@ -162,19 +157,17 @@ pub(crate) fn render_frame_in(scene: &Scene, view: ViewKind) -> Result<Frame, Er
     times.shade = start.elapsed();
     // The analytic mode keeps no mesh (the oblique one drew through a dense depth mesh); a
     // solid's is handed on in view space, where the overlays draw it.
-    let mesh = meshed
-        .filter(|_| scene.shading.uses_mesh())
-        .map(|meshed| {
-            let (mesh, face_normals, vertex_normals) = match &to_frame {
-                Some(transform) => geometry::solid::in_view(transform, meshed),
-                None => meshed,
-            };
-            ShadedMesh {
-                mesh,
-                face_normals,
-                vertex_normals,
-            }
-        });
+    let mesh = meshed.filter(|_| scene.shading.uses_mesh()).map(|meshed| {
+        let (mesh, face_normals, vertex_normals) = match &to_frame {
+            Some(transform) => geometry::solid::in_view(transform, meshed),
+            None => meshed,
+        };
+        ShadedMesh {
+            mesh,
+            face_normals,
+            vertex_normals,
+        }
+    });
     Ok(Frame {
         pixmap,
         mesh,
@@ -230,17 +223,14 @@ impl Target {
     }
 
     /// Runs `program` as the float pass if this target is one: then true.
-    fn run_float<P: raster::PixelProgram>(
-        &self,
-        camera: Camera,
-        mesh: &Mesh,
-        program: &P,
-    ) -> bool {
+    fn run_float<P: raster::PixelProgram>(&self, camera: Camera, mesh: &Mesh, program: &P) -> bool {
         let Some(out) = &self.float else {
             return false;
         };
         *out.borrow_mut() = match &self.raster {
-            Raster::Map { .. } => raster::shade_float(camera, &raster::regions(camera, mesh), program),
+            Raster::Map { .. } => {
+                raster::shade_float(camera, &raster::regions(camera, mesh), program)
+            }
             Raster::Oblique(view) => view.shade_float(camera, program),
             Raster::Solid(view) => view.depth().shade_float(camera, program),
         };
@@ -256,7 +246,9 @@ impl Target {
         mesh: &Mesh,
     ) -> Result<(tiny_skia::Mask, Option<geometry::view::ViewTransform>), Error> {
         Ok(match self.raster {
-            Raster::Map { outline: Some(mask) } => (mask, None),
+            Raster::Map {
+                outline: Some(mask),
+            } => (mask, None),
             Raster::Map { outline: None } => (raster::silhouette_mask(camera, mesh)?, None),
             Raster::Oblique(view) => (view.outline(pixmap, camera)?, None),
             Raster::Solid(view) => view.outline(pixmap, camera)?,
@@ -383,7 +375,11 @@ pub fn float_colours(scene: &Scene, mesh: &ShadedMesh) -> Result<Vec<glam::Vec3>
         raster: Raster::Map { outline: None },
         float: None,
     };
-    float_pass(scene, (&mesh.mesh, &mesh.face_normals, &mesh.vertex_normals), target)
+    float_pass(
+        scene,
+        (&mesh.mesh, &mesh.face_normals, &mesh.vertex_normals),
+        target,
+    )
 }
 
 /// The frame's colours before rounding (unclamped, NaN where no triangle covers the pixel
@@ -392,13 +388,7 @@ pub fn float_colours(scene: &Scene, mesh: &ShadedMesh) -> Result<Vec<glam::Vec3>
 pub fn frame_float_colours(scene: &Scene) -> Result<Vec<glam::Vec3>, Error> {
     scene.validate()?;
     let view = ViewKind::of(scene);
-    let seen;
-    let scene = if view == ViewKind::Solid {
-        seen = solid::seen_scene(scene);
-        &seen
-    } else {
-        scene
-    };
+    let scene = &viewpoint::seen(scene);
     let shader = Shader::new(scene);
     let meshed = mesh_stage(scene, &shader, view, &mut StageTimes::default())?;
     let (mesh, face, vertex) = meshed.unwrap_or_default();

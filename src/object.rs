@@ -217,7 +217,7 @@ pub fn shaded_mesh(scene: &Scene, flat: bool) -> Result<crate::frame::ShadedMesh
     let world = world_mesh(scene, model, flat && scene.object.solid().is_none());
     let (mesh, face_normals, vertex_normals) = match scene.object.solid() {
         Some((solid, scale)) => {
-            let view = crate::geometry::solid::view_of(scene.view);
+            let view = scene.view();
             let seen = crate::geometry::solid::facing(world, view.to_camera());
             let transform = crate::geometry::solid::view_transform(solid, scale, view);
             crate::geometry::solid::in_view(&transform, seen)

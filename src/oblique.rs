@@ -61,7 +61,7 @@ fn terrain_of(scene: &Scene) -> Result<Terrain, Error> {
     object::terrain_of(&scene.object).ok_or_else(|| {
         Error::invalid(
             "elevation",
-            scene.view.elevation,
+            scene.view().elevation,
             "an oblique view is for --object terrain",
         )
     })
@@ -69,7 +69,7 @@ fn terrain_of(scene: &Scene) -> Result<Terrain, Error> {
 
 /// The view's regions (one per triangle, no skirts) and each vertex's view depth.
 pub fn view_regions(scene: &Scene, mesh: &Mesh) -> Result<(Vec<Region>, Vec<f32>), Error> {
-    let transform = ViewTransform::of_terrain(scene.view, &terrain_of(scene)?);
+    let transform = ViewTransform::of_terrain(scene.view(), &terrain_of(scene)?);
     Ok(project(scene.camera(), mesh, &transform))
 }
 
@@ -209,7 +209,7 @@ impl ObliqueRaster {
         colours: &[Vec3],
         shader: &Shader,
     ) {
-        let order = depth::back_to_front(mesh, scene.view.horizontal());
+        let order = depth::back_to_front(mesh, scene.view().horizontal());
         self.draw_flat_in(pixmap, &order, colours, shader);
     }
 
@@ -286,5 +286,5 @@ impl ObliqueRaster {
 /// the cube or the cylinder ([`crate::solid`]), always.
 pub fn is_oblique(scene: &Scene) -> bool {
     scene.object.solid().is_some()
-        || (!scene.view.is_top_down() && matches!(scene.object, object::Object::Terrain { .. }))
+        || (!scene.view().is_top_down() && matches!(scene.object, object::Object::Terrain { .. }))
 }

@@ -185,9 +185,11 @@ pub struct Scene {
     pub object: Object,
     /// Where the mesh's vertices go: a uniform pattern or adaptively.
     pub mesh: MeshKind,
-    /// Where the terrain is seen from (`--elevation`, `--azimuth`); the default is straight down
-    /// (for the cube and the cylinder, the default means [`crate::solid::DEFAULT_VIEW`]).
-    pub view: View,
+    /// Where the camera is (`--elevation`, `--azimuth`), as given; `None` is the object's default
+    /// ([`Scene::view`]: straight down for the sphere, the ellipsoid and the terrain,
+    /// [`crate::solid::DEFAULT_VIEW`] for the cube and the cylinder). A given view is always
+    /// honoured, straight down included.
+    pub view: Option<View>,
     /// `--crease`: split vertex normals where faces meet at more than this many degrees
     /// ([`crate::normals::split_at_creases`]); `None` averages over every face, as the lecture does.
     pub crease: Option<f32>,
@@ -237,7 +239,7 @@ impl Default for Scene {
             area_samples: DEFAULT_AREA_SAMPLES,
             object: Object::Sphere,
             mesh: MeshKind::Uniform,
-            view: View::default(),
+            view: None,
             crease: None,
         }
     }
@@ -251,7 +253,32 @@ pub const MAX_VERTICES: u32 = 2_000_000;
 /// and the PNG encoder's row buffers and compressed output (at most about 5).
 pub const BYTES_PER_PIXEL: u64 = 10;
 
+/// The view the camera has when none is given: straight down for the sphere, the ellipsoid and
+/// the terrain (the map), [`crate::solid::DEFAULT_VIEW`] for the cube and the cylinder (three
+/// faces in sight).
+pub fn default_view(object: &Object) -> View {
+    match object.solid() {
+        Some(_) => crate::geometry::solid::DEFAULT_VIEW,
+        None => View::default(),
+    }
+}
+
+/// The view of `--elevation`/`--azimuth` as given for `object`: `None` if neither is, else the
+/// one given with the other from the object's [`default_view`].
+pub fn given_view(object: &Object, elevation: Option<f32>, azimuth: Option<f32>) -> Option<View> {
+    let default = default_view(object);
+    (elevation.is_some() || azimuth.is_some()).then(|| View {
+        elevation: elevation.unwrap_or(default.elevation),
+        azimuth: azimuth.unwrap_or(default.azimuth),
+    })
+}
+
 impl Scene {
+    /// Where the camera is: the view given, or the object's [`default_view`].
+    pub fn view(&self) -> View {
+        self.view.unwrap_or_else(|| default_view(&self.object))
+    }
+
     /// The orthographic framing of this scene's image.
     pub fn camera(&self) -> Camera {
         Camera { size: self.size }
@@ -359,7 +386,8 @@ impl Scene {
                 "adaptive meshes are for the sphere and the terrain; use --mesh uniform for the cube and the cylinder",
             ));
         }
-        self.view.validate()?;
+        let view = self.view();
+        view.validate()?;
         if self.object.solid().is_some()
             && let Some(v) = self.viewer
         {
@@ -369,23 +397,26 @@ impl Scene {
                 "the cube and the cylinder are seen by the orthographic oblique camera (V is the camera direction); drop --viewer",
             ));
         }
-        if !self.view.is_top_down() && self.object.solid().is_none() {
-            if !matches!(self.object, Object::Terrain { .. }) {
+        if !view.is_top_down() && self.object.solid().is_none() {
+            if matches!(self.object, Object::Ellipsoid { .. }) {
                 // Named as the user gave it: the azimuth alone leaves the elevation at 90.
-                let (name, value, what) = if self.view.elevation == View::default().elevation {
-                    ("azimuth", self.view.azimuth, "an azimuth other than 180")
+                let (name, value, what) = if view.elevation == View::default().elevation {
+                    ("azimuth", view.azimuth, "an azimuth other than 180")
                 } else {
-                    ("elevation", self.view.elevation, "an elevation below 90")
+                    ("elevation", view.elevation, "an elevation below 90")
                 };
                 return Err(Error::invalid(
                     name,
                     value,
                     format!(
-                        "{what} is an oblique view, which is for --object terrain, cube or cylinder"
+                        "{what} is a view from the side, which is for --object sphere, terrain, cube or cylinder (the ellipsoid is drawn from straight above)"
                     ),
                 ));
             }
-            if let Some(v) = self.viewer {
+            if let Some(v) = self
+                .viewer
+                .filter(|_| matches!(self.object, Object::Terrain { .. }))
+            {
                 return Err(Error::invalid(
                     "viewer",
                     triple(v),

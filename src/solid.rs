@@ -37,12 +37,10 @@ pub fn default_light() -> crate::DirectionalLight {
     crate::shading::sun::sun_directional(DEFAULT_SUN_DEG.0, DEFAULT_SUN_DEG.1)
 }
 
-/// The scene with the solid's view filled in ([`solid::view_of`]), so V is that camera's.
+/// The scene with its view filled in ([`Scene::view`]: the given one or the solids' default), so
+/// V is that camera's.
 pub fn seen_scene(scene: &Scene) -> Scene {
-    Scene {
-        view: solid::view_of(scene.view),
-        ..scene.clone()
-    }
+    crate::viewpoint::seen(scene)
 }
 
 fn solid_of(scene: &Scene) -> Result<(Solid, Vec3), Error> {
@@ -69,8 +67,8 @@ pub fn seen_mesh(
         ..scene.clone()
     };
     let world = object::timed_world_mesh(&smooth, shader, times)?;
-    let seen = solid::facing(world, scene.view.to_camera());
-    Ok((seen, solid::view_transform(solid, scale, scene.view)))
+    let seen = solid::facing(world, scene.view().to_camera());
+    Ok((seen, solid::view_transform(solid, scale, scene.view())))
 }
 
 /// The exact surface point and world normal the pixel centre at view (x, y) sees, if any.
@@ -108,7 +106,7 @@ impl SolidRaster {
     pub(crate) fn new(scene: &Scene, mesh: &Mesh) -> Result<SolidRaster, Error> {
         let (solid, scale) = solid_of(scene)?;
         let camera = scene.camera();
-        let transform = solid::view_transform(solid, scale, scene.view);
+        let transform = solid::view_transform(solid, scale, scene.view());
         let exact_outline = if scene.shading == ShadingMode::Analytic {
             let outline: Vec<Vec2> = solid
                 .outline_points()
@@ -157,7 +155,7 @@ impl SolidRaster {
             .exact_outline
             .as_ref()
             .expect("invariant broken: the analytic mode's raster has its outline");
-        let d = scene.view.to_camera();
+        let d = scene.view().to_camera();
         let (solid, scale, transform) = (self.solid, self.scale, &self.transform);
         surface::draw_seen(pixmap, scene.camera(), mask, shader, |xy| {
             exact_seen(solid, scale, transform, d, xy)
@@ -239,8 +237,8 @@ pub fn mesh_report(scene: &Scene) -> Result<String, Error> {
         out += &format!(
             "drawn ({} shading, elevation {}°, azimuth {}°): {} vertices, {} triangles facing the camera\n",
             scene.shading.name(),
-            scene.view.elevation,
-            scene.view.azimuth,
+            scene.view().elevation,
+            scene.view().azimuth,
             mesh.num_vertices(),
             mesh.num_triangles()
         );
@@ -260,8 +258,8 @@ pub fn mesh_report(scene: &Scene) -> Result<String, Error> {
 pub fn exact_surfaces(scene: &Scene) -> Result<Vec<Option<(Vec3, Vec3)>>, Error> {
     let scene = &seen_scene(scene);
     let (solid, scale) = solid_of(scene)?;
-    let transform = solid::view_transform(solid, scale, scene.view);
-    let (camera, d, n) = (scene.camera(), scene.view.to_camera(), scene.size);
+    let transform = solid::view_transform(solid, scale, scene.view());
+    let (camera, d, n) = (scene.camera(), scene.view().to_camera(), scene.size);
     Ok((0..n * n)
         .map(|k| {
             exact_seen(

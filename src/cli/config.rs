@@ -241,12 +241,11 @@ impl Config {
         take!("mesh", mesh, v => mesh = word("mesh", &v, &bad)?);
         scene.mesh = mesh.into();
         take!("crease", crease, v => scene.crease = Some(v as f32));
-        take!("elevation", elevation, v => scene.view.elevation = v as f32);
-        take!("azimuth", azimuth, v => scene.view.azimuth = v as f32);
-        // The solids' default view (the library's, written here so --print-scene shows it).
-        if scene.object.solid().is_some() {
-            scene.view = phong_figures::geometry::solid::view_of(scene.view);
-        }
+        let (mut elevation, mut azimuth) = (a.elevation, a.azimuth);
+        take!("elevation", elevation, v => elevation = Some(v as f32));
+        take!("azimuth", azimuth, v => azimuth = Some(v as f32));
+        // What was given, the other angle the object's default (the library decides it).
+        scene.view = phong_figures::scene::given_view(&scene.object, elevation, azimuth);
         // The sun: given (flag or file), or the terrain's default light unless a direction was.
         let (mut azimuth, mut altitude) = (a.sun_azimuth, a.sun_altitude);
         take!("sun_azimuth", sun_azimuth, v => azimuth = Some(v as f32));

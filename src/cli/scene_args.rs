@@ -105,14 +105,16 @@ pub struct SceneArgs {
     /// The sun's altitude above the horizon in degrees, (0, 90] [default: 45].
     #[arg(long, allow_hyphen_values = true)]
     pub sun_altitude: Option<f32>,
-    /// The terrain camera's elevation above the horizon in degrees, (0, 90]: 90 looks straight
-    /// down (the map); lower values give an oblique orthographic view where hills hide valleys.
-    #[arg(long, default_value_t = phong_figures::geometry::view::DEFAULT_ELEVATION_DEG, allow_hyphen_values = true)]
-    pub elevation: f32,
-    /// The terrain camera's azimuth in degrees, as the sun's: where the camera stands, clockwise
-    /// from north (+y); the default 180 looks from the south, so north is up the image.
-    #[arg(long, default_value_t = phong_figures::geometry::view::DEFAULT_AZIMUTH_DEG, allow_hyphen_values = true)]
-    pub azimuth: f32,
+    /// The camera's elevation above the horizon in degrees, (0, 90]: 90 looks straight down (the
+    /// map); lower values give an oblique orthographic view where hills hide valleys. The light
+    /// stays fixed in the world [default: 90; 30 for the cube and the cylinder].
+    #[arg(long, allow_hyphen_values = true)]
+    pub elevation: Option<f32>,
+    /// The camera's azimuth in degrees, as the sun's: where the camera stands, clockwise from
+    /// north (+y); 180 looks from the south, so north is up the image [default: 180; 35 for the
+    /// cube and the cylinder].
+    #[arg(long, allow_hyphen_values = true)]
+    pub azimuth: Option<f32>,
     /// Where the vertices go: uniform, or adaptive (where the shading changes fastest, same
     /// --vertices budget).
     #[arg(long, value_enum, default_value_t = MeshArg::Uniform)]
@@ -333,6 +335,15 @@ impl SceneArgs {
     /// The scene these flags describe (not yet validated). Where a list was given, the scene
     /// takes its first value.
     pub fn to_scene(&self) -> Scene {
+        let object = object_of(
+            self.object,
+            self.scale,
+            self.normal_transform
+                .first()
+                .map_or_else(Default::default, |&n| n.into()),
+            self.terrain.into(),
+            self.terrain_seed,
+        );
         Scene {
             size: self.size,
             vertices: self.vertices,
@@ -359,20 +370,9 @@ impl SceneArgs {
                 .first()
                 .map_or_else(Default::default, |&s| s.into()),
             area_samples: self.area_samples,
-            object: object_of(
-                self.object,
-                self.scale,
-                self.normal_transform
-                    .first()
-                    .map_or_else(Default::default, |&n| n.into()),
-                self.terrain.into(),
-                self.terrain_seed,
-            ),
+            object,
             mesh: self.mesh.into(),
-            view: phong_figures::scene::View {
-                elevation: self.elevation,
-                azimuth: self.azimuth,
-            },
+            view: phong_figures::scene::given_view(&object, self.elevation, self.azimuth),
             crease: self.crease,
         }
     }

@@ -95,8 +95,8 @@ impl Config {
             sun_azimuth: None,
             sun_altitude: None,
             mesh: Some(s.mesh.name().to_string()),
-            elevation: Some(s.view.elevation as f64),
-            azimuth: Some(s.view.azimuth as f64),
+            elevation: Some(s.view().elevation as f64),
+            azimuth: Some(s.view().azimuth as f64),
             // Empty for none, so every flag has its key.
             title: Some(self.title.clone().unwrap_or_default()),
             caption: Some(self.caption.clone().unwrap_or_default()),

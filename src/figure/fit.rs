@@ -31,7 +31,7 @@ pub fn shape_rows(scene: &Scene) -> (f32, f32) {
             let Some(terrain) = object::terrain_of(&scene.object) else {
                 return (-1.0, 1.0);
             };
-            let view = ViewTransform::of_terrain(scene.view, &terrain);
+            let view = ViewTransform::of_terrain(scene.view(), &terrain);
             let n = 65;
             let (mut lo, mut hi) = (f32::INFINITY, f32::NEG_INFINITY);
             for j in 0..n {

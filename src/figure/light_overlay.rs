@@ -30,12 +30,13 @@ const FRAME: f32 = 0.98;
 /// Draws every light of `scene`; `width` is the arrow's stroke width in pixels. One light is
 /// labelled "L", several "L1", "L2", … in the scene's order.
 pub fn draw(pixmap: &mut impl super::overlay::Canvas, camera: Camera, scene: &Scene, width: f32) {
+    // The lights as the frame was lit (a sphere's turned into its camera's frame).
+    let scene = &crate::viewpoint::seen(scene);
     let mut lights = effective_lights(scene);
     // A solid's frame is drawn in view space: its lights are turned into the view's basis
     // there (a tip is then the N = L point of the unit sphere about the solid's centre).
     if let Some((solid, scale)) = scene.object.solid() {
-        let seen = crate::solid::seen_scene(scene);
-        let view = crate::geometry::solid::view_transform(solid, scale, seen.view);
+        let view = crate::geometry::solid::view_transform(solid, scale, scene.view());
         for light in &mut lights {
             match &mut light.kind {
                 LightKind::Directional { direction } => *direction = view.direction(*direction),

@@ -7,7 +7,6 @@
 use glam::Vec3;
 
 use crate::object::Object;
-use crate::shading::lights::LightKind;
 use crate::shading::sun;
 use crate::{Error, Scene};
 
@@ -120,22 +119,15 @@ impl SweepParam {
                 scene.light.direction = -sun::to_sun(az, alt);
             }
             SweepParam::Azimuth | SweepParam::Elevation => {
-                let mut view = scene.view;
+                let mut view = scene.view();
                 if self == SweepParam::Azimuth {
                     view.azimuth = value;
                 } else {
                     view.elevation = value;
                 }
-                if matches!(scene.object, Object::Sphere) {
-                    // The sphere is always drawn from above; seeing it from (elevation,
-                    // azimuth) is the same picture as turning the world (its lights and a
-                    // positioned viewer) into that camera's frame. Not idempotent: set once on
-                    // the scene whose lights are in the world.
-                    let frame = camera_frame(view);
-                    turn_lights(scene, |v| frame * v);
-                } else {
-                    scene.view = view;
-                }
+                // The lights stay in the world: the pipeline turns them for the sphere
+                // (crate::viewpoint::seen), so a frame is the same as `render --azimuth`.
+                scene.view = Some(view);
             }
         }
     }
@@ -150,8 +142,8 @@ impl SweepParam {
             SweepParam::Shininess => m.shininess,
             SweepParam::SunAzimuth => sun_angles(scene.light.to_light()).0,
             SweepParam::SunAltitude => sun_angles(scene.light.to_light()).1,
-            SweepParam::Azimuth => scene.view.azimuth,
-            SweepParam::Elevation => scene.view.elevation,
+            SweepParam::Azimuth => scene.view().azimuth,
+            SweepParam::Elevation => scene.view().elevation,
         }
     }
 }
@@ -162,47 +154,6 @@ fn sun_angles(to_sun: Vec3) -> (f32, f32) {
     let az = to_sun.x.atan2(to_sun.y).to_degrees().rem_euclid(360.0);
     let alt = to_sun.z.clamp(-1.0, 1.0).asin().to_degrees();
     (az, alt)
-}
-
-/// The rotation from world to camera coordinates for a camera at `view` looking at the origin:
-/// rows are the screen's right, the screen's up and the direction towards the camera. The
-/// default view, straight down from the south (elevation 90, azimuth 180), is the identity:
-/// right = +x, up = north = +y.
-fn camera_frame(view: crate::geometry::view::View) -> glam::Mat3 {
-    let az = view.azimuth - crate::geometry::view::DEFAULT_AZIMUTH_DEG;
-    let back = sun::to_sun(az, view.elevation);
-    let az = az.to_radians();
-    let right = Vec3::new(az.cos(), -az.sin(), 0.0);
-    let up = back.cross(right);
-    glam::Mat3::from_cols(right, up, back).transpose()
-}
-
-/// Applies `turn` to every light's direction and position, and to a positioned viewer.
-fn turn_lights(scene: &mut Scene, turn: impl Fn(Vec3) -> Vec3) {
-    scene.light.direction = turn(scene.light.direction);
-    for light in &mut scene.lights {
-        match &mut light.kind {
-            LightKind::Directional { direction } => *direction = turn(*direction),
-            LightKind::Point { position, .. } => *position = turn(*position),
-            LightKind::Spot {
-                position,
-                direction,
-                ..
-            } => {
-                *position = turn(*position);
-                *direction = turn(*direction);
-            }
-            LightKind::Area {
-                position, normal, ..
-            } => {
-                *position = turn(*position);
-                *normal = turn(*normal);
-            }
-        }
-    }
-    if let Some(viewer) = &mut scene.viewer {
-        *viewer = turn(*viewer);
-    }
 }
 
 /// Parses one item of a value list: `32`, `1..1024` (doubling) or `0..1:5` (evenly spaced).
@@ -331,43 +282,9 @@ mod tests {
         assert_eq!(file_name(SweepParam::Shininess, 128.0), "shininess-128.png");
         for p in SweepParam::ALL {
             assert_eq!(SweepParam::from_name(p.name()), Some(p));
-            if p.is_camera() {
-                continue; // a sphere's orbit turns its lights instead (tested below)
-            }
             let mut scene = Scene::default();
             p.set(&mut scene, 7.0);
             assert!((p.get(&scene) - 7.0).abs() < 1e-3, "{p:?}");
         }
-    }
-
-    #[test]
-    fn a_sphere_orbit_turns_the_light_into_the_camera_frame() {
-        let base = Scene::default();
-        let w = base.light.direction;
-        let mut start = base.clone();
-        SweepParam::Azimuth.set(&mut start, 180.0);
-        assert!(
-            start.light.direction.abs_diff_eq(w, 1e-5),
-            "the default view"
-        );
-        // A quarter turn (azimuth 270, straight down): the screen's right is the world's −y
-        // direction... each turn keeps the light's length and the viewer's axis component.
-        let mut quarter = base.clone();
-        SweepParam::Azimuth.set(&mut quarter, 270.0);
-        let c = quarter.light.direction;
-        assert!((c.length() - w.length()).abs() < 1e-5 && (c.z - w.z).abs() < 1e-5);
-        assert!((c.x * c.x + c.y * c.y - w.x * w.x - w.y * w.y).abs() < 1e-5);
-        assert!(
-            (c.x + w.y).abs() < 1e-5 && (c.y - w.x).abs() < 1e-5,
-            "{w} → {c}"
-        );
-        assert_eq!(
-            quarter.view, base.view,
-            "the sphere is still drawn from above"
-        );
-        let mut tilted = base.clone();
-        SweepParam::Elevation.set(&mut tilted, 30.0);
-        assert!((tilted.light.direction.length() - w.length()).abs() < 1e-5);
-        assert!(!tilted.light.direction.abs_diff_eq(w, 1e-3));
     }
 }

@@ -115,6 +115,8 @@ pub fn panel(
     (top, height): (u32, u32),
     background: Background,
 ) -> Result<Item, Error> {
+    // The camera filled in, a sphere's world turned into it (as the raster pipeline does).
+    let scene = &crate::viewpoint::seen(scene);
     let size = scene.size as f32;
     let visible = rect_path(origin.x, origin.y, size, height as f32);
     // Where the uncropped square's corner lands.

@@ -133,16 +133,6 @@ pub const DEFAULT_VIEW: View = View {
     azimuth: 35.0,
 };
 
-/// The view a solid is seen from: the scene's, or [`DEFAULT_VIEW`] where the scene keeps the
-/// default top-down view (which would show a solid's top face only).
-pub fn view_of(view: View) -> View {
-    if view == View::default() {
-        DEFAULT_VIEW
-    } else {
-        view
-    }
-}
-
 /// The oblique camera framing the solid scaled by `scale`: its outline centred, filling the image
 /// as the terrain does.
 pub fn view_transform(solid: Solid, scale: Vec3, view: View) -> ViewTransform {

@@ -88,10 +88,10 @@ impl Shader {
         Shader {
             lighting,
             viewer: scene.viewer,
-            view_dir: if scene.view.is_top_down() {
+            view_dir: if scene.view().is_top_down() {
                 Vec3::Z
             } else {
-                scene.view.to_camera()
+                scene.view().to_camera()
             },
             linear: scene.linear,
             tone: scene.tone,

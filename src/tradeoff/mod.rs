@@ -241,11 +241,7 @@ pub fn measure(
     // A solid is seen by its own oblique camera (crate::solid): its view and light filled in, its
     // exact surface ray-cast, its interior the pixels away from its outline.
     let solid = scene.object.solid().is_some();
-    let scene = &if solid {
-        crate::solid::seen_scene(scene)
-    } else {
-        scene.clone()
-    };
+    let scene = &crate::viewpoint::seen(scene);
     let camera = scene.camera();
     let reference = reference(scene)?;
     let size = camera.size as usize;

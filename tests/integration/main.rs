@@ -23,3 +23,4 @@ mod serve;
 mod solids;
 mod support;
 mod tradeoff;
+mod views;

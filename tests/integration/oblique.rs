@@ -16,7 +16,7 @@ fn terrain_scene(preset: TerrainPreset, view: View, shading: ShadingMode) -> Sce
         vertices: 4000,
         shading,
         object: phong_figures::object::Object::Terrain { preset, seed: 1 },
-        view,
+        view: Some(view),
         background: Background::Colour(Vec3::ZERO),
         ..Scene::default()
     }
@@ -271,10 +271,10 @@ fn elevation_90_is_the_top_down_map() {
     for shading in ShadingMode::ALL {
         let map = terrain_scene(TerrainPreset::Hills, View::default(), shading);
         let spun = Scene {
-            view: View {
+            view: Some(View {
                 elevation: 90.0,
                 azimuth: 540.0,
-            },
+            }),
             ..map.clone()
         };
         assert_eq!(render(&map).unwrap().data(), render(&spun).unwrap().data());
@@ -315,11 +315,15 @@ fn oblique_output_is_the_same_on_any_number_of_threads() {
 }
 
 #[test]
-fn an_oblique_view_is_for_the_terrain_only() {
+fn an_oblique_view_is_refused_for_the_ellipsoid() {
     let scene = Scene {
-        view: View {
+        view: Some(View {
             elevation: 30.0,
             azimuth: 0.0,
+        }),
+        object: phong_figures::object::Object::Ellipsoid {
+            scale: Vec3::new(2.0, 1.0, 0.5),
+            normals: Default::default(),
         },
         ..Scene::default()
     };
@@ -330,10 +334,10 @@ fn an_oblique_view_is_for_the_terrain_only() {
             .contains("elevation")
     );
     let low = Scene {
-        view: View {
+        view: Some(View {
             elevation: 0.0,
             azimuth: 0.0,
-        },
+        }),
         ..terrain_scene(TerrainPreset::Hills, View::default(), ShadingMode::Flat)
     };
     assert!(render(&low).unwrap_err().to_string().contains("elevation"));

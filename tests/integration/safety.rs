@@ -341,7 +341,7 @@ fn messages_name_what_the_user_gave() {
             "--size",
         ),
         (
-            &["render", "--azimuth", "0", "-o", o],
+            &["render", "--object", "ellipsoid", "--azimuth", "0", "-o", o],
             "--azimuth",
             "--elevation",
         ),

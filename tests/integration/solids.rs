@@ -16,7 +16,7 @@ fn scene(object: Object, shading: ShadingMode, crease: Option<f32>, view: View) 
         vertices: 400,
         shading,
         object,
-        view,
+        view: Some(view),
         crease,
         light: phong_figures::solid::default_light(),
         background: Background::Colour(Vec3::ZERO),
@@ -35,8 +35,8 @@ fn view(elevation: f32, azimuth: f32) -> View {
 fn seen(scene: &Scene) -> Vec<Option<(DVec3, DVec3)>> {
     let scene = phong_figures::solid::seen_scene(scene);
     let (solid, scale) = scene.object.solid().unwrap();
-    let t = solid::view_transform(solid, scale, scene.view);
-    let (n, d) = (scene.size, scene.view.to_camera());
+    let t = solid::view_transform(solid, scale, scene.view());
+    let (n, d) = (scene.size, scene.view().to_camera());
     (0..n * n)
         .map(|k| {
             let xy = scene.camera().pixel_centre(k % n, k / n);
@@ -340,7 +340,7 @@ fn a_crease_changes_nothing_on_the_sphere_and_smooth_terrain() {
         for shading in [ShadingMode::Gouraud, ShadingMode::Phong] {
             let plain = Scene {
                 object,
-                view: v,
+                view: Some(v),
                 shading,
                 size: 128,
                 ..Scene::default()
@@ -469,7 +469,7 @@ fn tradeoff_measures_the_cube_with_and_without_the_crease() {
     let rows = |crease| {
         let s = Scene {
             size: 128,
-            ..scene(CUBE, ShadingMode::Phong, crease, View::default())
+            ..scene(CUBE, ShadingMode::Phong, crease, solid::DEFAULT_VIEW)
         };
         tradeoff::measure(&s, &[ShadingMode::Phong], &ladder, 1, Default::default()).unwrap()
     };

@@ -1,0 +1,184 @@
+//! An explicit camera: `--elevation`/`--azimuth` given are always honoured (the top-down cube
+//! included), the defaults are the library's, and the sphere seen from an orbit keeps its light
+//! fixed in the world.
+
+use std::path::Path;
+
+use glam::Vec3;
+use phong_figures::geometry::view::View;
+use phong_figures::object::Object;
+use phong_figures::{Background, DirectionalLight, Scene, ShadingMode, render};
+
+use crate::support::{max_difference, phong_figures, refused};
+
+fn cli_png(dir: &Path, name: &str, args: &[&str]) -> Vec<u8> {
+    let out = dir.join(name);
+    phong_figures()
+        .arg("render")
+        .args(["--size", "96"])
+        .args(args)
+        .arg("-o")
+        .arg(&out)
+        .assert()
+        .success();
+    std::fs::read(&out).unwrap()
+}
+
+#[test]
+fn a_cube_seen_from_straight_above_shows_its_top_face_only() {
+    let scene = Scene {
+        size: 128,
+        shading: ShadingMode::Flat,
+        object: Object::Cube { scale: Vec3::ONE },
+        view: Some(View::default()),
+        light: phong_figures::solid::default_light(),
+        background: Background::Transparent,
+        ..Scene::default()
+    };
+    let frame = phong_figures::render_frame(&scene).unwrap();
+    // Every drawn triangle is the top face's (its view-space normal towards the camera) ...
+    let mesh = frame.mesh.unwrap();
+    assert!(
+        mesh.face_normals
+            .iter()
+            .all(|n| (*n - Vec3::Z).length() < 1e-5)
+    );
+    // ... and every fully covered pixel has that one face's colour.
+    let colours: std::collections::BTreeSet<[u8; 3]> = frame
+        .pixmap
+        .pixels()
+        .iter()
+        .filter(|p| p.alpha() == 255)
+        .map(|p| [p.red(), p.green(), p.blue()])
+        .collect();
+    assert_eq!(colours.len(), 1, "{colours:?}");
+    // The default view shows three faces.
+    let default = render(&Scene {
+        view: None,
+        ..scene.clone()
+    })
+    .unwrap();
+    let three: std::collections::BTreeSet<[u8; 3]> = default
+        .pixels()
+        .iter()
+        .filter(|p| p.alpha() == 255)
+        .map(|p| [p.red(), p.green(), p.blue()])
+        .collect();
+    assert!(three.len() >= 3, "{three:?}");
+}
+
+#[test]
+fn a_given_view_is_honoured_and_the_default_is_the_librarys() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let cube = ["--object", "cube", "--shading", "flat"];
+    let default = cli_png(d, "default.png", &cube);
+    let given = cli_png(
+        d,
+        "given.png",
+        &[&cube[..], &["--elevation", "30", "--azimuth", "35"]].concat(),
+    );
+    assert_eq!(default, given, "30/35 given is the default");
+    let top = cli_png(
+        d,
+        "top.png",
+        &[&cube[..], &["--elevation", "90", "--azimuth", "180"]].concat(),
+    );
+    assert_ne!(default, top, "90/180 given on the cube is drawn from above");
+    // One angle given: the other is the object's default (the cube's azimuth 35).
+    let low = cli_png(d, "low.png", &[&cube[..], &["--elevation", "30"]].concat());
+    assert_eq!(default, low);
+    // The sphere's default is straight down, given or not.
+    let sphere = cli_png(d, "sphere.png", &[]);
+    let down = cli_png(d, "down.png", &["--elevation", "90", "--azimuth", "180"]);
+    assert_eq!(sphere, down);
+    // The ellipsoid has no side view: refused, naming the flag.
+    refused(
+        &[
+            "--object",
+            "ellipsoid",
+            "--scale",
+            "2,1,1",
+            "--azimuth",
+            "0",
+        ],
+        "--azimuth",
+    );
+}
+
+#[test]
+fn the_sphere_seen_from_the_opposite_side_is_lit_by_the_light_turned_half_round() {
+    // The camera at azimuth 0 is the one at 180 turned half a turn about the vertical axis;
+    // with the light fixed in the world, that picture is the one from azimuth 180 with the light
+    // turned half a turn the other way: (x, y, z) → (−x, −y, z).
+    for elevation in [90.0, 30.0] {
+        for shading in [ShadingMode::Analytic, ShadingMode::Phong] {
+            let at = |azimuth, direction| Scene {
+                size: 128,
+                shading,
+                view: Some(View { elevation, azimuth }),
+                light: DirectionalLight {
+                    direction,
+                    ..DirectionalLight::default()
+                },
+                ..Scene::default()
+            };
+            let a = render(&at(180.0, Vec3::new(1.0, -1.0, -1.0))).unwrap();
+            let b = render(&at(0.0, Vec3::new(-1.0, 1.0, -1.0))).unwrap();
+            let worst = max_difference(a.data(), b.data());
+            assert!(worst <= 1, "elevation {elevation} {shading:?}: {worst}");
+        }
+    }
+    // And the view moves the highlight: from 30° above the horizon the picture differs.
+    let top = render(&Scene {
+        size: 128,
+        ..Scene::default()
+    })
+    .unwrap();
+    let low = render(&Scene {
+        size: 128,
+        view: Some(View {
+            elevation: 30.0,
+            azimuth: 180.0,
+        }),
+        ..Scene::default()
+    })
+    .unwrap();
+    assert!(max_difference(top.data(), low.data()) > 100);
+}
+
+#[test]
+fn a_sweep_orbit_frame_is_render_at_that_azimuth() {
+    let dir = tempfile::tempdir().unwrap();
+    let each = dir.path().join("frames");
+    std::fs::create_dir(&each).unwrap();
+    phong_figures()
+        .args([
+            "sweep",
+            "--size",
+            "96",
+            "--elevation",
+            "40",
+            "--sweep",
+            "azimuth=100,250",
+            "--each",
+        ])
+        .arg(&each)
+        .arg("-o")
+        .arg(dir.path().join("orbit.apng"))
+        .assert()
+        .success();
+    for azimuth in ["100", "250"] {
+        let frame = std::fs::read(each.join(format!("azimuth-{azimuth}.png"))).unwrap();
+        let png = cli_png(
+            dir.path(),
+            "r.png",
+            &["--elevation", "40", "--azimuth", azimuth],
+        );
+        let (frame, png) = (
+            phong_figures::tiny_skia::Pixmap::decode_png(&frame).unwrap(),
+            phong_figures::tiny_skia::Pixmap::decode_png(&png).unwrap(),
+        );
+        assert_eq!(frame.data(), png.data(), "azimuth {azimuth}");
+    }
+}
