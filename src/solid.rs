@@ -180,6 +180,34 @@ impl SolidRaster {
     }
 }
 
+/// A flat-shaded solid as its vector output draws it: the triangles its camera sees in view
+/// space (what the overlays and the projection take), each triangle's colour exactly as the
+/// PNG fills it (lit in world space, where the lights are) and the painter's order far to near.
+pub fn flat_polygons(
+    scene: &Scene,
+) -> Result<(crate::ShadedMesh, Vec<[u8; 3]>, Vec<usize>), Error> {
+    let scene = &seen_scene(scene);
+    let shader = Shader::new(scene);
+    let ((mesh, face, vertex), transform) = seen_mesh(scene, &shader, &mut StageTimes::default())?;
+    let colours = crate::raster::flat_colours(&mesh, &face, &shader)
+        .into_iter()
+        .map(|c| shader.encode(c))
+        .collect();
+    let depths: Vec<f32> = mesh
+        .positions
+        .iter()
+        .map(|&p| transform.apply(p).z)
+        .collect();
+    let order = far_to_near(&mesh, &depths);
+    let (mesh, face_normals, vertex_normals) = solid::in_view(&transform, (mesh, face, vertex));
+    let shaded = crate::ShadedMesh {
+        mesh,
+        face_normals,
+        vertex_normals,
+    };
+    Ok((shaded, colours, order))
+}
+
 /// The triangles far to near by their centroid's view depth (`depths`: one per vertex), index on
 /// ties: the painter's order of a solid's flat fills.
 pub fn far_to_near(mesh: &Mesh, depths: &[f32]) -> Vec<usize> {

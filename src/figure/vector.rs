@@ -12,8 +12,11 @@
 //!   (half of it inside the triangle, half in its neighbour, and all of it clipped to the
 //!   silhouette): anti-aliasing renderers otherwise let the background show through every
 //!   shared edge, at any zoom;
-//! - **per-pixel modes** (Gouraud, Phong, analytic) and oblique views (whose hidden surfaces are
-//!   the renderer's): the panel's raster, embedded losslessly at its pixel size;
+//! - **flat shading of a solid** (cube, cylinder): the same, for the triangles its camera sees
+//!   (back faces culled, so a convex solid's polygons never overlap), far to near, coloured
+//!   exactly as the PNG (lit in world space, projected from view space);
+//! - **per-pixel modes** (Gouraud, Phong, analytic) and the oblique terrain (whose hidden
+//!   surfaces are the renderer's): the panel's raster, embedded losslessly at its pixel size;
 //! - **overlays** (wireframe, normals, the light arrow and its label): the paths
 //!   [`overlay::draw`] strokes and fills on the PNG, recorded through [`Canvas`] instead of
 //!   rasterised, so they stay vector over either kind of panel.
@@ -101,7 +104,8 @@ fn rect_path(x: f32, y: f32, w: f32, h: f32) -> Option<Path> {
 
 /// Whether a panel of `scene` is written as polygons (else as its raster).
 pub fn is_polygons(scene: &Scene) -> bool {
-    scene.shading == ShadingMode::Flat && !crate::oblique::is_oblique(scene)
+    scene.shading == ShadingMode::Flat
+        && (!crate::oblique::is_oblique(scene) || scene.object.solid().is_some())
 }
 
 /// One panel of `scene` (validated, at its panel size): polygons or raster, then the overlays,
@@ -133,8 +137,15 @@ pub fn panel(
                 stroke: None,
             });
         }
-        let shaded = crate::object::shaded_mesh(scene, true)?;
-        items.extend(triangles(scene, &shaded, origin));
+        let shaded = if scene.object.solid().is_some() {
+            let (shaded, colours, order) = crate::solid::flat_polygons(scene)?;
+            items.extend(polygons(scene, &shaded.mesh, &colours, &order, origin));
+            shaded
+        } else {
+            let shaded = crate::object::shaded_mesh(scene, true)?;
+            items.extend(triangles(scene, &shaded, origin));
+            shaded
+        };
         Some(shaded)
     } else {
         let frame = crate::render_frame(scene)?;
@@ -167,10 +178,27 @@ pub fn panel(
 
 /// A flat-shaded mesh as one polygon per triangle, inside the silhouette (a [`Shape::Clip`]).
 fn triangles(scene: &Scene, shaded: &crate::ShadedMesh, origin: Vec2) -> Option<Item> {
-    let camera = scene.camera();
-    let mesh = &shaded.mesh;
     let shader = PhongShader::new(scene);
-    let colours = crate::raster::flat_colours(mesh, &shaded.face_normals, &shader);
+    let colours: Vec<[u8; 3]> =
+        crate::raster::flat_colours(&shaded.mesh, &shaded.face_normals, &shader)
+            .into_iter()
+            .map(|c| shader.encode(c))
+            .collect();
+    let order: Vec<usize> = (0..colours.len()).collect();
+    polygons(scene, &shaded.mesh, &colours, &order, origin)
+}
+
+/// Triangles of `mesh` (projected by the scene's camera) filled with their 8-bit `colours`, in
+/// `order` (painter's: later over earlier), inside the silhouette (a [`Shape::Clip`]). A solid's
+/// mesh is the front faces in view space, back faces already culled.
+fn polygons(
+    scene: &Scene,
+    mesh: &crate::Mesh,
+    colours: &[[u8; 3]],
+    order: &[usize],
+    origin: Vec2,
+) -> Option<Item> {
+    let camera = scene.camera();
     let project = |p| camera.project(p) + origin;
     let mut outline = PathBuilder::new();
     for (k, v) in mesh.silhouette_loop().into_iter().enumerate() {
@@ -182,11 +210,10 @@ fn triangles(scene: &Scene, shaded: &crate::ShadedMesh, origin: Vec2) -> Option<
         }
     }
     outline.close();
-    let polygons = colours
+    let polygons = order
         .iter()
-        .enumerate()
-        .map(|(t, &colour)| {
-            let [r, g, b] = shader.encode(colour);
+        .map(|&t| {
+            let [r, g, b] = colours[t];
             let colour = [r, g, b, 255];
             Item {
                 shape: Shape::Polyline {

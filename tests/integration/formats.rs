@@ -33,6 +33,20 @@ fn figure_commands() -> Vec<(&'static str, Vec<&'static str>)> {
             ],
         ),
         (
+            "render-cube-flat",
+            vec![
+                "render",
+                "--object",
+                "cube",
+                "--shading",
+                "flat",
+                "--size",
+                "192",
+                "--vertices",
+                "200",
+            ],
+        ),
+        (
             "compare",
             vec!["compare", "--size", "96", "--vertices", "60"],
         ),
@@ -456,6 +470,59 @@ fn a_flat_renders_pdf_has_one_filled_path_per_triangle_and_no_image() {
     let again = dir.path().join("again.pdf");
     run(&args, &again);
     assert_eq!(std::fs::read(&again).unwrap(), pdf);
+}
+
+#[test]
+fn a_flat_cubes_pdf_has_one_filled_path_per_visible_triangle_and_no_image() {
+    use phong_figures::{Background, Scene, ShadingMode};
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("cube.pdf");
+    let args = [
+        "render",
+        "--object",
+        "cube",
+        "--size",
+        "128",
+        "--vertices",
+        "200",
+        "--shading",
+        "flat",
+        "--background",
+        "transparent",
+    ];
+    run(&args, &out);
+    let pdf = std::fs::read(&out).unwrap();
+    assert!(find(&pdf, b"/Subtype/Image").is_none(), "no raster image");
+    assert!(find(&pdf, b"/Subtype /Image").is_none(), "no raster image");
+    let scene = Scene {
+        size: 128,
+        vertices: 200,
+        shading: ShadingMode::Flat,
+        object: phong_figures::object::Object::Cube {
+            scale: glam::Vec3::ONE,
+        },
+        background: Background::Transparent,
+        ..Scene::default()
+    };
+    let whole = phong_figures::geometry::solid::Solid::Cube
+        .mesh(200)
+        .unwrap();
+    let visible = phong_figures::object::shaded_mesh(&scene, true)
+        .unwrap()
+        .mesh
+        .num_triangles();
+    // Three faces of six in the default view: half the closed mesh, the back faces culled.
+    assert_eq!(2 * visible, whole.num_triangles());
+    let ops: Vec<String> = content_streams(&pdf)
+        .iter()
+        .flat_map(|s| s.split_whitespace().map(String::from).collect::<Vec<_>>())
+        .collect();
+    let filled = ops
+        .iter()
+        .filter(|op| ["f", "F", "f*", "B", "B*", "b", "b*"].contains(&op.as_str()))
+        .count();
+    assert_eq!(filled, visible, "one filled path per visible triangle");
+    assert!(!ops.iter().any(|op| op == "Do"), "no XObject drawn");
 }
 
 /// The PNG `sweep` writes for one value alone: what frame `value` of an animation must show.
