@@ -180,12 +180,19 @@ impl SolidRaster {
     }
 }
 
-/// A flat-shaded solid as its vector output draws it: the triangles its camera sees in view
-/// space (what the overlays and the projection take), each triangle's colour exactly as the
-/// PNG fills it (lit in world space, where the lights are) and the painter's order far to near.
-pub fn flat_polygons(
-    scene: &Scene,
-) -> Result<(crate::ShadedMesh, Vec<[u8; 3]>, Vec<usize>), Error> {
+/// A flat-shaded solid as its vector output draws it ([`flat_polygons`]).
+pub struct FlatPolygons {
+    /// The triangles its camera sees, in view space (what the overlays and the projection take).
+    pub shaded: crate::ShadedMesh,
+    /// Each triangle's colour exactly as the PNG fills it (lit in world space, where the lights
+    /// are).
+    pub colours: Vec<[u8; 3]>,
+    /// The painter's order, far to near.
+    pub order: Vec<usize>,
+}
+
+/// A flat-shaded solid as its vector output draws it.
+pub fn flat_polygons(scene: &Scene) -> Result<FlatPolygons, Error> {
     let scene = &seen_scene(scene);
     let shader = Shader::new(scene);
     let ((mesh, face, vertex), transform) = seen_mesh(scene, &shader, &mut StageTimes::default())?;
@@ -205,7 +212,11 @@ pub fn flat_polygons(
         face_normals,
         vertex_normals,
     };
-    Ok((shaded, colours, order))
+    Ok(FlatPolygons {
+        shaded,
+        colours,
+        order,
+    })
 }
 
 /// The triangles far to near by their centroid's view depth (`depths`: one per vertex), index on

@@ -138,9 +138,10 @@ pub fn panel(
             });
         }
         let shaded = if scene.object.solid().is_some() {
-            let (shaded, colours, order) = crate::solid::flat_polygons(scene)?;
-            items.extend(polygons(scene, &shaded.mesh, &colours, &order, origin));
-            shaded
+            let flat = crate::solid::flat_polygons(scene)?;
+            let mesh = &flat.shaded.mesh;
+            items.extend(polygons(scene, mesh, &flat.colours, &flat.order, origin));
+            flat.shaded
         } else {
             let shaded = crate::object::shaded_mesh(scene, true)?;
             items.extend(triangles(scene, &shaded, origin));
@@ -210,25 +211,35 @@ fn polygons(
         }
     }
     outline.close();
-    let polygons = order
-        .iter()
-        .map(|&t| {
-            let [r, g, b] = colours[t];
-            let colour = [r, g, b, 255];
-            Item {
-                shape: Shape::Polyline {
-                    points: mesh.corners(t).map(project).to_vec(),
-                    closed: true,
-                },
-                fill: Some(colour),
-                stroke: Some(Stroke {
-                    colour,
-                    width: 1.0,
-                    dash: None,
-                }),
-            }
-        })
-        .collect();
+    let polygon = |t: usize, fill: bool, stroke: bool| {
+        let [r, g, b] = colours[t];
+        let colour = [r, g, b, 255];
+        Item {
+            shape: Shape::Polyline {
+                points: mesh.corners(t).map(project).to_vec(),
+                closed: true,
+            },
+            fill: fill.then_some(colour),
+            stroke: stroke.then_some(Stroke {
+                colour,
+                width: 1.0,
+                dash: None,
+            }),
+        }
+    };
+    let polygons = if scene.object.solid().is_some() {
+        // Sharp creases between faces of very different colours: a seam stroke drawn with its
+        // own fill would push the later face half a pixel over the earlier one. Every stroke
+        // goes underneath instead and the fills on top, so the edges lie exactly where the PNG
+        // has them and what shows through an anti-aliased shared edge is a neighbour's colour,
+        // not the background.
+        let strokes = order.iter().map(|&t| polygon(t, false, true));
+        strokes
+            .chain(order.iter().map(|&t| polygon(t, true, false)))
+            .collect()
+    } else {
+        order.iter().map(|&t| polygon(t, true, true)).collect()
+    };
     Some(Item {
         shape: Shape::Clip {
             clip: outline.finish()?,

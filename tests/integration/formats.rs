@@ -47,6 +47,22 @@ fn figure_commands() -> Vec<(&'static str, Vec<&'static str>)> {
             ],
         ),
         (
+            "render-cylinder-flat",
+            vec![
+                "render",
+                "--object",
+                "cylinder",
+                "--shading",
+                "flat",
+                "--size",
+                "192",
+                "--vertices",
+                "200",
+                "--azimuth",
+                "200",
+            ],
+        ),
+        (
             "compare",
             vec!["compare", "--size", "96", "--vertices", "60"],
         ),
