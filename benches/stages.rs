@@ -11,7 +11,7 @@ use phong_figures::object::Object;
 use phong_figures::output::{PngCompression, encode_png};
 use phong_figures::raster;
 use phong_figures::{
-    Scene, Shader, ShadingMode, normals, render, render_frame, tradeoff, triangulate,
+    Scene, Shader, ShadingMode, geometry, normals, render, render_frame, tradeoff,
 };
 
 /// A pool of one thread: the passes' parallel loops run on it sequentially.
@@ -66,11 +66,11 @@ fn mesh_stages(c: &mut Criterion) {
     let mut group = c.benchmark_group("triangulate");
     for vertices in [400, 6400, 102_400] {
         group.bench_with_input(BenchmarkId::from_parameter(vertices), &vertices, |b, &v| {
-            b.iter(|| triangulate::sphere_mesh(black_box(v)).unwrap())
+            b.iter(|| geometry::sphere_mesh(black_box(v)).unwrap())
         });
     }
     group.finish();
-    let mesh = triangulate::sphere_mesh(6400).unwrap();
+    let mesh = geometry::sphere_mesh(6400).unwrap();
     c.bench_function("normals/6400", |b| {
         b.iter(|| {
             let faces = normals::face_normals(black_box(&mesh));
@@ -91,7 +91,7 @@ fn raster_cpu_time(c: &mut Criterion<CpuTime>) {
 }
 
 fn pass_group<M: Measurement>(c: &mut Criterion<M>, name: &str, all_threads: bool) {
-    let mesh = triangulate::sphere_mesh(6400).unwrap();
+    let mesh = geometry::sphere_mesh(6400).unwrap();
     let faces = normals::face_normals(&mesh);
     let vertex_normals = normals::vertex_normals(&mesh, &faces);
     let scene = Scene::default();

@@ -130,7 +130,7 @@ pub fn split_at_creases(mesh: &Mesh, face_normals: &[Vec3], crease_deg: f32) -> 
 mod tests {
     use super::*;
     use crate::geometry::sphere;
-    use crate::triangulate::sphere_mesh;
+    use crate::geometry::sphere_mesh;
 
     #[test]
     fn normals_are_unit_and_face_the_viewer() {

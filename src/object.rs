@@ -12,95 +12,20 @@ use glam::{Vec2, Vec3};
 
 use crate::geometry::adaptive::{self, SphereMap};
 use crate::geometry::solid::Solid;
-use crate::geometry::terrain::{self, Terrain, TerrainPreset};
-use crate::transform::{ModelTransform, NormalTransform, ellipsoid_normal, validate_scale};
+use crate::geometry::terrain::{self, Terrain};
+use crate::transform::{ModelTransform, NormalTransform, ellipsoid_normal};
 use crate::triangulate::{self, Mesh};
 use crate::{Error, Scene, Shader, normals};
 
-/// What the scene draws.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub enum Object {
-    /// The unit sphere at the origin.
-    #[default]
-    Sphere,
-    /// The unit sphere scaled by `scale` (the model matrix), normals transformed by `normals`.
-    Ellipsoid {
-        /// sx, sy, sz: the semi-axes.
-        scale: Vec3,
-        /// The normal matrix (correct) or the model matrix itself (the lecture's mistake).
-        normals: NormalTransform,
-    },
-    /// A heightfield z = h(x, y) over [−1, 1]², seen from straight above or, with
-    /// [`crate::scene::View`], obliquely ([`crate::oblique`]).
-    Terrain {
-        /// Which formula.
-        preset: TerrainPreset,
-        /// Where the `hills` preset's randomness comes from.
-        seed: u64,
-    },
-    /// The cube [−1, 1]³ under the model matrix scale(`scale`), seen by the oblique camera
-    /// ([`crate::solid`]).
-    Cube {
-        /// sx, sy, sz: the half-edges.
-        scale: Vec3,
-    },
-    /// The cylinder of radius 1 and height 2 (axis z, both caps) under scale(`scale`), seen by
-    /// the oblique camera.
-    Cylinder {
-        /// sx, sy, sz.
-        scale: Vec3,
-    },
-}
-
-/// Where a mesh's vertices go (`--mesh`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum MeshKind {
-    /// The object's uniform pattern.
-    #[default]
-    Uniform,
-    /// Error-driven insertion where the shading changes fastest
-    /// ([`crate::geometry::adaptive`]), same vertex budget.
-    Adaptive,
-}
-
-impl MeshKind {
-    /// The name used on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            MeshKind::Uniform => "uniform",
-            MeshKind::Adaptive => "adaptive",
-        }
-    }
-}
+pub use crate::scene::{MeshKind, Object};
 
 impl Object {
-    /// The name used on the command line (`sphere`, `ellipsoid`, `terrain`).
-    pub fn name(&self) -> &'static str {
-        match self {
-            Object::Sphere => "sphere",
-            Object::Ellipsoid { .. } => "ellipsoid",
-            Object::Terrain { .. } => "terrain",
-            Object::Cube { .. } => "cube",
-            Object::Cylinder { .. } => "cylinder",
-        }
-    }
-
     /// The solid and its scale, for the cube and the cylinder.
     pub fn solid(&self) -> Option<(Solid, Vec3)> {
         match *self {
             Object::Cube { scale } => Some((Solid::Cube, scale)),
             Object::Cylinder { scale } => Some((Solid::Cylinder, scale)),
             _ => None,
-        }
-    }
-
-    /// Checks the object's parameters (the scale: see [`validate_scale`]).
-    pub fn validate(&self) -> Result<(), Error> {
-        match self {
-            Object::Ellipsoid { scale, .. }
-            | Object::Cube { scale }
-            | Object::Cylinder { scale } => validate_scale(*scale),
-            _ => Ok(()),
         }
     }
 
@@ -137,9 +62,9 @@ pub fn model_mesh(scene: &Scene, shader: &Shader) -> Result<Mesh, Error> {
         Object::Sphere if adaptive => {
             adaptive::adaptive_mesh(&SphereMap, scene.vertices, tolerance, interpolation, colour)
         }
-        Object::Sphere => triangulate::sphere_mesh(scene.vertices),
+        Object::Sphere => crate::geometry::sphere_mesh(scene.vertices),
         // (Scene::validate refuses an adaptive ellipsoid.)
-        Object::Ellipsoid { .. } => triangulate::sphere_mesh(scene.vertices),
+        Object::Ellipsoid { .. } => crate::geometry::sphere_mesh(scene.vertices),
         Object::Cube { .. } => Solid::Cube.mesh(scene.vertices),
         Object::Cylinder { .. } => Solid::Cylinder.mesh(scene.vertices),
         Object::Terrain { preset, seed } => {

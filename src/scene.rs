@@ -7,11 +7,17 @@
 use glam::{Vec2, Vec3};
 
 use crate::Error;
-pub use crate::geometry::view::View;
-pub use crate::object::{MeshKind, Object};
-use crate::shading::ToneMap;
-use crate::shading::blinn::SpecularModel;
-use crate::shading::lights::Light;
+
+pub mod light;
+pub mod light_syntax;
+pub mod object;
+pub mod view;
+
+pub use light::{Attenuation, Light, LightKind};
+pub use object::{
+    MIN_SCALE_RATIO, MeshKind, NormalTransform, Object, TerrainPreset, validate_scale,
+};
+pub use view::View;
 
 /// How a surface's colour is computed across each triangle (the lecture's "flat" vs "Phong
 /// shading", plus Gouraud and an exact reference).
@@ -50,6 +56,51 @@ impl ShadingMode {
     /// Whether the mode needs a mesh at all (the analytic reference does not).
     pub fn uses_mesh(self) -> bool {
         self != ShadingMode::Analytic
+    }
+}
+
+/// How shaded values are brought into [0, 1] before 8-bit encoding (`--tone`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum ToneMap {
+    /// clamp(c, 0, 1), the lecture's shader arithmetic. The default, so that every figure shows
+    /// the formula the students are taught.
+    #[default]
+    Clamp,
+    /// Reinhard's operator with a white point, per channel: c·(1 + c/w²)/(1 + c), where w is the
+    /// largest value the frame can produce (see
+    /// [`white_point`](crate::shading::tone::white_point)). Values at w map to 1; when w ≤ 1
+    /// nothing can clip and the operator is the identity, so it differs from `Clamp` only where
+    /// clamping would have flattened something.
+    Reinhard,
+}
+
+impl ToneMap {
+    /// The name used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            ToneMap::Clamp => "clamp",
+            ToneMap::Reinhard => "reinhard",
+        }
+    }
+}
+
+/// Which specular term a scene uses (`--specular-model`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum SpecularModel {
+    /// The lecture's max(V·R, 0)^shininess, R = reflect(−L, N).
+    #[default]
+    Phong,
+    /// Blinn–Phong's max(N·H, 0)^shininess, H = normalize(L + V).
+    Blinn,
+}
+
+impl SpecularModel {
+    /// The name used on the command line (`phong`, `blinn`).
+    pub fn name(self) -> &'static str {
+        match self {
+            SpecularModel::Phong => "phong",
+            SpecularModel::Blinn => "blinn",
+        }
     }
 }
 
@@ -352,7 +403,7 @@ impl Scene {
                 "must be an angle in degrees between 0 and 180 (edges sharper than it keep split normals)",
             ));
         }
-        if self.mesh == MeshKind::Adaptive && self.object.solid().is_some() {
+        if self.mesh == MeshKind::Adaptive && self.object.is_solid() {
             return Err(Error::invalid(
                 "mesh",
                 "adaptive",
@@ -360,7 +411,7 @@ impl Scene {
             ));
         }
         self.view.validate()?;
-        if self.object.solid().is_some()
+        if self.object.is_solid()
             && let Some(v) = self.viewer
         {
             return Err(Error::invalid(
@@ -369,7 +420,7 @@ impl Scene {
                 "the cube and the cylinder are seen by the orthographic oblique camera (V is the camera direction); drop --viewer",
             ));
         }
-        if !self.view.is_top_down() && self.object.solid().is_none() {
+        if !self.view.is_top_down() && !self.object.is_solid() {
             if !matches!(self.object, Object::Terrain { .. }) {
                 // Named as the user gave it: the azimuth alone leaves the elevation at 90.
                 let (name, value, what) = if self.view.elevation == View::default().elevation {

@@ -15,7 +15,7 @@
 //! use glam::Vec3;
 //! use phong_figures::transform::{ModelTransform, NormalTransform};
 //! let ellipsoid = ModelTransform::from_scale(Vec3::new(2.0, 1.0, 0.5))?;
-//! let mesh = phong_figures::triangulate::sphere_mesh(100)?;
+//! let mesh = phong_figures::geometry::sphere_mesh(100)?;
 //! let normals: Vec<Vec3> = mesh.positions.clone(); // the unit sphere's exact normals
 //! let (scaled, scaled_normals) = ellipsoid.apply(&mesh, &normals, NormalTransform::NormalMatrix);
 //! assert_eq!(scaled.num_triangles(), mesh.num_triangles());
@@ -29,26 +29,7 @@ use glam::{Mat3, Mat4, Quat, Vec3};
 use crate::Error;
 use crate::triangulate::Mesh;
 
-/// The flattest scale accepted: the smallest component over the largest (the inverse of the
-/// normal matrix's condition number).
-///
-/// The limit is about what a figure can show, not about rounding: the f32 normal matrix stays
-/// within 2·10⁻⁷ rad of the exact normal at every ratio down to 10⁻¹⁵ (measured, with a rotation),
-/// and only near 10⁻¹⁹ does a transformed normal's squared length overflow to inf. But below 10⁻⁴
-/// the thinnest axis of the scaled unit sphere spans under 1.5 pixels even at the largest image
-/// (0.45 · 32768 · 10⁻⁴ ≈ 1.5): its normals turn through 90° inside one pixel and the picture of
-/// "an ellipsoid" is a line or a flat disc. Such a scale is refused as nearly singular.
-pub const MIN_SCALE_RATIO: f32 = 1e-4;
-
-/// Which matrix transforms the normals.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum NormalTransform {
-    /// `mat3(transpose(inverse(model)))`: normals stay perpendicular to the surface.
-    #[default]
-    NormalMatrix,
-    /// The model matrix's own linear part, `mat3(model)`: the lecture's wrongly skewed normals.
-    Naive,
-}
+pub use crate::scene::{MIN_SCALE_RATIO, NormalTransform, validate_scale};
 
 /// A validated model matrix together with its normal matrix.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -132,37 +113,6 @@ impl ModelTransform {
     }
 }
 
-/// Checks a scale before any matrix is inverted: every component finite and > 0, the smallest at
-/// least [`MIN_SCALE_RATIO`] of the largest. Errors name the flag `scale`.
-pub fn validate_scale(scale: Vec3) -> Result<(), Error> {
-    let value = format!("{},{},{}", scale.x, scale.y, scale.z);
-    if !scale.is_finite() || scale.min_element() < 0.0 {
-        return Err(Error::invalid(
-            "scale",
-            value,
-            "each component must be a finite number > 0",
-        ));
-    }
-    if scale.min_element() == 0.0 {
-        return Err(Error::invalid(
-            "scale",
-            value,
-            "a zero component flattens the sphere to a disc: the model matrix is singular and has no normal matrix (inverse)",
-        ));
-    }
-    let ratio = scale.min_element() / scale.max_element();
-    if ratio < MIN_SCALE_RATIO {
-        return Err(Error::invalid(
-            "scale",
-            value,
-            format!(
-                "nearly singular: the smallest component must be at least {MIN_SCALE_RATIO} × the largest (here {ratio:e}), or the normal matrix (its inverse) turns rounding into wrong normals"
-            ),
-        ));
-    }
-    Ok(())
-}
-
 /// The exact outward unit normal of the ellipsoid x²/a² + y²/b² + z²/c² = 1 at its point `p`:
 /// the gradient (x/a², y/b², z/c²), normalised. `semi_axes` is (a, b, c).
 pub fn ellipsoid_normal(p: Vec3, semi_axes: Vec3) -> Vec3 {
@@ -172,8 +122,8 @@ pub fn ellipsoid_normal(p: Vec3, semi_axes: Vec3) -> Vec3 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::sphere_mesh;
     use crate::normals::{face_normals, vertex_normals};
-    use crate::triangulate::sphere_mesh;
     use glam::{DMat3, DQuat, DVec3};
 
     const LECTURE_SCALE: Vec3 = Vec3::new(2.0, 1.0, 0.5);

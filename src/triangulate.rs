@@ -13,7 +13,6 @@ use glam::{DVec2, I64Vec2, Vec3};
 use spade::{DelaunayTriangulation, Point2, Triangulation};
 
 use crate::Error;
-use crate::geometry::sphere;
 
 /// A triangle mesh of the visible part of a surface.
 ///
@@ -135,11 +134,6 @@ impl Mesh {
 /// point: far below a pixel even at the largest image size.
 pub const MERGE_DISTANCE: f64 = 1e-6;
 
-/// Meshes the visible hemisphere of the unit sphere with about `vertices` vertices.
-pub fn sphere_mesh(vertices: u32) -> Result<Mesh, Error> {
-    triangulate(&sphere::hemisphere_samples(vertices), sphere::lift_from_map)
-}
-
 /// Delaunay-triangulates sample points of a surface's 2D map with `spade` and lifts each vertex
 /// onto the surface with `lift`. The lifted triangles must stay counter-clockwise seen from +z
 /// (checked by [`Mesh::sanity_check`] in the tests).
@@ -257,6 +251,7 @@ pub(crate) fn silhouette_edges(triangles: &[[u32; 3]]) -> Vec<SilhouetteEdge> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::{sphere, sphere_mesh};
 
     #[test]
     fn sphere_meshes_are_sane_at_every_size() {

@@ -176,7 +176,7 @@ pub fn angle_arc(c: &mut Canvas, f: &Frame, from: Vec3, to: Vec3, radius: f32, n
     };
     // A narrow angle gets a larger arc, so the label fits inside the wedge beyond it.
     let size = p.len(0.07);
-    let ink = crate::figure::text::measure(name, size)
+    let ink = crate::text::measure(name, size)
         .ink
         .expect("name is not blank");
     let room = 0.5 * ink.width().max(ink.height()) + 0.4 * size + p.len(0.011);

@@ -5,7 +5,7 @@ use glam::Vec2;
 use tiny_skia::Rect;
 
 use super::{ArrowRecord, Drawing, LabelRecord, Rgba, Shape, Stroke};
-use crate::figure::text::{Anchor, measure, text_path};
+use crate::text::{Anchor, measure, text_path};
 
 /// Dark grey for surfaces, arcs and captions.
 pub const INK: Rgba = [40, 40, 40, 255];

@@ -61,7 +61,7 @@ pub enum Shape {
         /// The radius.
         radius: f32,
     },
-    /// Text as glyph outlines (from [`crate::figure::text::text_path`]), with the string kept
+    /// Text as glyph outlines (from [`crate::text::text_path`]), with the string kept
     /// for the SVG's `aria-label`.
     Text {
         /// What the outlines spell.

@@ -15,7 +15,7 @@ use glam::Vec2;
 use super::draw::{BLUE, Canvas, GREEN, GREY, INK, Panel, VERMILLION};
 use super::{Drawing, Options, Shape, Stroke};
 use crate::Error;
-use crate::figure::text::{Anchor, measure};
+use crate::text::{Anchor, measure};
 use crate::triangulate::Mesh;
 
 /// Angles of the cross-section's vertices around the circle, in degrees: a coarse octagon with

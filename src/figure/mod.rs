@@ -25,8 +25,10 @@ mod light_overlay;
 pub mod overlay;
 mod sheet;
 pub mod sweep;
-pub mod text;
 pub mod vector;
+
+/// The captions' text, which the diagrams set too ([`crate::text`]).
+pub use crate::text;
 
 pub use layout::{Grid, Layout, PanelSize};
 pub use overlay::{NormalKind, Overlays};

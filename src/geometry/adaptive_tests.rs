@@ -195,7 +195,7 @@ fn vertices_crowd_the_highlight_not_the_dark() {
         sphere_colour(),
     )
     .unwrap();
-    let uniform = triangulate::sphere_mesh(400).unwrap();
+    let uniform = crate::geometry::sphere_mesh(400).unwrap();
     let (hot, cold, before) = (
         near(&adaptive, highlight),
         near(&adaptive, dark),
@@ -242,7 +242,7 @@ fn adaptive_gouraud_is_closer_to_analytic_than_uniform() {
     let colour = sphere_colour();
     let exact = |p: DVec2| colour(Vec3::ZERO, sphere::normal(sphere::point(p.as_vec2())));
     let interior = |p: DVec2| p.length() <= 0.9;
-    let uniform = triangulate::sphere_mesh(400).unwrap();
+    let uniform = crate::geometry::sphere_mesh(400).unwrap();
     let budget = uniform.num_vertices() as u32;
     let adaptive = adaptive_mesh(
         &SphereMap,
@@ -320,7 +320,7 @@ fn the_unlit_side_gives_its_vertices_back() {
     // half are predicted 6× worse; see docs/objects-and-lights.md.)
     let lighting = lecture_lighting(Vec3::X);
     let colour = move |_: Vec3, n: Vec3| lighting.frag_colour(n, Vec3::Z);
-    let uniform = triangulate::sphere_mesh(400).unwrap();
+    let uniform = crate::geometry::sphere_mesh(400).unwrap();
     let points = adaptive_samples(&SphereMap, 400, TOLERANCE, Interpolation::Colour, colour);
     let adaptive = triangulate::triangulate(&points, sphere::lift_from_map).unwrap();
     let count = |m: &Mesh, keep: fn(&Vec3) -> bool| m.positions.iter().filter(|p| keep(p)).count();
@@ -338,7 +338,7 @@ fn the_unlit_side_gives_its_vertices_back() {
 #[test]
 fn the_ring_mesh_is_kept_where_it_is_predicted_closer() {
     let colour = sphere_colour();
-    let uniform = triangulate::sphere_mesh(400).unwrap();
+    let uniform = crate::geometry::sphere_mesh(400).unwrap();
     let predicted = |m: &Mesh, i| predicted_error(&SphereMap, m, i, &colour);
     // Phong on the sphere: no adaptive placement beats the ring mesh with averaged normals.
     let phong = adaptive_mesh(&SphereMap, 400, TOLERANCE, Interpolation::Normal, &colour).unwrap();

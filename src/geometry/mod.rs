@@ -9,3 +9,5 @@ pub mod solid;
 pub mod sphere;
 pub mod terrain;
 pub mod view;
+
+pub use sphere::sphere_mesh;

@@ -5,6 +5,15 @@
 
 use glam::{DVec2, Vec2, Vec3};
 
+use crate::Error;
+use crate::triangulate::{Mesh, triangulate};
+
+/// Meshes the visible hemisphere of the unit sphere with about `vertices` vertices: the
+/// [`hemisphere_samples`] triangulated in the map and [lifted](lift_from_map) onto the sphere.
+pub fn sphere_mesh(vertices: u32) -> Result<Mesh, Error> {
+    triangulate(&hemisphere_samples(vertices), lift_from_map)
+}
+
 /// Lifts a point of the unit disc (the sphere's projection) onto the visible hemisphere:
 /// z = √(1 − x² − y²), with z = 0 on and outside the silhouette circle.
 pub fn point(xy: Vec2) -> Vec3 {

@@ -15,57 +15,9 @@
 //!         a rim of radius 0.55 around a bowl; written in r² so it is smooth at the centre
 //! ```
 
-use std::fmt;
-use std::str::FromStr;
-
 use glam::{DVec2, Vec3};
 
-/// The named heightfields of `--terrain`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum TerrainPreset {
-    /// A sum of six Gaussian hills placed by the seed.
-    #[default]
-    Hills,
-    /// A product of sines: a regular egg-box of bumps and dips.
-    Waves,
-    /// A raised rim around a sunken bowl.
-    Crater,
-}
-
-impl TerrainPreset {
-    /// Every preset, in the order `--help` lists them.
-    pub const ALL: [TerrainPreset; 3] = [
-        TerrainPreset::Hills,
-        TerrainPreset::Waves,
-        TerrainPreset::Crater,
-    ];
-
-    /// The name used on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            TerrainPreset::Hills => "hills",
-            TerrainPreset::Waves => "waves",
-            TerrainPreset::Crater => "crater",
-        }
-    }
-}
-
-impl fmt::Display for TerrainPreset {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl FromStr for TerrainPreset {
-    type Err = String;
-
-    fn from_str(s: &str) -> Result<Self, String> {
-        Self::ALL
-            .into_iter()
-            .find(|p| p.name() == s)
-            .ok_or_else(|| format!("unknown terrain '{s}': allowed are hills, waves, crater"))
-    }
-}
+pub use crate::scene::TerrainPreset;
 
 /// One Gaussian hill of the `hills` preset: a · exp(−|p − centre|² / (2σ²)).
 #[derive(Clone, Copy, Debug, PartialEq)]

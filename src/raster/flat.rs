@@ -153,9 +153,9 @@ fn crossing(p: Vec2, q: Vec2, y: f32) -> Vec2 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::sphere_mesh;
     use crate::raster::regions;
     use crate::scene::Scene;
-    use crate::triangulate::sphere_mesh;
 
     #[test]
     fn pixels_are_filled_once_across_triangles_skirts_and_bands() {

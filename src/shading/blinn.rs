@@ -15,25 +15,9 @@ use glam::Vec3;
 
 use super::phong::{lobe, specular_factor};
 
-/// Which specular term a scene uses (`--specular-model`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum SpecularModel {
-    /// The lecture's max(V·R, 0)^shininess, R = reflect(−L, N).
-    #[default]
-    Phong,
-    /// Blinn–Phong's max(N·H, 0)^shininess, H = normalize(L + V).
-    Blinn,
-}
+pub use crate::scene::SpecularModel;
 
 impl SpecularModel {
-    /// The name used on the command line (`phong`, `blinn`).
-    pub fn name(self) -> &'static str {
-        match self {
-            SpecularModel::Phong => "phong",
-            SpecularModel::Blinn => "blinn",
-        }
-    }
-
     /// The specular factor of this model, with no highlight where N·L ≤ 0.
     pub fn factor(self, normal: Vec3, to_light: Vec3, to_viewer: Vec3, shininess: f32) -> f32 {
         match self {

@@ -2,7 +2,6 @@
 //! triangle ([`ShadingMode`](crate::ShadingMode)), plus the final encoding to 8-bit values.
 
 pub mod blinn;
-pub mod light_syntax;
 pub mod lights;
 pub mod phong;
 pub mod scene_lights;
@@ -14,6 +13,9 @@ use glam::{Vec2, Vec3};
 pub use phong::{Lighting, PhongTerms, TermColours};
 pub use scene_lights::SceneLights;
 pub use tone::ToneMap;
+
+/// The `--light` syntax, which is the scene data's ([`crate::scene::light_syntax`]).
+pub use crate::scene::light_syntax;
 
 use crate::scene::Scene;
 use lights::{Light, LightKind};

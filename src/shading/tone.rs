@@ -7,29 +7,9 @@
 
 use glam::Vec3;
 
-/// How shaded values are brought into [0, 1] before 8-bit encoding (`--tone`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum ToneMap {
-    /// clamp(c, 0, 1), the lecture's shader arithmetic. The default, so that every figure shows
-    /// the formula the students are taught.
-    #[default]
-    Clamp,
-    /// Reinhard's operator with a white point, per channel: c·(1 + c/w²)/(1 + c), where w is the
-    /// largest value the frame can produce (see [`white_point`]). Values at w map to 1; when w ≤ 1
-    /// nothing can clip and the operator is the identity, so it differs from `Clamp` only where
-    /// clamping would have flattened something.
-    Reinhard,
-}
+pub use crate::scene::ToneMap;
 
 impl ToneMap {
-    /// The name used on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            ToneMap::Clamp => "clamp",
-            ToneMap::Reinhard => "reinhard",
-        }
-    }
-
     /// Maps a shaded value into [0, 1]. `white` is the frame's white point; NaN maps to 0.
     pub fn apply(self, colour: Vec3, white: f32) -> Vec3 {
         let c = colour.max(Vec3::ZERO); // also turns NaN into 0

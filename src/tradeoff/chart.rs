@@ -9,7 +9,7 @@ use crate::ShadingMode;
 use glam::Vec2;
 
 use crate::diagram::draw::{Clearance, grow};
-use crate::figure::text::{Anchor, draw_text, text_path};
+use crate::text::{Anchor, draw_text, text_path};
 
 /// Chart size in pixels: a 16:10 slide panel.
 pub const WIDTH: u32 = 1000;

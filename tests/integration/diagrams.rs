@@ -285,7 +285,7 @@ fn svg_renders_match_the_png_renders() {
             assert!(!svg.contains("<image"), "flat is written as polygons");
             assert_eq!(
                 svg.matches("<polygon").count(),
-                phong_figures::triangulate::sphere_mesh(60)
+                phong_figures::geometry::sphere_mesh(60)
                     .unwrap()
                     .num_triangles(),
                 "one polygon per triangle"

@@ -1,8 +1,9 @@
 //! Lights at the edges of the lit hemisphere, the terminator, and degenerate meshes.
 
 use glam::Vec3;
+use phong_figures::geometry::sphere_mesh;
 use phong_figures::normals::{face_normals, vertex_normals};
-use phong_figures::triangulate::{Mesh, sphere_mesh};
+use phong_figures::triangulate::Mesh;
 use phong_figures::{Scene, ShadingMode, render};
 
 use crate::reference::{expected_pixel, pixel_xy};

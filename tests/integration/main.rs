@@ -10,6 +10,7 @@ mod formats;
 mod golden;
 mod grazing;
 mod highlight;
+mod layers;
 mod lecturer;
 mod light_types;
 mod objects;

@@ -27,7 +27,7 @@ fn ellipsoid(normals: NormalTransform, shading: ShadingMode) -> Scene {
 #[test]
 fn correct_vertex_normals_are_the_exact_ellipsoid_normal_and_naive_ones_are_not() {
     let scene = ellipsoid(NormalTransform::NormalMatrix, ShadingMode::Phong);
-    let model = phong_figures::triangulate::sphere_mesh(scene.vertices).unwrap();
+    let model = phong_figures::geometry::sphere_mesh(scene.vertices).unwrap();
     let worst = |method| {
         let scene = ellipsoid(method, ShadingMode::Phong);
         let (mesh, _, vertex) = world_mesh(&scene, model.clone(), false);

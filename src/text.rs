@@ -18,7 +18,7 @@ use tiny_skia::{Color, FillRule, Paint, Path, PathBuilder, Pixmap, Rect, Transfo
 use ttf_parser::{Face, GlyphId, OutlineBuilder};
 
 /// The bundled font file.
-static FONT_DATA: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+static FONT_DATA: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
 
 /// The bundled font, parsed once on first use.
 static FACE: LazyLock<Face<'static>> =

@@ -16,7 +16,7 @@ use std::str::FromStr;
 
 use glam::{Vec2, Vec3};
 
-use super::lights::{Attenuation, Light, LightKind};
+use super::light::{Attenuation, Light, LightKind};
 
 const KINDS: &str = "directional, point, spot, area";
 /// The spot cone of LearnOpenGL's flashlight: full strength to 12.5°, dark beyond 17.5°.

@@ -1,0 +1,193 @@
+//! What a scene draws, as data: the object and its parameters (the ellipsoid's scale and normal
+//! transform, the terrain's preset and seed, the solids' scale) and where its mesh's vertices go.
+//! The meshes, normals and exact surfaces are [`crate::object`]'s.
+
+use std::fmt;
+use std::str::FromStr;
+
+use glam::Vec3;
+
+use crate::Error;
+
+/// What the scene draws.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub enum Object {
+    /// The unit sphere at the origin.
+    #[default]
+    Sphere,
+    /// The unit sphere scaled by `scale` (the model matrix), normals transformed by `normals`.
+    Ellipsoid {
+        /// sx, sy, sz: the semi-axes.
+        scale: Vec3,
+        /// The normal matrix (correct) or the model matrix itself (the lecture's mistake).
+        normals: NormalTransform,
+    },
+    /// A heightfield z = h(x, y) over [−1, 1]², seen from straight above or, with
+    /// [`crate::scene::View`], obliquely ([`crate::oblique`]).
+    Terrain {
+        /// Which formula.
+        preset: TerrainPreset,
+        /// Where the `hills` preset's randomness comes from.
+        seed: u64,
+    },
+    /// The cube [−1, 1]³ under the model matrix scale(`scale`), seen by the oblique camera
+    /// ([`crate::solid`]).
+    Cube {
+        /// sx, sy, sz: the half-edges.
+        scale: Vec3,
+    },
+    /// The cylinder of radius 1 and height 2 (axis z, both caps) under scale(`scale`), seen by
+    /// the oblique camera.
+    Cylinder {
+        /// sx, sy, sz.
+        scale: Vec3,
+    },
+}
+
+/// Where a mesh's vertices go (`--mesh`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum MeshKind {
+    /// The object's uniform pattern.
+    #[default]
+    Uniform,
+    /// Error-driven insertion where the shading changes fastest
+    /// ([`crate::geometry::adaptive`]), same vertex budget.
+    Adaptive,
+}
+
+impl MeshKind {
+    /// The name used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            MeshKind::Uniform => "uniform",
+            MeshKind::Adaptive => "adaptive",
+        }
+    }
+}
+
+impl Object {
+    /// The name used on the command line (`sphere`, `ellipsoid`, `terrain`).
+    pub fn name(&self) -> &'static str {
+        match self {
+            Object::Sphere => "sphere",
+            Object::Ellipsoid { .. } => "ellipsoid",
+            Object::Terrain { .. } => "terrain",
+            Object::Cube { .. } => "cube",
+            Object::Cylinder { .. } => "cylinder",
+        }
+    }
+
+    /// Whether it is one of the solids (the cube or the cylinder), seen by the oblique camera.
+    pub fn is_solid(&self) -> bool {
+        matches!(self, Object::Cube { .. } | Object::Cylinder { .. })
+    }
+
+    /// Checks the object's parameters (the scale: see [`validate_scale`]).
+    pub fn validate(&self) -> Result<(), Error> {
+        match self {
+            Object::Ellipsoid { scale, .. }
+            | Object::Cube { scale }
+            | Object::Cylinder { scale } => validate_scale(*scale),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// The named heightfields of `--terrain`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum TerrainPreset {
+    /// A sum of six Gaussian hills placed by the seed.
+    #[default]
+    Hills,
+    /// A product of sines: a regular egg-box of bumps and dips.
+    Waves,
+    /// A raised rim around a sunken bowl.
+    Crater,
+}
+
+impl TerrainPreset {
+    /// Every preset, in the order `--help` lists them.
+    pub const ALL: [TerrainPreset; 3] = [
+        TerrainPreset::Hills,
+        TerrainPreset::Waves,
+        TerrainPreset::Crater,
+    ];
+
+    /// The name used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            TerrainPreset::Hills => "hills",
+            TerrainPreset::Waves => "waves",
+            TerrainPreset::Crater => "crater",
+        }
+    }
+}
+
+impl fmt::Display for TerrainPreset {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for TerrainPreset {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|p| p.name() == s)
+            .ok_or_else(|| format!("unknown terrain '{s}': allowed are hills, waves, crater"))
+    }
+}
+
+/// The flattest scale accepted: the smallest component over the largest (the inverse of the
+/// normal matrix's condition number).
+///
+/// The limit is about what a figure can show, not about rounding: the f32 normal matrix stays
+/// within 2·10⁻⁷ rad of the exact normal at every ratio down to 10⁻¹⁵ (measured, with a rotation),
+/// and only near 10⁻¹⁹ does a transformed normal's squared length overflow to inf. But below 10⁻⁴
+/// the thinnest axis of the scaled unit sphere spans under 1.5 pixels even at the largest image
+/// (0.45 · 32768 · 10⁻⁴ ≈ 1.5): its normals turn through 90° inside one pixel and the picture of
+/// "an ellipsoid" is a line or a flat disc. Such a scale is refused as nearly singular.
+pub const MIN_SCALE_RATIO: f32 = 1e-4;
+
+/// Which matrix transforms the normals.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum NormalTransform {
+    /// `mat3(transpose(inverse(model)))`: normals stay perpendicular to the surface.
+    #[default]
+    NormalMatrix,
+    /// The model matrix's own linear part, `mat3(model)`: the lecture's wrongly skewed normals.
+    Naive,
+}
+
+/// Checks a scale before any matrix is inverted: every component finite and > 0, the smallest at
+/// least [`MIN_SCALE_RATIO`] of the largest. Errors name the flag `scale`.
+pub fn validate_scale(scale: Vec3) -> Result<(), Error> {
+    let value = format!("{},{},{}", scale.x, scale.y, scale.z);
+    if !scale.is_finite() || scale.min_element() < 0.0 {
+        return Err(Error::invalid(
+            "scale",
+            value,
+            "each component must be a finite number > 0",
+        ));
+    }
+    if scale.min_element() == 0.0 {
+        return Err(Error::invalid(
+            "scale",
+            value,
+            "a zero component flattens the sphere to a disc: the model matrix is singular and has no normal matrix (inverse)",
+        ));
+    }
+    let ratio = scale.min_element() / scale.max_element();
+    if ratio < MIN_SCALE_RATIO {
+        return Err(Error::invalid(
+            "scale",
+            value,
+            format!(
+                "nearly singular: the smallest component must be at least {MIN_SCALE_RATIO} × the largest (here {ratio:e}), or the normal matrix (its inverse) turns rounding into wrong normals"
+            ),
+        ));
+    }
+    Ok(())
+}
