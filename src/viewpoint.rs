@@ -13,10 +13,8 @@
 
 use glam::{Mat3, Vec3};
 
-use crate::geometry::view::{DEFAULT_AZIMUTH_DEG, View};
-use crate::object::Object;
-use crate::scene::Scene;
-use crate::shading::lights::LightKind;
+use crate::scene::view::DEFAULT_AZIMUTH_DEG;
+use crate::scene::{LightKind, Object, Scene, View};
 use crate::shading::sun;
 
 /// The scene as its stages draw it: the view filled in ([`Scene::view`]), and for the sphere

@@ -128,10 +128,7 @@ impl Solid {
 }
 
 /// The solids' default view: three faces of the cube and the cylinder's top cap in sight.
-pub const DEFAULT_VIEW: View = View {
-    elevation: 30.0,
-    azimuth: 35.0,
-};
+pub const DEFAULT_VIEW: View = crate::scene::view::SOLID_VIEW;
 
 /// The oblique camera framing the solid scaled by `scale`: its outline centred, filling the image
 /// as the terrain does.
