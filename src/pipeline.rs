@@ -21,7 +21,7 @@ pub fn render(scene: &Scene) -> Result<tiny_skia::Pixmap, Error> {
 /// The one pipeline of every frame, for the top-down map (sphere, ellipsoid, terrain from
 /// straight above), the oblique terrain view and the solids (cube, cylinder) alike: validate,
 /// mesh and normals, then the shading mode (`shade`, the one place that dispatches on it) drawn
-/// by the view's rasteriser ([`Target`]), then the outline composited over the background.
+/// by the view's rasteriser (a `Target`), then the outline composited over the background.
 pub fn render_frame(scene: &Scene) -> Result<Frame, Error> {
     render_frame_in(scene, ViewKind::of(scene))
 }

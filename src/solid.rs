@@ -13,6 +13,11 @@
 //! The analytic mode needs no mesh: each pixel's ray is intersected with the exact solid
 //! ([`Solid::hit`](crate::geometry::solid::Solid::hit)), and the outline is the convex hull of the
 //! projected rims ([`surface::convex_mask`]).
+//!
+//! None of this is a pipeline of its own: [`crate::render_frame`] meshes the solid
+//! ([`seen_mesh`]), dispatches on the shading mode once (`pipeline::shade`, as for every view) and
+//! draws through its `SolidRaster`, so overlays, vector output, stage times and the float pass work
+//! for the solids as for the other objects.
 
 use glam::{DVec3, Vec2, Vec3};
 
