@@ -15,7 +15,8 @@ pub mod view;
 
 pub use light::{Attenuation, Light, LightKind};
 pub use object::{
-    MIN_SCALE_RATIO, MeshKind, NormalTransform, Object, TerrainPreset, validate_scale,
+    MIN_SCALE_RATIO, MeshKind, NormalTransform, Object, SOLID_SUN_DEG, TERRAIN_SUN_DEG,
+    TerrainPreset, to_sun, validate_scale,
 };
 pub use view::View;
 
@@ -303,6 +304,21 @@ pub const MAX_VERTICES: u32 = 2_000_000;
 pub const BYTES_PER_PIXEL: u64 = 10;
 
 impl Scene {
+    /// The lecture's scene ([`Scene::default`]) of `object`, lit as that object is by default: by
+    /// a white sun at [`Object::default_sun`] for the terrain and the solids, by the lecture's
+    /// light for the sphere and the ellipsoid. The command line starts from the same light when
+    /// no `--light-dir`, `--sun-*` or `--light` is given.
+    pub fn of(object: Object) -> Scene {
+        let mut scene = Scene {
+            object,
+            ..Scene::default()
+        };
+        if let Some((azimuth, altitude)) = object.default_sun() {
+            scene.light.direction = -to_sun(azimuth, altitude);
+        }
+        scene
+    }
+
     /// The orthographic framing of this scene's image.
     pub fn camera(&self) -> Camera {
         Camera { size: self.size }
@@ -552,6 +568,26 @@ mod tests {
     #[test]
     fn default_scene_is_valid() {
         Scene::default().validate().unwrap();
+    }
+
+    #[test]
+    fn each_object_has_its_default_light() {
+        assert_eq!(Scene::of(Object::Sphere), Scene::default());
+        let terrain = Object::Terrain {
+            preset: TerrainPreset::Crater,
+            seed: 1,
+        };
+        let lit = Scene::of(terrain);
+        // North-west and 45° up: the light travels south-east and down.
+        let d = lit.light.direction;
+        let expected = Vec3::new(0.5, -0.5, -std::f32::consts::FRAC_1_SQRT_2);
+        assert!((d - expected).length() < 1e-6, "{d}");
+        assert_eq!((lit.object, lit.light.colour), (terrain, Vec3::ONE));
+        let cube = Scene::of(Object::Cube { scale: Vec3::ONE });
+        assert_eq!(cube.light.direction, -to_sun(70.0, 50.0));
+        for scene in [lit, cube] {
+            scene.validate().unwrap();
+        }
     }
 
     #[test]

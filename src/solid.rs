@@ -26,13 +26,9 @@ use crate::raster::{self, GouraudProgram, Region, depth, surface};
 use crate::triangulate::Mesh;
 use crate::{Error, Frame, Scene, ShadedMesh, Shader, ShadingMode, StageTimes, object};
 
-/// The solids' default sun, (azimuth, altitude) in degrees as `--sun-azimuth`/`--sun-altitude`
-/// give them: on the camera's side, from the upper left of the default view, so the three faces
-/// of the cube in sight get three different shares of diffuse light (0.60, 0.22, 0.77). The CLI
-/// uses it when no light is given, as it uses the terrain's sun; a library scene sets
-/// [`default_light`] itself (the scene's default light would light the top and right faces
-/// alike).
-pub const DEFAULT_SUN_DEG: (f32, f32) = (70.0, 50.0);
+/// The solids' default sun, (azimuth, altitude) in degrees ([`crate::scene::SOLID_SUN_DEG`],
+/// [`Object::default_sun`](crate::scene::Object::default_sun); [`Scene::of`] lights a solid so).
+pub const DEFAULT_SUN_DEG: (f32, f32) = crate::scene::SOLID_SUN_DEG;
 
 /// The white directional light from [`DEFAULT_SUN_DEG`].
 pub fn default_light() -> crate::DirectionalLight {

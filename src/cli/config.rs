@@ -5,7 +5,7 @@ use clap::ValueEnum;
 use clap::parser::ValueSource;
 use phong_figures::figure::sweep::MAX_VALUES;
 use phong_figures::figure::{Layout, NormalKind, Overlays, PanelSize, SweepParam, sweep};
-use phong_figures::object::Object;
+
 use phong_figures::shading::blinn::SpecularModel;
 use phong_figures::shading::lights::Light;
 use phong_figures::shading::sun;
@@ -271,21 +271,22 @@ impl Config {
                 bad(name, allowed_of(&err))
             });
         }
-        let terrain_default = matches!(scene.object, Object::Terrain { .. }) && !direction_given;
-        // The cube and the cylinder have their own default sun (the library's, written here so
-        // --print-scene shows it).
-        let solid_default = scene.object.solid().is_some() && !direction_given;
-        let (default_azimuth, default_altitude) = if scene.object.solid().is_some() {
-            phong_figures::solid::DEFAULT_SUN_DEG
-        } else {
-            (sun::DEFAULT_AZIMUTH_DEG, sun::DEFAULT_ALTITUDE_DEG)
-        };
-        let sun = (sun_given || terrain_default || solid_default).then(|| {
-            (
+        // Given (flag or file), or the object's own default sun (the library's,
+        // `Object::default_sun`, applied here so --print-scene shows it) unless a direction was.
+        let (default_azimuth, default_altitude) = scene
+            .object
+            .default_sun()
+            .unwrap_or(phong_figures::scene::TERRAIN_SUN_DEG);
+        let sun = if sun_given {
+            Some((
                 azimuth.unwrap_or(default_azimuth),
                 altitude.unwrap_or(default_altitude),
-            )
-        });
+            ))
+        } else if direction_given {
+            None
+        } else {
+            scene.object.default_sun()
+        };
         if let Some((az, alt)) = sun {
             sun::validate_sun(az, alt)?;
             scene.light.direction = -sun::to_sun(az, alt);

@@ -77,6 +77,19 @@ impl Object {
         }
     }
 
+    /// Where the sun stands, (azimuth, altitude) in degrees as `--sun-azimuth`/`--sun-altitude`
+    /// give them, when a scene of this object is given no light: the terrain's [`TERRAIN_SUN_DEG`]
+    /// (a hillshade map's light from the north-west), the solids' [`SOLID_SUN_DEG`]; `None` for
+    /// the sphere and the ellipsoid, which keep the lecture's light travelling along (1, −1, −1).
+    /// [`Scene::of`](crate::Scene::of) lights a scene so; the command line does the same.
+    pub fn default_sun(&self) -> Option<(f32, f32)> {
+        match self {
+            Object::Terrain { .. } => Some(TERRAIN_SUN_DEG),
+            Object::Cube { .. } | Object::Cylinder { .. } => Some(SOLID_SUN_DEG),
+            Object::Sphere | Object::Ellipsoid { .. } => None,
+        }
+    }
+
     /// Whether it is one of the solids (the cube or the cylinder), seen by the oblique camera.
     pub fn is_solid(&self) -> bool {
         matches!(self, Object::Cube { .. } | Object::Cylinder { .. })
@@ -91,6 +104,26 @@ impl Object {
             _ => Ok(()),
         }
     }
+}
+
+/// The terrain's default sun, (azimuth, altitude) in degrees: north-west, 45° up, light from the
+/// top left as maps are drawn.
+pub const TERRAIN_SUN_DEG: (f32, f32) = (315.0, 45.0);
+
+/// The solids' default sun, (azimuth, altitude) in degrees: on the camera's side, from the upper
+/// left of the default view, so the three faces of the cube in sight get three different shares
+/// of diffuse light (0.60, 0.22, 0.77); the scene's default light would light the top and right
+/// faces alike.
+pub const SOLID_SUN_DEG: (f32, f32) = (70.0, 50.0);
+
+/// L, the unit vector towards a sun at `azimuth_deg` (clockwise from north = +y) and
+/// `altitude_deg` above the horizon: (sin az · cos alt, cos az · cos alt, sin alt).
+pub fn to_sun(azimuth_deg: f32, altitude_deg: f32) -> Vec3 {
+    let (az, alt) = (
+        (azimuth_deg as f64).to_radians(),
+        (altitude_deg as f64).to_radians(),
+    );
+    glam::DVec3::new(az.sin() * alt.cos(), az.cos() * alt.cos(), alt.sin()).as_vec3()
 }
 
 /// The named heightfields of `--terrain`.

@@ -11,25 +11,16 @@
 //!
 //! and the light travels along −L.
 
-use glam::Vec3;
-
 use super::lights::Light;
 use crate::Error;
 
-/// The default `--sun-azimuth`: north-west, light from the top left as maps are drawn.
-pub const DEFAULT_AZIMUTH_DEG: f32 = 315.0;
+/// The default `--sun-azimuth` (the terrain's, [`crate::scene::TERRAIN_SUN_DEG`]): north-west,
+/// light from the top left as maps are drawn.
+pub const DEFAULT_AZIMUTH_DEG: f32 = crate::scene::TERRAIN_SUN_DEG.0;
 /// The default `--sun-altitude`.
-pub const DEFAULT_ALTITUDE_DEG: f32 = 45.0;
+pub const DEFAULT_ALTITUDE_DEG: f32 = crate::scene::TERRAIN_SUN_DEG.1;
 
-/// L, the unit vector towards a sun at `azimuth_deg` (clockwise from north = +y) and
-/// `altitude_deg` above the horizon.
-pub fn to_sun(azimuth_deg: f32, altitude_deg: f32) -> Vec3 {
-    let (az, alt) = (
-        (azimuth_deg as f64).to_radians(),
-        (altitude_deg as f64).to_radians(),
-    );
-    glam::DVec3::new(az.sin() * alt.cos(), az.cos() * alt.cos(), alt.sin()).as_vec3()
-}
+pub use crate::scene::to_sun;
 
 /// The scene's single white directional light from a sun at this azimuth and altitude, as
 /// `--sun-azimuth/--sun-altitude` set it (a terrain's default: [`DEFAULT_AZIMUTH_DEG`],
@@ -73,6 +64,7 @@ mod tests {
     use crate::scene::Material;
     use crate::shading::blinn::SpecularModel;
     use glam::DVec2;
+    use glam::Vec3;
 
     #[test]
     fn compass_directions() {

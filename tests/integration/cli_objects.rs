@@ -110,3 +110,32 @@ fn print_scene_reads_back_to_the_same_picture() {
         .success();
     assert_eq!(std::fs::read(&out).unwrap(), direct);
 }
+
+/// The terrain's and the solids' default suns are the library's (`Scene::of`): a library user
+/// who gives no light gets the pixels the command line draws.
+#[test]
+fn the_default_sun_is_the_librarys() {
+    use glam::Vec3;
+    use phong_figures::scene::{Object, TerrainPreset};
+    use phong_figures::{Scene, output, render};
+    let terrain = Object::Terrain {
+        preset: TerrainPreset::Hills,
+        seed: 1,
+    };
+    let cube = Object::Cube { scale: Vec3::ONE };
+    for (args, object) in [
+        (["--object", "terrain"], terrain),
+        (["--object", "cube"], cube),
+    ] {
+        let mut scene = Scene::of(object);
+        scene.size = 64;
+        if object.is_solid() {
+            scene.view = phong_figures::solid::seen_scene(&scene).view;
+        }
+        let pixmap = render(&scene).unwrap();
+        let png = output::encode_png(&pixmap, scene.dpi, Default::default()).unwrap();
+        assert_eq!(bytes_of(&args, None), png, "{args:?}");
+        // Not the sphere's light: the default matters.
+        assert_ne!(scene.light, Scene::default().light);
+    }
+}
