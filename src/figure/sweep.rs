@@ -68,8 +68,9 @@ impl SweepParam {
     }
 
     /// Checks that `scene` can be swept in this parameter: the sun's angles move the one
-    /// shorthand light (not a `--light` list); the camera orbits a terrain (seen obliquely) or
-    /// the sphere (whose lights turn into the camera's frame instead), not an ellipsoid.
+    /// shorthand light (not a `--light` list); the camera orbits a terrain or a solid (seen
+    /// obliquely) or the sphere (whose lights turn into the camera's frame instead), not an
+    /// ellipsoid.
     pub fn check(self, scene: &Scene) -> Result<(), Error> {
         let name = self.name();
         match self {
@@ -81,15 +82,12 @@ impl SweepParam {
                 ))
             }
             SweepParam::Azimuth | SweepParam::Elevation
-                if !matches!(scene.object, Object::Sphere | Object::Terrain { .. }) =>
+                if matches!(scene.object, Object::Ellipsoid { .. }) =>
             {
                 Err(Error::invalid(
                     "sweep",
                     name,
-                    format!(
-                        "the camera orbits the sphere or a terrain, not the {}",
-                        scene.object.name()
-                    ),
+                    "the camera orbits the sphere, a terrain, the cube or the cylinder; the ellipsoid is drawn from straight above",
                 ))
             }
             _ => Ok(()),

@@ -182,3 +182,63 @@ fn a_sweep_orbit_frame_is_render_at_that_azimuth() {
         assert_eq!(frame.data(), png.data(), "azimuth {azimuth}");
     }
 }
+
+#[test]
+fn the_camera_orbits_the_cube_as_render_draws_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let each = dir.path().join("frames");
+    std::fs::create_dir(&each).unwrap();
+    phong_figures()
+        .args([
+            "sweep",
+            "--object",
+            "cube",
+            "--size",
+            "96",
+            "--sweep",
+            "azimuth=35,125",
+            "--each",
+        ])
+        .arg(&each)
+        .arg("-o")
+        .arg(dir.path().join("orbit.apng"))
+        .assert()
+        .success();
+    let decode = |bytes: &[u8]| phong_figures::tiny_skia::Pixmap::decode_png(bytes).unwrap();
+    let first = decode(&std::fs::read(each.join("azimuth-35.png")).unwrap());
+    let turned = decode(&std::fs::read(each.join("azimuth-125.png")).unwrap());
+    let default = decode(&cli_png(dir.path(), "d.png", &["--object", "cube"]));
+    let at_125 = decode(&cli_png(
+        dir.path(),
+        "t.png",
+        &["--object", "cube", "--azimuth", "125"],
+    ));
+    assert_eq!(
+        first.data(),
+        default.data(),
+        "azimuth 35 is the default view"
+    );
+    assert_eq!(turned.data(), at_125.data());
+    assert_ne!(first.data(), turned.data());
+    refused_sweep_of_the_ellipsoid(dir.path());
+}
+
+fn refused_sweep_of_the_ellipsoid(dir: &Path) {
+    let assert = phong_figures()
+        .args([
+            "sweep",
+            "--object",
+            "ellipsoid",
+            "--scale",
+            "2,1,1",
+            "--sweep",
+            "azimuth=0,90",
+            "-o",
+        ])
+        .arg(dir.join("e.png"))
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert!(stderr.contains("--sweep"), "{stderr}");
+    assert!(!dir.join("e.png").exists());
+}
