@@ -15,7 +15,7 @@
 pub mod depth;
 mod flat;
 pub mod modes;
-pub mod per_pixel;
+pub(crate) mod per_pixel;
 pub mod surface;
 
 use glam::{Vec2, Vec3};
@@ -29,7 +29,8 @@ use crate::triangulate::Mesh;
 pub use modes::{
     FlatProgram, GouraudProgram, PhongProgram, PixelProgram, flat_colours, gouraud_colours,
 };
-use per_pixel::{Target, covered_pixels, fill_spans};
+pub use per_pixel::covered_pixels;
+use per_pixel::{Target, fill_spans};
 
 /// How far the skirts reach beyond the silhouette, in pixels: more than the anti-aliasing fringe.
 pub const SKIRT_PIXELS: f32 = 1.5;

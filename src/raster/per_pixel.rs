@@ -96,7 +96,8 @@ pub struct Target<'a> {
 
 /// Calls `shade` for every pixel of the band whose centre lies inside the triangle `region`
 /// (screen pixels, any winding), and writes the opaque colour it returns. `shade` gets the
-/// pixel's column and row in the whole image.
+/// pixel's column and row in the whole image. (For the tests: the passes write spans.)
+#[cfg(test)]
 pub fn fill_triangle(
     target: &mut Target<'_>,
     region: [Vec2; 3],

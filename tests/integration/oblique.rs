@@ -248,7 +248,7 @@ fn the_painters_order_agrees_with_the_depth_buffer() {
         let mut painted = vec![Vec3::NAN; by_depth.len()];
         for &t in &order {
             let r = regions[t];
-            phong_figures::raster::per_pixel::covered_pixels(r.corners, 160, 0..160, |i, j| {
+            phong_figures::raster::covered_pixels(r.corners, 160, 0..160, |i, j| {
                 painted[(j * 160 + i) as usize] = colours[t];
             });
         }
