@@ -4,7 +4,7 @@
 //!
 //! Depth is the view-space z of each vertex (larger is nearer), an affine function of the pixel
 //! position inside a triangle under the orthographic camera, so it is interpolated with the same
-//! [`Planes`] as the attributes and compared at the pixel centre. Each band keeps its own depth
+//! `Planes` as the attributes and compared at the pixel centre. Each band keeps its own depth
 //! buffer and draws its regions in region order (the first of two equal depths wins), so the
 //! image is the same on any number of threads.
 

@@ -1,7 +1,7 @@
 //! From shaded meshes to pixels.
 //!
 //! Every mode draws opaque colours into a colour pixmap without anti-aliasing (flat as one
-//! tiny-skia path per triangle, the others by the per-pixel pass of [`per_pixel`]), so neighbouring
+//! tiny-skia path per triangle, the others by the per-pixel pass of `per_pixel`), so neighbouring
 //! triangles can neither leave a crack nor blend twice along their shared edge. The silhouette is
 //! anti-aliased once, at the end, by compositing that pixmap over the background through a
 //! coverage mask of the outline ([`silhouette_mask`], [`disc_mask`]), drawn by tiny-skia.

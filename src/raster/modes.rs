@@ -1,5 +1,5 @@
 //! What each mesh-based mode computes per region and per pixel, apart from which pixels a region
-//! covers ([`per_pixel`](super::per_pixel)) and how the work is split ([`draw`](super::draw)).
+//! covers (`per_pixel`) and how the work is split ([`draw`](super::draw)).
 
 use std::ops::Range;
 
