@@ -261,7 +261,7 @@ impl Drawing {
             pixmap.fill(tiny_skia::Color::from_rgba8(r, g, b, 255));
         }
         for item in &self.items {
-            render::render_item(&mut pixmap, item);
+            render::render_item(&mut pixmap, item)?;
         }
         Ok(pixmap)
     }

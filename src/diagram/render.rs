@@ -7,6 +7,7 @@ use tiny_skia::{
 };
 
 use super::{Item, Rgba, Shape};
+use crate::Error;
 
 /// A tiny-skia path of an arc, as cubic Béziers of at most 90° each (radial error below
 /// 0.03 % of the radius).
@@ -62,18 +63,17 @@ fn paint(colour: Rgba) -> Paint<'static> {
     paint
 }
 
-/// Fills and strokes one item into `pixmap`.
-pub fn render_item(pixmap: &mut Pixmap, item: &Item) {
-    render_masked(pixmap, item, None);
+/// Fills and strokes one item into `pixmap`; a clip whose mask cannot be allocated is
+/// [`Error::OutOfMemory`], never a figure drawn without the clipped items.
+pub fn render_item(pixmap: &mut Pixmap, item: &Item) -> Result<(), Error> {
+    render_masked(pixmap, item, None)
 }
 
 /// [`render_item`] drawn only where `mask` (a clip) covers.
-fn render_masked(pixmap: &mut Pixmap, item: &Item, mask: Option<&Mask>) {
+fn render_masked(pixmap: &mut Pixmap, item: &Item, mask: Option<&Mask>) -> Result<(), Error> {
     let identity = Transform::identity();
     if let Shape::Clip { clip, items } = &item.shape {
-        let Some(mut inner) = Mask::new(pixmap.width(), pixmap.height()) else {
-            return;
-        };
+        let mut inner = crate::raster::try_mask(pixmap.width(), pixmap.height(), "clip mask")?;
         inner.fill_path(clip, FillRule::Winding, true, identity);
         if let Some(outer) = mask {
             // Nested clips: only where both cover (the mask's coverage times the outer's).
@@ -83,9 +83,9 @@ fn render_masked(pixmap: &mut Pixmap, item: &Item, mask: Option<&Mask>) {
             }
         }
         for item in items {
-            render_masked(pixmap, item, Some(&inner));
+            render_masked(pixmap, item, Some(&inner))?;
         }
-        return;
+        return Ok(());
     }
     if let Shape::Image {
         pixmap: image,
@@ -95,10 +95,10 @@ fn render_masked(pixmap: &mut Pixmap, item: &Item, mask: Option<&Mask>) {
         let paint = tiny_skia::PixmapPaint::default();
         let (x, y) = (origin.x.round() as i32, origin.y.round() as i32);
         pixmap.draw_pixmap(x, y, image.as_ref(), &paint, identity, mask);
-        return;
+        return Ok(());
     }
     let Some(path) = shape_path(&item.shape) else {
-        return;
+        return Ok(());
     };
     if let Some(fill) = item.fill {
         pixmap.fill_path(&path, &paint(fill), FillRule::Winding, identity, mask);
@@ -119,6 +119,7 @@ fn render_masked(pixmap: &mut Pixmap, item: &Item, mask: Option<&Mask>) {
         };
         pixmap.stroke_path(&path, &paint(s.colour), &stroke, identity, mask);
     }
+    Ok(())
 }
 
 #[cfg(test)]

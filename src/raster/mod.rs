@@ -65,6 +65,21 @@ pub fn try_pixmap(width: u32, height: u32, what: &'static str) -> Result<Pixmap,
     Pixmap::from_vec(data, size).ok_or_else(out_of_memory)
 }
 
+/// A new, empty `width`×`height` coverage mask, or [`Error::OutOfMemory`] naming `what` (`mask`,
+/// `clip mask`): as [`try_pixmap`], one byte per pixel reserved fallibly (`Mask::new` aborts the
+/// process on a failed allocation).
+pub fn try_mask(width: u32, height: u32, what: &'static str) -> Result<Mask, Error> {
+    let out_of_memory = || Error::out_of_memory(what, width, height);
+    let size = tiny_skia::IntSize::from_wh(width, height).ok_or_else(out_of_memory)?;
+    let bytes = (width as usize)
+        .checked_mul(height as usize)
+        .ok_or_else(out_of_memory)?;
+    let mut data = Vec::new();
+    data.try_reserve_exact(bytes).map_err(|_| out_of_memory())?;
+    data.resize(bytes, 0);
+    Mask::from_vec(data, size).ok_or_else(out_of_memory)
+}
+
 /// One screen triangle the per-pixel pass fills: a mesh triangle, or half a skirt beyond a
 /// silhouette edge.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -282,18 +297,7 @@ pub fn disc_mask(camera: Camera) -> Result<Mask, Error> {
 }
 
 fn mask_of(camera: Camera, builder: PathBuilder) -> Result<Mask, Error> {
-    let (width, height) = (camera.size, camera.size);
-    let out_of_memory = || Error::OutOfMemory {
-        what: "mask",
-        width,
-        height,
-    };
-    let size = tiny_skia::IntSize::from_wh(width, height).ok_or_else(out_of_memory)?;
-    let mut data = Vec::new();
-    let bytes = width as usize * height as usize;
-    data.try_reserve_exact(bytes).map_err(|_| out_of_memory())?;
-    data.resize(bytes, 0);
-    let mut mask = Mask::from_vec(data, size).ok_or_else(out_of_memory)?;
+    let mut mask = try_mask(camera.size, camera.size, "mask")?;
     if let Some(path) = builder.finish() {
         mask.fill_path(&path, FillRule::Winding, true, Transform::identity());
     }
@@ -359,6 +363,11 @@ mod tests {
         assert_eq!(
             err.to_string(),
             "not enough memory for a 536870911×1024 panel image"
+        );
+        let err = try_mask(536_870_911, 4096, "clip mask").unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "not enough memory for a 536870911×4096 clip mask image"
         );
     }
 }
