@@ -144,7 +144,8 @@ pub(crate) fn shade(
 ) -> Result<(), Error> {
     let camera = scene.camera();
     let float = |out: &std::cell::RefCell<Vec<glam::Vec3>>, program: &dyn FloatPass| {
-        *out.borrow_mut() = program.run(camera, &raster::regions(camera, mesh));
+        *out.borrow_mut() = program.run(camera, &raster::regions(camera, mesh))?;
+        Ok::<(), Error>(())
     };
     match (scene.shading, target) {
         (ShadingMode::Flat, _) => {
@@ -152,7 +153,7 @@ pub(crate) fn shade(
             match target {
                 Target::Map => raster::draw_flat(pixmap, camera, mesh, &colours, shader),
                 Target::Oblique(view) => view.draw_flat(pixmap, scene, mesh, &colours, shader),
-                Target::MapFloat(out) => float(out, &raster::FlatProgram::new(&colours, shader)),
+                Target::MapFloat(out) => float(out, &raster::FlatProgram::new(&colours, shader))?,
             }
         }
         (ShadingMode::Gouraud, _) => {
@@ -165,7 +166,7 @@ pub(crate) fn shade(
                         vertex_colours: &colours,
                         shader,
                     };
-                    float(out, &program)
+                    float(out, &program)?
                 }
             }
         }
@@ -182,7 +183,7 @@ pub(crate) fn shade(
                 vertex_normals,
                 shader,
             };
-            float(out, &program)
+            float(out, &program)?
         }
         (ShadingMode::Analytic, Target::MapFloat(_)) => {
             return Err(Error::invalid(
@@ -224,11 +225,11 @@ pub fn draw_mesh(
 
 /// A pixel program's float pass, object-safe so [`shade`] can hand any program over.
 trait FloatPass {
-    fn run(&self, camera: Camera, regions: &[raster::Region]) -> Vec<glam::Vec3>;
+    fn run(&self, camera: Camera, regions: &[raster::Region]) -> Result<Vec<glam::Vec3>, Error>;
 }
 
 impl<P: raster::PixelProgram> FloatPass for P {
-    fn run(&self, camera: Camera, regions: &[raster::Region]) -> Vec<glam::Vec3> {
+    fn run(&self, camera: Camera, regions: &[raster::Region]) -> Result<Vec<glam::Vec3>, Error> {
         raster::shade_float(camera, regions, self)
     }
 }

@@ -189,10 +189,19 @@ pub fn draw<P: PixelProgram>(pixmap: &mut Pixmap, regions: &[Region], program: &
 }
 
 /// The colours a [`PixelProgram`] gives before clamping and quantisation, one per pixel, row-major
-/// (NaN where no region covers the pixel): for measuring errors in float.
-pub fn shade_float<P: PixelProgram>(camera: Camera, regions: &[Region], program: &P) -> Vec<Vec3> {
+/// (NaN where no region covers the pixel): for measuring errors in float. A buffer that cannot be
+/// allocated is [`Error::OutOfMemory`] (a "measurement image", 12 bytes per pixel).
+pub fn shade_float<P: PixelProgram>(
+    camera: Camera,
+    regions: &[Region],
+    program: &P,
+) -> Result<Vec<Vec3>, Error> {
     let size = camera.size;
-    let mut out = vec![Vec3::NAN; (size * size) as usize];
+    let pixels = size as usize * size as usize;
+    let mut out = Vec::new();
+    out.try_reserve_exact(pixels)
+        .map_err(|_| Error::out_of_memory("measurement", size, size))?;
+    out.resize(pixels, Vec3::NAN);
     for region in regions {
         if let Some(setup) = program.setup(region) {
             covered_pixels(region.corners, size, 0..size, |i, j| {
@@ -200,7 +209,7 @@ pub fn shade_float<P: PixelProgram>(camera: Camera, regions: &[Region], program:
             });
         }
     }
-    out
+    Ok(out)
 }
 
 /// Flat shading: one colour per triangle (unclamped, as [`Shader::shade`] gives it), the
