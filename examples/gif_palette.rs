@@ -1,4 +1,4 @@
-//! What the GIF's 256 colours cost: for NeuQuant speeds 1, 3 and 10, the time to encode a
+//! What the GIF's 256 colours cost: for NeuQuant speeds 1, 3, 10 and 30, the time to encode a
 //! 36-frame 512 px orbit of the sphere (frames rendered first, in parallel, timed apart) and the
 //! error of the decoded frames against the lossless frames (RMSE and maximum, 8-bit levels).
 //! Run with `cargo run --release --example gif_palette`; prints a table, writes nothing.
@@ -38,7 +38,7 @@ fn main() -> Result<(), Error> {
         start.elapsed().as_secs_f64() * 1e3,
         apng.len() / 1024
     );
-    for speed in [1, 3, 10] {
+    for speed in [1, 3, 10, 30] {
         let start = Instant::now();
         let bytes = output::encode_gif_with(&frames, 8, speed)?;
         let ms = start.elapsed().as_secs_f64() * 1e3;

@@ -235,19 +235,37 @@ fn frame_size(frames: &[Pixmap], fps: u16) -> Result<(u32, u32), Error> {
     Ok(size)
 }
 
-/// The GIF encoder's NeuQuant speed (1 best … 30 fastest), the `gif` crate's own default.
-/// Measured by `examples/gif_palette.rs` (36 frames of 552×612 px, release, 2 shared cores
-/// under load): speed 1 takes 19.8 s for RMSE 0.59, speed 3 7.1 s for 0.77, speed 10 2.7 s for
-/// 0.89 levels; the error is hard to see at any of them, the time is not.
+/// The GIF encoder's NeuQuant sampling factor (1 best … 30 fastest), the `gif` crate's own
+/// default: NeuQuant learns from every `GIF_SPEED`-th pixel of its sample.
 pub const GIF_SPEED: i32 = 10;
+
+/// At most this many pixels (taken evenly from every frame) train the animation's one palette.
+pub const GIF_SAMPLE: usize = 1 << 20;
+
+/// A pixel as a palette key: `0x00RRGGBB` when it has any alpha (GIF has no partial
+/// transparency: straight colour, opaque), [`TRANSPARENT`] when it has none.
+fn gif_key(p: tiny_skia::PremultipliedColorU8) -> u32 {
+    if p.alpha() == 0 {
+        return TRANSPARENT;
+    }
+    let c = p.demultiply();
+    u32::from(c.red()) << 16 | u32::from(c.green()) << 8 | u32::from(c.blue())
+}
+
+/// The key of a fully transparent pixel (no RGB colour has it).
+const TRANSPARENT: u32 = u32::MAX;
 
 /// Encodes frames as a looping animated GIF at `fps` frames per second.
 ///
-/// Each frame gets its own 256-colour palette, chosen by NeuQuant from that frame's own pixels,
-/// so a smooth highlight keeps its gradations. Frames are quantised in parallel (the `gif`
-/// crate's `Frame::from_rgba_speed`, what `image`'s GIF encoder calls one frame at a time) and
-/// written in order. GIF counts delays in hundredths of a second: 8 fps is 13 cs a frame.
-/// Fully transparent pixels stay transparent; GIF has no partial transparency.
+/// The animation gets one 256-colour palette from its frames' own colours (the frames show one
+/// object in one material, so they share their colours): every distinct colour of every frame is
+/// listed; if there are at most 256 (255 with transparency) the palette is exactly those and the
+/// GIF is lossless, else NeuQuant learns the palette from an even sample of at most
+/// [`GIF_SAMPLE`] pixels of all frames, and each distinct colour is mapped once to its nearest
+/// palette entry (shading has far fewer distinct colours than pixels). Frames are mapped and
+/// LZW-compressed in parallel and written in order; every step is a pure function of the
+/// pixels, so the bytes do not depend on the thread count. GIF counts delays in hundredths of a
+/// second: 8 fps is 13 cs a frame. Fully transparent pixels stay transparent.
 pub fn encode_gif(frames: &[Pixmap], fps: u16) -> Result<Vec<u8>, Error> {
     encode_gif_with(frames, fps, GIF_SPEED)
 }
@@ -265,22 +283,95 @@ pub fn encode_gif_with(frames: &[Pixmap], fps: u16, speed: i32) -> Result<Vec<u8
         }
     };
     let delay = ((100.0 / f64::from(fps)).round() as u16).max(1);
-    let quantised: Vec<gif::Frame<'static>> = frames
+    let keys: Vec<Vec<u32>> = frames
         .par_iter()
-        .map(|frame| {
-            let mut rgba = straight_rgba(frame);
-            let mut frame = gif::Frame::from_rgba_speed(w, h, &mut rgba, speed.clamp(1, 30));
+        .map(|f| f.pixels().iter().map(|&p| gif_key(p)).collect())
+        .collect();
+    // Every distinct colour, sorted: a run of one colour (background, a flat face) is listed once.
+    let mut distinct: Vec<u32> = keys
+        .par_iter()
+        .map(|k| {
+            let mut set = rustc_hash::FxHashSet::default();
+            let mut last = None;
+            for &key in k {
+                if last != Some(key) {
+                    set.insert(key);
+                    last = Some(key);
+                }
+            }
+            set.into_iter().collect::<Vec<u32>>()
+        })
+        .flatten()
+        .collect();
+    distinct.par_sort_unstable();
+    distinct.dedup();
+    let transparent = distinct.last() == Some(&TRANSPARENT);
+    if transparent {
+        distinct.pop();
+    }
+    let rgb = |key: u32| [(key >> 16) as u8, (key >> 8) as u8, key as u8];
+    let colours = 256 - usize::from(transparent);
+    let (mut palette, index): (Vec<u8>, Vec<u8>) = if distinct.len() <= colours {
+        (
+            distinct.iter().flat_map(|&k| rgb(k)).collect(),
+            (0..distinct.len()).map(|i| i as u8).collect(),
+        )
+    } else {
+        let total: usize = keys.iter().map(Vec::len).sum();
+        let stride = total.div_ceil(GIF_SAMPLE).max(1);
+        let sample: Vec<u8> = keys
+            .iter()
+            .flat_map(|k| k.iter().step_by(stride))
+            .filter(|&&k| k != TRANSPARENT)
+            .flat_map(|&k| {
+                let [r, g, b] = rgb(k);
+                [r, g, b, 255]
+            })
+            .collect();
+        let nq = color_quant::NeuQuant::new(speed.clamp(1, 30), colours, &sample);
+        let index = distinct
+            .par_iter()
+            .map(|&k| {
+                let [r, g, b] = rgb(k);
+                nq.index_of(&[r, g, b, 255]) as u8
+            })
+            .collect();
+        (nq.color_map_rgb(), index)
+    };
+    let transparent_index = transparent.then(|| {
+        palette.extend_from_slice(&[0, 0, 0]);
+        (palette.len() / 3 - 1) as u8
+    });
+    let index_of = |key: u32| match distinct.binary_search(&key) {
+        Ok(i) => index[i],
+        Err(_) => transparent_index.unwrap_or(0),
+    };
+    let encoded: Vec<gif::Frame<'static>> = keys
+        .par_iter()
+        .map(|k| {
+            let mut last = (TRANSPARENT, index_of(TRANSPARENT));
+            let pixels: Vec<u8> = k
+                .iter()
+                .map(|&key| {
+                    if key != last.0 {
+                        last = (key, index_of(key));
+                    }
+                    last.1
+                })
+                .collect();
+            let mut frame = gif::Frame::from_indexed_pixels(w, h, pixels, transparent_index);
             frame.delay = delay;
+            frame.make_lzw_pre_encoded();
             frame
         })
         .collect();
     let error = |e: gif::EncodingError| Error::Encode(format!("GIF: {e}"));
     let mut bytes = Vec::new();
     {
-        let mut encoder = gif::Encoder::new(&mut bytes, w, h, &[]).map_err(error)?;
+        let mut encoder = gif::Encoder::new(&mut bytes, w, h, &palette).map_err(error)?;
         encoder.set_repeat(gif::Repeat::Infinite).map_err(error)?;
-        for frame in &quantised {
-            encoder.write_frame(frame).map_err(error)?;
+        for frame in &encoded {
+            encoder.write_lzw_pre_encoded_frame(frame).map_err(error)?;
         }
     }
     Ok(bytes)

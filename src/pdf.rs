@@ -4,8 +4,10 @@
 //! The page is `width ÷ dpi` by `height ÷ dpi` inches (in points, 72 to the inch), so
 //! `\includegraphics{figure.pdf}` lands at the size `--dpi`/`--width-cm` asked for; the drawing's
 //! pixel coordinates are scaled by 72 ÷ dpi. Shapes stay shapes: a flat panel's triangles are
-//! one filled (and seam-stroked) path each, overlays are strokes and fills, captions are the same
-//! glyph outlines the PNG fills (so they sit exactly where the PNG has them, and need no font).
+//! one filled (and seam-stroked) path each, overlays are strokes and fills. Captions and labels are
+//! real text, selectable and searchable: the bundled DejaVu Sans embedded (subset by krilla, with
+//! a ToUnicode map), each glyph at the pen position the PNG's outline has it
+//! ([`crate::figure::text::Line::glyphs`]: same advances and kerning, no reshaping).
 //! Per-pixel panels are images of their pixels, deflate-compressed (lossless).
 //!
 //! The same drawing always writes the same bytes: krilla writes no date or random id unless
@@ -19,6 +21,7 @@ use krilla::num::NormalizedF32;
 use krilla::page::PageSettings;
 use krilla::paint::{Fill, FillRule, LineCap, LineJoin, Stroke, StrokeDash};
 use krilla::surface::Surface;
+use krilla::text::{Font, GlyphId, KrillaGlyph};
 use tiny_skia::PathSegment;
 
 use crate::Error;
@@ -60,8 +63,10 @@ pub fn drawing(drawing: &Drawing) -> Result<Vec<u8>, Error> {
                 surface.draw_path(&path);
             }
         }
+        let font = Font::new(crate::figure::text::font_data().into(), 0)
+            .ok_or_else(|| fail("the bundled font does not load"))?;
         for item in &drawing.items {
-            draw(&mut surface, item);
+            draw(&mut surface, item, &font);
         }
         surface.pop();
         surface.finish();
@@ -96,13 +101,13 @@ fn path(path: &tiny_skia::Path) -> Option<krilla::geom::Path> {
 }
 
 /// Draws one item: fill and stroke in one path operation, a clip around its items, an image.
-fn draw(surface: &mut Surface, item: &Item) {
+fn draw(surface: &mut Surface, item: &Item, font: &Font) {
     match &item.shape {
         Shape::Clip { clip, items } => {
             let Some(clip) = path(clip) else { return };
             surface.push_clip_path(&clip, &FillRule::NonZero);
             for item in items {
-                draw(surface, item);
+                draw(surface, item, font);
             }
             surface.pop();
         }
@@ -118,6 +123,45 @@ fn draw(surface: &mut Surface, item: &Item) {
             };
             surface.push_transform(&Transform::from_translate(origin.x, origin.y));
             surface.draw_image(image, size);
+            surface.pop();
+        }
+        Shape::Text { line, .. } => {
+            let glyphs: Vec<KrillaGlyph> = line
+                .glyphs()
+                .into_iter()
+                .map(|g| {
+                    KrillaGlyph::new(
+                        GlyphId::new(u32::from(g.id)),
+                        g.advance,
+                        0.0,
+                        0.0,
+                        0.0,
+                        g.range,
+                        None,
+                    )
+                })
+                .collect();
+            surface.set_fill(item.fill.map(fill));
+            surface.set_stroke(None);
+            let (x, y) = line.pen;
+            let (sin, cos) = line.rotation.to_radians().sin_cos();
+            // Turned about the pen: translate(pen) · rotate · translate(−pen).
+            surface.push_transform(&Transform::from_row(
+                cos,
+                sin,
+                -sin,
+                cos,
+                x - cos * x + sin * y,
+                y - sin * x - cos * y,
+            ));
+            surface.draw_glyphs(
+                krilla::geom::Point::from_xy(x, y),
+                &glyphs,
+                font.clone(),
+                &line.text,
+                line.size,
+                false,
+            );
             surface.pop();
         }
         shape => {

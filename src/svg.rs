@@ -158,9 +158,9 @@ fn element(out: &mut String, item: &Item, clips: &mut usize) -> Result<(), Error
             num(centre.y),
             num(*radius)
         ),
-        Shape::Text { text, outline } => format!(
+        Shape::Text { line, outline } => format!(
             "<path aria-label=\"{}\" d=\"{}\"{style}/>",
-            escape(text),
+            escape(&line.text),
             path_data(outline)
         ),
         Shape::Path(path) => format!("<path d=\"{}\"{style}/>", path_data(path)),

@@ -39,8 +39,8 @@ pub struct TradeoffArgs {
     /// analytic specular term > 0.1; empty if none), rmse_float (levels, before rounding).
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
-    /// Write a log–log chart of error against time per frame (PNG).
-    #[arg(long, value_name = "FILE.png")]
+    /// Write a log–log chart of error against time per frame (.png, .svg or .pdf).
+    #[arg(long, value_name = "FILE.png|svg|pdf")]
     pub plot: Option<PathBuf>,
     /// Measure nothing: read the rows from a CSV written by `--csv` and print, plot or write
     /// them (to redraw a chart with the times of a quiet run).
@@ -74,10 +74,15 @@ pub fn run(args: &TradeoffArgs, matches: &ArgMatches) -> Result<(), Error> {
     if args.repeats == 0 {
         return Err(Error::invalid("repeats", 0, "must be at least 1"));
     }
-    if let Some(path) = &args.plot {
-        // The chart is drawn as pixels: PNG only, never PNG bytes under another name.
-        output::Format::for_path("plot", path, None, &[output::Format::Png])?;
-    }
+    let plot_format = match &args.plot {
+        Some(path) => Some(output::Format::for_path(
+            "plot",
+            path,
+            None,
+            &output::STILL,
+        )?),
+        None => None,
+    };
     for path in args.csv.iter().chain(&args.plot) {
         output::check_writable(path)?;
     }
@@ -104,11 +109,13 @@ pub fn run(args: &TradeoffArgs, matches: &ArgMatches) -> Result<(), Error> {
             Some(c) => format!("Speed vs accuracy, {size} px {object}, crease {c}°"),
             None => format!("Speed vs accuracy, {size} px {object} (lower left is better)"),
         };
-        let chart = tradeoff::chart::draw(&rows, &title)?;
-        files.add(
-            path,
-            &output::encode_png(&chart, 144.0, output::PngCompression::Best)?,
-        )?;
+        let chart = tradeoff::chart::drawing(&rows, &title);
+        let bytes = match plot_format {
+            Some(output::Format::Svg) => phong_figures::svg::drawing(&chart)?.into_bytes(),
+            Some(output::Format::Pdf) => phong_figures::pdf::drawing(&chart)?,
+            _ => output::encode_png(&chart.to_pixmap()?, chart.dpi, output::PngCompression::Best)?,
+        };
+        files.add(path, &bytes)?;
     }
     files.commit()
 }

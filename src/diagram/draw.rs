@@ -5,7 +5,7 @@ use glam::Vec2;
 use tiny_skia::Rect;
 
 use super::{ArrowRecord, Drawing, LabelRecord, Rgba, Shape, Stroke};
-use crate::figure::text::{Anchor, measure, text_path};
+use crate::figure::text::{self, Anchor, measure};
 
 /// Dark grey for surfaces, arcs and captions.
 pub const INK: Rgba = [40, 40, 40, 255];
@@ -122,7 +122,7 @@ impl Clearance {
 
     /// Places `text` at `size` px near `near`: its ink box at [`Clearance::spot`], or, if nowhere
     /// is clear, at the first position tried; records the outline's bounds as a box to keep clear
-    /// of and returns the outline. (Tests check the result where it matters.)
+    /// of and returns the line and its outline. (Tests check the result where it matters.)
     pub fn place_label(
         &mut self,
         text: &str,
@@ -130,7 +130,7 @@ impl Clearance {
         near: Vec2,
         towards: Vec2,
         gap: f32,
-    ) -> tiny_skia::Path {
+    ) -> (text::Line, tiny_skia::Path) {
         let ink = measure(text, size).ink.expect("label is not blank");
         let half = Vec2::new(0.5 * ink.width(), 0.5 * ink.height());
         let towards = towards.normalize_or(Vec2::NEG_Y);
@@ -140,10 +140,10 @@ impl Clearance {
         });
         // Place the outline so its ink fills `rect`: the pen origin is offset by the ink box.
         let (x, y) = (rect.left() - ink.left(), rect.top() - ink.top());
-        let outline =
-            text_path(text, size, x, y, Anchor::BaselineLeft).expect("label is not blank");
+        let line = text::line(text, size, x, y, Anchor::BaselineLeft);
+        let outline = line.outline().expect("label is not blank");
         self.boxes.push(outline.bounds());
-        outline
+        (line, outline)
     }
 
     /// Whether `rect`, grown by `gap` (plus a pixel for the baseline's rounding), is inside the
@@ -275,12 +275,10 @@ impl<'a> Canvas<'a> {
     /// Text with its layout box's `anchor` at `at`, not avoiding anything (captions, legends).
     /// Returns the outline's bounds.
     pub fn text(&mut self, text: &str, size: f32, at: Vec2, anchor: Anchor, colour: Rgba) -> Rect {
-        let outline = text_path(text, size, at.x, at.y, anchor).expect("text is not blank");
+        let line = text::line(text, size, at.x, at.y, anchor);
+        let outline = line.outline().expect("text is not blank");
         let bounds = outline.bounds();
-        let shape = Shape::Text {
-            text: text.into(),
-            outline,
-        };
+        let shape = Shape::Text { line, outline };
         self.drawing.push(shape, Some(colour), None);
         self.clear.boxes.push(bounds);
         bounds
@@ -299,7 +297,7 @@ impl<'a> Canvas<'a> {
     /// keeps 0.18·size pixels clear of every arrow, line and label so far and stays in the panel
     /// ([`Clearance::place_label`]).
     pub fn label(&mut self, text: &str, size: f32, near: Vec2, towards: Vec2, colour: Rgba) {
-        let outline = self
+        let (line, outline) = self
             .clear
             .place_label(text, size, near, towards, 0.18 * size);
         let bounds = outline.bounds();
@@ -307,10 +305,7 @@ impl<'a> Canvas<'a> {
             text: text.into(),
             bounds,
         });
-        let shape = Shape::Text {
-            text: text.into(),
-            outline,
-        };
+        let shape = Shape::Text { line, outline };
         self.drawing.push(shape, Some(colour), None);
     }
 }

@@ -61,11 +61,12 @@ pub enum Shape {
         /// The radius.
         radius: f32,
     },
-    /// Text as glyph outlines (from [`crate::figure::text::text_path`]), with the string kept
-    /// for the SVG's `aria-label`.
+    /// A line of text: its glyph outlines (what the PNG fills and the SVG writes, with the
+    /// string as `aria-label`) and the line itself (what the PDF writes as text in the embedded
+    /// font, at the same places).
     Text {
-        /// What the outlines spell.
-        text: String,
+        /// The string, size and pen position.
+        line: crate::figure::text::Line,
         /// The outlines, in pixels.
         outline: Path,
     },

@@ -173,23 +173,101 @@ impl OutlineBuilder for Outline {
     }
 }
 
+/// A line of text set in the bundled font: the string, its em size and where its pen starts (the
+/// start of the baseline), in pixels. The PNG fills its [`Line::outline`]; the PDF writes its
+/// [`Line::glyphs`] as text in the embedded font at the same places, so both set the same line.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Line {
+    /// What the line says.
+    pub text: String,
+    /// The em size in pixels.
+    pub size: f32,
+    /// The start of the baseline, pixels (y down).
+    pub pen: (f32, f32),
+    /// The baseline's angle, degrees clockwise on screen about the pen (0: left to right; −90:
+    /// a vertical axis's label, read from bottom to top).
+    pub rotation: f32,
+}
+
+/// One glyph of a [`Line`]: its id in the bundled font, how far the next glyph's pen is (in
+/// ems: advance plus kerning) and the bytes of the line's text it stands for.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Glyph {
+    /// The glyph id in [`font_data`].
+    pub id: u16,
+    /// The pen's advance to the next glyph, in ems.
+    pub advance: f32,
+    /// Which bytes of the text the glyph shows.
+    pub range: std::ops::Range<usize>,
+}
+
+/// The bundled font file's bytes (what the PDF embeds).
+pub fn font_data() -> &'static [u8] {
+    FONT_DATA
+}
+
+/// `text` at `size_px` pixels per em, with the layout box's `anchor` point at `(x, y)`.
+pub fn line(text: &str, size_px: f32, x: f32, y: f32, anchor: Anchor) -> Line {
+    let face = &*FACE;
+    let scale = size_px / f32::from(face.units_per_em());
+    let (_, advance) = layout(face, text);
+    Line {
+        text: text.to_string(),
+        size: size_px,
+        pen: origin(&box_metrics(face, advance, scale), x, y, anchor),
+        rotation: 0.0,
+    }
+}
+
+impl Line {
+    /// The glyph outlines, in pixels; `None` if nothing would be drawn (empty or all-space
+    /// text).
+    pub fn outline(&self) -> Option<Path> {
+        let face = &*FACE;
+        let scale = self.size / f32::from(face.units_per_em());
+        let (glyphs, _) = layout(face, &self.text);
+        let mut out = Outline(PathBuilder::new(), 0.0);
+        for (gid, pen) in glyphs {
+            out.1 = pen;
+            face.outline_glyph(gid, &mut out);
+        }
+        // Font units (y up) to pixels (y down), origin on the baseline.
+        let (ox, oy) = self.pen;
+        let turn = Transform::from_rotate_at(self.rotation, ox, oy);
+        out.0
+            .finish()?
+            .transform(Transform::from_row(scale, 0.0, 0.0, -scale, ox, oy).post_concat(turn))
+    }
+
+    /// The glyphs, placed as [`Line::outline`] places them (advances and `kern` pairs).
+    pub fn glyphs(&self) -> Vec<Glyph> {
+        let face = &*FACE;
+        let em = f32::from(face.units_per_em());
+        let (glyphs, advance) = layout(face, &self.text);
+        let ranges = self
+            .text
+            .char_indices()
+            .filter(|(_, c)| !c.is_control())
+            .map(|(i, c)| i..i + c.len_utf8());
+        let next_pens = glyphs.iter().skip(1).map(|g| g.1).chain([advance]);
+        glyphs
+            .iter()
+            .zip(next_pens)
+            .zip(ranges)
+            .map(|((&(gid, pen), next), range)| Glyph {
+                id: gid.0,
+                advance: (next - pen) / em,
+                range,
+            })
+            .collect()
+    }
+}
+
 /// Outlines of `text` at `size_px` pixels per em, with the layout box's
 /// `anchor` point at `(x, y)`. Returns `None` if nothing would be drawn
 /// (empty or all-space text).
 pub fn text_path(text: &str, size_px: f32, x: f32, y: f32, anchor: Anchor) -> Option<Path> {
-    let face = &*FACE;
-    let scale = size_px / f32::from(face.units_per_em());
-    let (glyphs, advance) = layout(face, text);
-    let (ox, oy) = origin(&box_metrics(face, advance, scale), x, y, anchor);
-    let mut out = Outline(PathBuilder::new(), 0.0);
-    for (gid, pen) in glyphs {
-        out.1 = pen;
-        face.outline_glyph(gid, &mut out);
-    }
-    // Font units (y up) to pixels (y down), origin on the baseline.
-    out.0
-        .finish()?
-        .transform(Transform::from_row(scale, 0.0, 0.0, -scale, ox, oy))
+    line(text, size_px, x, y, anchor).outline()
 }
 
 /// Fills `text` in `colour` (anti-aliased, non-zero winding) into `pixmap`;

@@ -3,8 +3,8 @@
 //! The same [`Drawing`] the diagrams use, built from a [`Figure`] and its [`Grid`], so the vector
 //! files are laid out exactly as the PNG ([`Figure::compose`]): each panel at
 //! [`Grid::panel_origin`], clipped to the rows the PNG crops it to ([`Figure::panel_rows`]);
-//! captions, title and signs where `Figure::labels` puts them, as glyph outlines of the same
-//! size.
+//! captions, title and signs where `Figure::labels` puts them, as lines of text of the same size
+//! (outlines in the SVG, text in the embedded font in the PDF).
 //!
 //! What a panel becomes:
 //! - **flat shading, seen from above**: one filled polygon per triangle, in the colour the PNG
@@ -271,7 +271,7 @@ pub fn figure(figure: &Figure) -> Result<Drawing, Error> {
     })
 }
 
-/// The captions, title and signs as outlines ([`Figure::labels`]: the sizes and places
+/// The captions, title and signs as text ([`Figure::labels`]: the sizes and places
 /// [`Figure::compose`] uses).
 fn labels(figure: &Figure, grid: &Grid, background: Background) -> Vec<Item> {
     let ink = text_colour(background).to_color_u8();
@@ -281,12 +281,10 @@ fn labels(figure: &Figure, grid: &Grid, background: Background) -> Vec<Item> {
         .into_iter()
         .filter_map(|label| {
             let (x, y) = label.centre;
-            let outline = text::text_path(label.text, label.size, x, y, Anchor::Centre)?;
+            let line = text::line(label.text, label.size, x, y, Anchor::Centre);
+            let outline = line.outline()?;
             Some(Item {
-                shape: Shape::Text {
-                    text: label.text.to_string(),
-                    outline,
-                },
+                shape: Shape::Text { line, outline },
                 fill: Some(ink),
                 stroke: None,
             })

@@ -1,7 +1,7 @@
 //! The trade-off chart: error against time per frame, log–log, one line per mode, each point
 //! labelled with its mesh's vertex count.
 
-use tiny_skia::{Color, FillRule, LineCap, Paint, PathBuilder, Pixmap, Rect, Stroke, Transform};
+use tiny_skia::{Color, PathBuilder, Pixmap, Rect};
 
 use super::Measurement;
 use crate::Error;
@@ -9,12 +9,16 @@ use crate::ShadingMode;
 use glam::Vec2;
 
 use crate::diagram::draw::{Clearance, grow};
-use crate::figure::text::{Anchor, draw_text, text_path};
+use crate::diagram::{Drawing, Item, Rgba, Shape, Stroke as DiagramStroke};
+use crate::figure::text::{self, Anchor};
+use crate::scene::Background;
 
 /// Chart size in pixels: a 16:10 slide panel.
 pub const WIDTH: u32 = 1000;
 /// Chart height in pixels.
 pub const HEIGHT: u32 = 625;
+/// The chart's resolution (PNG pHYs, SVG and PDF page size): 1000 px is 17.6 cm wide.
+pub const DPI: f32 = 144.0;
 
 const LEFT: f32 = 120.0;
 const RIGHT: f32 = 40.0;
@@ -110,74 +114,91 @@ fn tick_label(v: f64) -> String {
     }
 }
 
-fn paint(colour: Color) -> Paint<'static> {
-    let mut paint = Paint::default();
-    paint.set_color(colour);
-    paint.anti_alias = true;
-    paint
+/// The chart being drawn: shapes in drawing order, as the diagrams build theirs.
+struct Chart(Vec<Item>);
+
+fn rgba(colour: Color) -> Rgba {
+    let c = colour.to_color_u8();
+    [c.red(), c.green(), c.blue(), c.alpha()]
 }
 
-fn line(pixmap: &mut Pixmap, points: &[(f32, f32)], colour: Color, width: f32) {
-    let mut builder = PathBuilder::new();
-    for (k, &(x, y)) in points.iter().enumerate() {
-        if k == 0 {
-            builder.move_to(x, y)
-        } else {
-            builder.line_to(x, y)
+impl Chart {
+    fn line(&mut self, points: &[(f32, f32)], colour: Color, width: f32) {
+        let mut builder = PathBuilder::new();
+        for (k, &(x, y)) in points.iter().enumerate() {
+            if k == 0 {
+                builder.move_to(x, y)
+            } else {
+                builder.line_to(x, y)
+            }
+        }
+        if let Some(path) = builder.finish() {
+            self.0.push(Item {
+                shape: Shape::Path(path),
+                fill: None,
+                stroke: Some(DiagramStroke {
+                    colour: rgba(colour),
+                    width,
+                    dash: None,
+                }),
+            });
         }
     }
-    if let Some(path) = builder.finish() {
-        let stroke = Stroke {
-            width,
-            line_cap: LineCap::Round,
-            ..Stroke::default()
-        };
-        pixmap.stroke_path(&path, &paint(colour), &stroke, Transform::identity(), None);
-    }
-}
 
-fn marker(pixmap: &mut Pixmap, (x, y): (f32, f32), kind: Marker, colour: Color) {
-    let r = 8.0;
-    let mut b = PathBuilder::new();
-    match kind {
-        Marker::Square => b.push_rect(
-            Rect::from_xywh(x - r * 0.85, y - r * 0.85, 1.7 * r, 1.7 * r)
-                .expect("a positive square"),
-        ),
-        Marker::Circle => b.push_circle(x, y, r),
-        Marker::Triangle => {
-            b.move_to(x, y - 1.15 * r);
-            b.line_to(x + r, y + 0.65 * r);
-            b.line_to(x - r, y + 0.65 * r);
-            b.close();
+    fn marker(&mut self, (x, y): (f32, f32), kind: Marker, colour: Color) {
+        let r = 8.0;
+        let mut b = PathBuilder::new();
+        match kind {
+            Marker::Square => b.push_rect(
+                Rect::from_xywh(x - r * 0.85, y - r * 0.85, 1.7 * r, 1.7 * r)
+                    .expect("a positive square"),
+            ),
+            Marker::Circle => b.push_circle(x, y, r),
+            Marker::Triangle => {
+                b.move_to(x, y - 1.15 * r);
+                b.line_to(x + r, y + 0.65 * r);
+                b.line_to(x - r, y + 0.65 * r);
+                b.close();
+            }
+        }
+        if let Some(path) = b.finish() {
+            self.0.push(Item {
+                shape: Shape::Path(path),
+                fill: Some(rgba(colour)),
+                stroke: Some(DiagramStroke {
+                    colour: [255, 255, 255, 255],
+                    width: 1.5,
+                    dash: None,
+                }),
+            });
         }
     }
-    if let Some(path) = b.finish() {
-        pixmap.fill_path(
-            &path,
-            &paint(colour),
-            FillRule::Winding,
-            Transform::identity(),
-            None,
-        );
-        let stroke = Stroke {
-            width: 1.5,
-            ..Stroke::default()
-        };
-        pixmap.stroke_path(
-            &path,
-            &paint(Color::WHITE),
-            &stroke,
-            Transform::identity(),
-            None,
-        );
+
+    fn text(&mut self, line: text::Line, colour: Color) {
+        if let Some(outline) = line.outline() {
+            self.0.push(Item {
+                shape: Shape::Text { line, outline },
+                fill: Some(rgba(colour)),
+                stroke: None,
+            });
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn label(&mut self, text: &str, size: f32, x: f32, y: f32, anchor: Anchor, colour: Color) {
+        self.text(text::line(text, size, x, y, anchor), colour);
     }
 }
 
-/// Draws the chart of `rows` (8-bit RMSE over the interior against the median total time).
+/// Draws the chart of `rows` (8-bit RMSE over the interior against the median total time) as a
+/// PNG's pixels.
 pub fn draw(rows: &[Measurement], title: &str) -> Result<Pixmap, Error> {
-    let mut pixmap = crate::raster::try_pixmap(WIDTH, HEIGHT, "chart")?;
-    pixmap.fill(Color::WHITE);
+    drawing(rows, title).to_pixmap()
+}
+
+/// The chart of `rows` as shapes (lines, markers, text): what the PNG, SVG and PDF writers take.
+pub fn drawing(rows: &[Measurement], title: &str) -> Drawing {
+    let mut chart = Chart(Vec::new());
     let (w, h) = (WIDTH as f32, HEIGHT as f32);
     let x_axis = LogAxis::fit(rows.iter().map(|r| r.times.total), LEFT, w - RIGHT);
     let y_axis = LogAxis::fit(rows.iter().map(|r| r.rmse), h - BOTTOM, TOP);
@@ -187,81 +208,57 @@ pub fn draw(rows: &[Measurement], title: &str) -> Result<Pixmap, Error> {
     );
     for v in ticks(x_axis.lo, x_axis.hi) {
         let x = x_axis.at(v);
-        line(&mut pixmap, &[(x, TOP), (x, h - BOTTOM)], grid, 1.0);
-        line(
-            &mut pixmap,
-            &[(x, h - BOTTOM), (x, h - BOTTOM + 7.0)],
-            ink,
-            1.5,
-        );
-        draw_text(
-            &mut pixmap,
-            &tick_label(v),
-            TICK_TEXT,
-            x,
-            h - BOTTOM + 10.0,
-            Anchor::TopCentre,
-            ink,
-        );
+        chart.line(&[(x, TOP), (x, h - BOTTOM)], grid, 1.0);
+        chart.line(&[(x, h - BOTTOM), (x, h - BOTTOM + 7.0)], ink, 1.5);
+        let y = h - BOTTOM + 10.0;
+        chart.label(&tick_label(v), TICK_TEXT, x, y, Anchor::TopCentre, ink);
     }
     for v in ticks(y_axis.lo, y_axis.hi) {
         let y = y_axis.at(v);
-        line(&mut pixmap, &[(LEFT, y), (w - RIGHT, y)], grid, 1.0);
-        line(&mut pixmap, &[(LEFT - 7.0, y), (LEFT, y)], ink, 1.5);
-        draw_text(
-            &mut pixmap,
-            &tick_label(v),
-            TICK_TEXT,
-            LEFT - 12.0,
-            y,
-            Anchor::CentreRight,
-            ink,
-        );
+        chart.line(&[(LEFT, y), (w - RIGHT, y)], grid, 1.0);
+        chart.line(&[(LEFT - 7.0, y), (LEFT, y)], ink, 1.5);
+        let x = LEFT - 12.0;
+        chart.label(&tick_label(v), TICK_TEXT, x, y, Anchor::CentreRight, ink);
     }
-    line(
-        &mut pixmap,
+    chart.line(
         &[(LEFT, TOP), (LEFT, h - BOTTOM), (w - RIGHT, h - BOTTOM)],
         ink,
         1.5,
     );
     let x_label = "time per frame, ms (median: mesh + normals + shading + PNG)";
-    draw_text(
-        &mut pixmap,
+    let centre = (LEFT + w - RIGHT) / 2.0;
+    chart.label(
         x_label,
         LABEL_TEXT,
-        (LEFT + w - RIGHT) / 2.0,
+        centre,
         h - 22.0,
         Anchor::BaselineCentre,
         ink,
     );
+    // The y axis's label, turned a quarter left, its top 14 px from the left edge.
     let y_label = "RMSE vs analytic, 8-bit levels";
-    if let Some(path) = text_path(y_label, LABEL_TEXT, 0.0, 0.0, Anchor::TopCentre) {
-        let at = Transform::from_rotate(-90.0).post_translate(14.0, (TOP + h - BOTTOM) / 2.0);
-        if let Some(path) = path.transform(at) {
-            pixmap.fill_path(
-                &path,
-                &paint(ink),
-                FillRule::Winding,
-                Transform::identity(),
-                None,
-            );
-        }
-    }
-    draw_text(
-        &mut pixmap,
-        title,
-        28.0,
-        w / 2.0,
-        18.0,
-        Anchor::TopCentre,
+    let upright = text::line(y_label, LABEL_TEXT, 0.0, 0.0, Anchor::TopCentre);
+    let (px, py) = upright.pen;
+    let mid = (TOP + h - BOTTOM) / 2.0;
+    chart.text(
+        text::Line {
+            pen: (14.0 + py, mid - px),
+            rotation: -90.0,
+            ..upright
+        },
         ink,
     );
+    chart.label(title, 28.0, w / 2.0, 18.0, Anchor::TopCentre, ink);
 
     // Legend bottom left, below the flat line, where no point falls.
     let (lx, ly) = (LEFT + 24.0, h - BOTTOM - 150.0);
     let legend =
         Rect::from_xywh(lx - 12.0, ly - 8.0, 250.0, 34.0 * 4.0 + 4.0).expect("a positive box");
-    pixmap.fill_rect(legend, &paint(Color::WHITE), Transform::identity(), None);
+    chart.0.push(Item {
+        shape: Shape::Path(PathBuilder::from_rect(legend)),
+        fill: Some([255, 255, 255, 255]),
+        stroke: None,
+    });
     // Lines and markers first, then the labels, each placed clear of every line, marker, the
     // legend and the labels before it.
     let mut clear = Clearance::new(
@@ -280,12 +277,12 @@ pub fn draw(rows: &[Measurement], title: &str) -> Result<Pixmap, Error> {
             })
             .collect();
         let xy: Vec<(f32, f32)> = points.iter().map(|(_, p)| (p.x, p.y)).collect();
-        line(&mut pixmap, &xy, colour, 3.0);
+        chart.line(&xy, colour, 3.0);
         for pair in points.windows(2) {
             clear.segments.push((pair[0].1, pair[1].1, 1.5));
         }
         for (r, p) in &points {
-            marker(&mut pixmap, (p.x, p.y), kind, colour);
+            chart.marker((p.x, p.y), kind, colour);
             clear.boxes.push(grow(
                 &Rect::from_xywh(p.x - 8.0, p.y - 8.0, 16.0, 16.0).expect("a marker box"),
                 1.0,
@@ -307,10 +304,9 @@ pub fn draw(rows: &[Measurement], title: &str) -> Result<Pixmap, Error> {
         }
         // Legend, bottom left, one row per mode.
         let y = ly + 12.0 + 34.0 * index as f32;
-        line(&mut pixmap, &[(lx, y), (lx + 44.0, y)], colour, 3.0);
-        marker(&mut pixmap, (lx + 22.0, y), kind, colour);
-        draw_text(
-            &mut pixmap,
+        chart.line(&[(lx, y), (lx + 44.0, y)], colour, 3.0);
+        chart.marker((lx + 22.0, y), kind, colour);
+        chart.label(
             mode.name(),
             LABEL_TEXT,
             lx + 56.0,
@@ -320,18 +316,11 @@ pub fn draw(rows: &[Measurement], title: &str) -> Result<Pixmap, Error> {
         );
     }
     for (label, p, towards, colour) in labels {
-        let outline = clear.place_label(&label, POINT_TEXT, p, towards, 3.0);
-        pixmap.fill_path(
-            &outline,
-            &paint(colour),
-            FillRule::Winding,
-            Transform::identity(),
-            None,
-        );
+        let (line, _) = clear.place_label(&label, POINT_TEXT, p, towards, 3.0);
+        chart.text(line, colour);
     }
     let note = "labels: mesh vertices";
-    draw_text(
-        &mut pixmap,
+    chart.label(
         note,
         19.0,
         lx,
@@ -339,5 +328,13 @@ pub fn draw(rows: &[Measurement], title: &str) -> Result<Pixmap, Error> {
         Anchor::CentreLeft,
         ink,
     );
-    Ok(pixmap)
+    Drawing {
+        width: WIDTH,
+        height: HEIGHT,
+        background: Background::Colour(glam::Vec3::ONE),
+        dpi: DPI,
+        items: chart.0,
+        arrows: Vec::new(),
+        labels: Vec::new(),
+    }
 }

@@ -26,7 +26,7 @@ fn arrow<'a>(d: &'a Drawing, name: &str) -> &'a diagram::ArrowRecord {
 
 fn texts(d: &Drawing) -> Vec<String> {
     let text = |s: &Shape| match s {
-        Shape::Text { text, .. } => Some(text.clone()),
+        Shape::Text { line, .. } => Some(line.text.clone()),
         _ => None,
     };
     d.items.iter().filter_map(|i| text(&i.shape)).collect()

@@ -56,9 +56,14 @@ fn figure_commands() -> Vec<(&'static str, Vec<&'static str>)> {
 }
 
 fn run(args: &[&str], out: &Path) {
+    run_with(args, "-o", out);
+}
+
+/// Runs `args` writing to `out` after `flag` (`-o`, or tradeoff's `--plot`).
+fn run_with(args: &[&str], flag: &str, out: &Path) {
     phong_figures()
         .args(args)
-        .arg("-o")
+        .arg(flag)
         .arg(out)
         .assert()
         .success();
@@ -189,7 +194,7 @@ fn other_extensions_are_refused_before_any_work() {
     }
     // Nothing left behind but the untouched old files.
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 4);
-    let plot = dir.path().join("chart.svg");
+    let plot = dir.path().join("chart.jpg");
     let assert = phong_figures()
         .args(["tradeoff", "--size", "64", "--vertices", "25", "--plot"])
         .arg(&plot)
@@ -197,9 +202,10 @@ fn other_extensions_are_refused_before_any_work() {
         .code(2);
     let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
     assert!(
-        stderr.contains("--plot") && stderr.contains(".png"),
+        stderr.contains("--plot") && stderr.contains(".png, .svg") && stderr.contains(".pdf"),
         "{stderr}"
     );
+    assert!(!plot.exists());
 }
 
 #[test]
@@ -258,26 +264,37 @@ fn svg_mm(svg: &str, key: &str) -> f32 {
 /// and checks that the SVG and PDF pages are the PNG's physical size and, rendered back (resvg;
 /// poppler's cairo when `pdf_renderer`), look like the PNG.
 fn vector_matches_png(dir: &Path, name: &str, args: &[&str], pdf_renderer: bool) {
+    vector_matches_png_with(dir, name, args, ("-o", 300.0), pdf_renderer);
+}
+
+/// [`vector_matches_png`] for a command writing after `flag` at `dpi`.
+fn vector_matches_png_with(
+    dir: &Path,
+    name: &str,
+    args: &[&str],
+    (flag, dpi): (&str, f32),
+    pdf_renderer: bool,
+) {
     let file = |ext: &str| -> PathBuf { dir.join(format!("{name}.{ext}")) };
     for ext in ["png", "svg", "pdf"] {
-        run(args, &file(ext));
+        run_with(args, flag, &file(ext));
     }
     let png = load_png(&file("png"));
     let (w, h) = (png.width(), png.height());
     let svg = std::fs::read_to_string(file("svg")).unwrap();
     let (width_mm, height_mm) = (svg_mm(&svg, "width"), svg_mm(&svg, "height"));
     assert!(
-        (width_mm - mm(w, 300.0)).abs() < 1e-3 && (height_mm - mm(h, 300.0)).abs() < 1e-3,
-        "{name}: SVG {width_mm}×{height_mm} mm for {w}×{h} px at 300 dpi"
+        (width_mm - mm(w, dpi)).abs() < 1e-3 && (height_mm - mm(h, dpi)).abs() < 1e-3,
+        "{name}: SVG {width_mm}×{height_mm} mm for {w}×{h} px at {dpi} dpi"
     );
     let pdf = std::fs::read(file("pdf")).unwrap();
     let text = String::from_utf8_lossy(&pdf);
     let media = numbers_after(&text, "/MediaBox");
-    let points = |px: u32| px as f32 * 72.0 / 300.0;
+    let points = |px: u32| px as f32 * 72.0 / dpi;
     assert_eq!(media.len(), 4);
     assert!(
         (media[2] - points(w)).abs() < 0.01 && (media[3] - points(h)).abs() < 0.01,
-        "{name}: MediaBox {media:?} for {w}×{h} px at 300 dpi"
+        "{name}: MediaBox {media:?} for {w}×{h} px at {dpi} dpi"
     );
     let back = resvg_render(&svg, w, h);
     let (over, blocks) = difference(&png, &back, 8);
@@ -294,8 +311,10 @@ fn vector_matches_png(dir: &Path, name: &str, args: &[&str], pdf_renderer: bool)
             100.0 * over
         );
         // Another rasteriser (cairo): anti-aliasing of edges and strokes differs pixel by pixel,
-        // while block means agree (measured: at most 4.3 % of pixels over 16, blocks ≤ 8.4).
-        assert!(over < 0.06 && blocks < 12.0, "{name} PDF: {over} {blocks}");
+        // and the PDF's text is set by poppler's font rasteriser (FreeType), not filled as our
+        // outlines, while block means agree (measured: at most 7.3 % of pixels over 16, on the
+        // 160 px diagram whose small labels are a large share of its pixels; blocks ≤ 8.4).
+        assert!(over < 0.08 && blocks < 12.0, "{name} PDF: {over} {blocks}");
     }
 }
 
@@ -316,6 +335,35 @@ fn svg_and_pdf_of_every_figure_kind_look_like_its_png_at_its_physical_size() {
     let pdf_renderer = pdf_renderer();
     for (name, args) in figure_commands() {
         vector_matches_png(dir.path(), name, &args, pdf_renderer);
+    }
+    // Every diagram, not only the one in the list above.
+    for kind in ["diffuse", "normals", "lights"] {
+        let args = ["diagram", kind, "--size", "160"];
+        vector_matches_png(dir.path(), kind, &args, pdf_renderer);
+    }
+    // The trade-off chart (drawn from rows measured once, so the three files show the same).
+    let csv = dir.path().join("rows.csv");
+    phong_figures()
+        .args([
+            "tradeoff",
+            "--size",
+            "64",
+            "--vertices",
+            "25,100",
+            "--repeats",
+            "1",
+        ])
+        .arg("--csv")
+        .arg(&csv)
+        .assert()
+        .success();
+    let args = ["tradeoff", "--from-csv", csv.to_str().unwrap()];
+    vector_matches_png_with(dir.path(), "chart", &args, ("--plot", 144.0), pdf_renderer);
+    // Its labels are text in the PDF, the rotated axis label too.
+    if let Some(text) = pdftotext(&dir.path().join("chart.pdf")) {
+        for w in ["RMSE vs analytic", "time per frame", "flat", "phong", "100"] {
+            assert!(text.contains(w), "chart: {w:?} not in {text:?}");
+        }
     }
 }
 
@@ -408,6 +456,81 @@ fn content_streams(pdf: &[u8]) -> Vec<String> {
 
 fn find(haystack: &[u8], needle: &[u8]) -> Option<usize> {
     haystack.windows(needle.len()).position(|w| w == needle)
+}
+
+/// The text poppler's `pdftotext` reads from a PDF (`None` when poppler-utils is missing).
+fn pdftotext(pdf: &Path) -> Option<String> {
+    let out = std::process::Command::new("pdftotext")
+        .arg(pdf)
+        .arg("-")
+        .output()
+        .ok()?;
+    assert!(
+        out.status.success(),
+        "pdftotext failed on {}",
+        pdf.display()
+    );
+    Some(String::from_utf8(out.stdout).unwrap())
+}
+
+/// Captions, titles, signs and diagram labels are text in the PDF (the embedded bundled font),
+/// not outlines: a PDF reader finds and copies them.
+#[test]
+fn pdf_captions_and_labels_are_selectable_text_in_the_embedded_font() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases: [(&str, Vec<&str>, Vec<&str>); 3] = [
+        (
+            "compare",
+            vec![
+                "compare",
+                "--size",
+                "96",
+                "--vertices",
+                "60",
+                "--title",
+                "Three ways",
+            ],
+            vec![
+                "Three ways",
+                "Flat shading",
+                "Gouraud shading",
+                "Phong shading",
+            ],
+        ),
+        (
+            "terms",
+            vec!["terms", "--size", "96", "--vertices", "60"],
+            vec!["+", "="],
+        ),
+        (
+            "diagram",
+            vec!["diagram", "specular", "--size", "160"],
+            vec!["θ", "N", "R", "V"],
+        ),
+    ];
+    for (name, args, wanted) in cases {
+        let out = dir.path().join(format!("{name}.pdf"));
+        run(&args, &out);
+        let pdf = std::fs::read(&out).unwrap();
+        assert!(
+            find(&pdf, b"/FontFile2").is_some(),
+            "{name}: the font is embedded"
+        );
+        assert!(
+            find(&pdf, b"/ToUnicode").is_some(),
+            "{name}: glyphs map to text"
+        );
+        let Some(text) = pdftotext(&out) else {
+            eprintln!("pdftotext (poppler-utils) is not installed: text not read back");
+            return;
+        };
+        for w in wanted {
+            assert!(
+                text.contains(w),
+                "{name}: {w:?} not in the PDF's text {text:?}"
+            );
+        }
+    }
 }
 
 #[test]
@@ -549,10 +672,11 @@ fn gif_frames_are_within_the_stated_error_of_the_pngs() {
             "GIF frame shininess {value}: RMSE {rmse:.2}, max {max} levels, {:.2}% of pixels over 8",
             100.0 * over8
         );
-        // The README's numbers: RMSE 2 to 2.5 levels on these small frames; the largest errors
-        // on a few anti-aliased silhouette pixels, whose rare colours get no palette entry.
+        // The README's numbers: RMSE 1.35 to 1.39 levels on these small frames, 0.9 % of pixels
+        // over 8; the largest errors (33) on a few anti-aliased silhouette pixels, whose rare
+        // colours get no palette entry of their own.
         assert!(
-            rmse < 3.0 && max <= 64 && over8 < 0.04,
+            rmse < 2.0 && max <= 48 && over8 < 0.02,
             "{value}: RMSE {rmse}, max {max}, over 8: {over8}"
         );
     }
