@@ -7,7 +7,7 @@
 //! one filled (and seam-stroked) path each, overlays are strokes and fills. Captions and labels are
 //! real text, selectable and searchable: the bundled DejaVu Sans embedded (subset by krilla, with
 //! a ToUnicode map), each glyph at the pen position the PNG's outline has it
-//! ([`crate::figure::text::Line::glyphs`]: same advances and kerning, no reshaping).
+//! ([`crate::text::Line::glyphs`]: same advances and kerning, no reshaping).
 //! Per-pixel panels are images of their pixels, deflate-compressed (lossless).
 //!
 //! The same drawing always writes the same bytes: krilla writes no date or random id unless
@@ -63,7 +63,7 @@ pub fn drawing(drawing: &Drawing) -> Result<Vec<u8>, Error> {
                 surface.draw_path(&path);
             }
         }
-        let font = Font::new(crate::figure::text::font_data().into(), 0)
+        let font = Font::new(crate::text::font_data().into(), 0)
             .ok_or_else(|| fail("the bundled font does not load"))?;
         for item in &drawing.items {
             draw(&mut surface, item, &font);

@@ -66,7 +66,7 @@ pub enum Shape {
     /// font, at the same places).
     Text {
         /// The string, size and pen position.
-        line: crate::figure::text::Line,
+        line: crate::text::Line,
         /// The outlines, in pixels.
         outline: Path,
     },

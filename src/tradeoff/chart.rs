@@ -10,8 +10,8 @@ use glam::Vec2;
 
 use crate::diagram::draw::{Clearance, grow};
 use crate::diagram::{Drawing, Item, Rgba, Shape, Stroke as DiagramStroke};
-use crate::figure::text::{self, Anchor};
 use crate::scene::Background;
+use crate::text::{self, Anchor};
 
 /// Chart size in pixels: a 16:10 slide panel.
 pub const WIDTH: u32 = 1000;
