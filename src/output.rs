@@ -671,6 +671,79 @@ fn parent_dir(path: &Path) -> &Path {
 mod tests {
     use super::*;
 
+    /// The frames of a GIF, decoded to straight RGBA.
+    fn gif_frames(bytes: &[u8]) -> Vec<Vec<u8>> {
+        let mut options = gif::DecodeOptions::new();
+        options.set_color_output(gif::ColorOutput::RGBA);
+        let mut decoder = options.read_info(bytes).expect("our GIF decodes");
+        let mut frames = Vec::new();
+        while let Some(frame) = decoder.read_next_frame().expect("a frame decodes") {
+            frames.push(frame.buffer.to_vec());
+        }
+        frames
+    }
+
+    #[test]
+    fn a_gif_of_few_colours_is_lossless_and_keeps_transparency() {
+        // Three frames sharing four colours and a transparent corner: one exact palette.
+        let colours = [[200, 90, 40], [20, 10, 5], [255, 255, 255], [90, 180, 250]];
+        let frames: Vec<Pixmap> = (0..3)
+            .map(|k| {
+                let mut p = Pixmap::new(16, 8).unwrap();
+                for (i, px) in p.pixels_mut().iter_mut().enumerate() {
+                    let [r, g, b] = colours[(i + k) % 4];
+                    *px = if i < 5 {
+                        tiny_skia::PremultipliedColorU8::TRANSPARENT
+                    } else {
+                        tiny_skia::ColorU8::from_rgba(r, g, b, 255).premultiply()
+                    };
+                }
+                p
+            })
+            .collect();
+        let bytes = encode_gif(&frames, 8).unwrap();
+        let decoded = gif_frames(&bytes);
+        assert_eq!(decoded.len(), 3);
+        for (got, want) in decoded.iter().zip(&frames) {
+            assert_eq!(got, &straight_rgba(want));
+        }
+    }
+
+    #[test]
+    fn a_gif_of_many_colours_shares_one_palette_and_stays_close() {
+        // A smooth ramp in every frame (far more than 256 colours): one global palette, no
+        // local ones, and every pixel within a few levels.
+        let frames: Vec<Pixmap> = (0..4)
+            .map(|k| {
+                let mut p = Pixmap::new(96, 64).unwrap();
+                for (i, px) in p.pixels_mut().iter_mut().enumerate() {
+                    let (x, y) = ((i % 96) as u32, (i / 96) as u32);
+                    let r = (x * 255 / 95) as u8;
+                    let g = ((y * 4 + k * 10) % 256) as u8;
+                    *px = tiny_skia::ColorU8::from_rgba(r, g, 128, 255).premultiply();
+                }
+                p
+            })
+            .collect();
+        let bytes = encode_gif(&frames, 8).unwrap();
+        let mut options = gif::DecodeOptions::new();
+        options.set_color_output(gif::ColorOutput::Indexed);
+        let mut decoder = options.read_info(bytes.as_slice()).unwrap();
+        assert!(decoder.global_palette().is_some());
+        while let Some(frame) = decoder.read_next_frame().unwrap() {
+            assert!(frame.palette.is_none(), "no palette of its own");
+        }
+        let (mut sum, mut n) = (0.0f64, 0usize);
+        for (got, want) in gif_frames(&bytes).iter().zip(&frames) {
+            for (a, b) in got.iter().zip(straight_rgba(want)) {
+                sum += f64::from(a.abs_diff(b)).powi(2);
+                n += 1;
+            }
+        }
+        let rmse = (sum / n as f64).sqrt();
+        assert!(rmse < 6.0, "RMSE {rmse}");
+    }
+
     #[test]
     fn formats_follow_the_extension_unless_given() {
         let p = |s: &str| Path::new(s).to_path_buf();

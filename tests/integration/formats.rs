@@ -683,6 +683,24 @@ fn gif_frames_are_within_the_stated_error_of_the_pngs() {
 }
 
 #[test]
+fn a_gif_is_the_same_bytes_on_any_number_of_threads() {
+    let dir = tempfile::tempdir().unwrap();
+    let bytes = |threads: &str| {
+        let out = dir.path().join(format!("t{threads}.gif"));
+        phong_figures()
+            .args(SWEEP)
+            .args(["--shininess", "2,8,32,128", "--threads", threads, "-o"])
+            .arg(&out)
+            .assert()
+            .success();
+        std::fs::read(&out).unwrap()
+    };
+    let one = bytes("1");
+    assert_eq!(bytes("2"), one);
+    assert_eq!(bytes("3"), one);
+}
+
+#[test]
 fn bad_fps_is_refused() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("s.gif");
