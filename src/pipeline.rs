@@ -171,18 +171,23 @@ impl Target {
     }
 
     /// Runs `program` as the float pass if this target is one: then true.
-    fn run_float<P: raster::PixelProgram>(&self, camera: Camera, mesh: &Mesh, program: &P) -> bool {
+    fn run_float<P: raster::PixelProgram>(
+        &self,
+        camera: Camera,
+        mesh: &Mesh,
+        program: &P,
+    ) -> Result<bool, Error> {
         let Some(out) = &self.float else {
-            return false;
+            return Ok(false);
         };
         *out.borrow_mut() = match &self.raster {
             Raster::Map { .. } => {
-                raster::shade_float(camera, &raster::regions(camera, mesh), program)
+                raster::shade_float(camera, &raster::regions(camera, mesh), program)?
             }
             Raster::Oblique(view) => view.shade_float(camera, program),
             Raster::Solid(view) => view.depth().shade_float(camera, program),
         };
-        true
+        Ok(true)
     }
 
     /// The outline to composite with (the oblique views also fill their fringe pixels here),
@@ -218,7 +223,7 @@ pub(crate) fn shade(
     match scene.shading {
         ShadingMode::Flat => {
             let colours = raster::flat_colours(mesh, face_normals, shader);
-            if target.run_float(camera, mesh, &raster::FlatProgram::new(&colours, shader)) {
+            if target.run_float(camera, mesh, &raster::FlatProgram::new(&colours, shader))? {
                 return Ok(());
             }
             match &target.raster {
@@ -233,7 +238,7 @@ pub(crate) fn shade(
                 vertex_colours: &colours,
                 shader,
             };
-            if target.run_float(camera, mesh, &program) {
+            if target.run_float(camera, mesh, &program)? {
                 return Ok(());
             }
             match &target.raster {
@@ -250,7 +255,7 @@ pub(crate) fn shade(
                     vertex_normals,
                     shader,
                 };
-                if !target.run_float(camera, mesh, &program) {
+                if !target.run_float(camera, mesh, &program)? {
                     raster::draw_phong(pixmap, camera, mesh, vertex_normals, shader)
                 }
             }
@@ -262,7 +267,7 @@ pub(crate) fn shade(
                     vertex_normals,
                     shader,
                 };
-                if !target.run_float(camera, mesh, &program) {
+                if !target.run_float(camera, mesh, &program)? {
                     match &target.raster {
                         Raster::Oblique(view) => view.draw_depth(pixmap, &program),
                         Raster::Solid(view) => view.depth().draw_depth(pixmap, &program),

@@ -1,7 +1,7 @@
 //! From shaded meshes to pixels.
 //!
 //! Every mode draws opaque colours into a colour pixmap without anti-aliasing (flat as one
-//! tiny-skia path per triangle, the others by the per-pixel pass of [`per_pixel`]), so neighbouring
+//! tiny-skia path per triangle, the others by the per-pixel pass of `per_pixel`), so neighbouring
 //! triangles can neither leave a crack nor blend twice along their shared edge. The silhouette is
 //! anti-aliased once, at the end, by compositing that pixmap over the background through a
 //! coverage mask of the outline ([`silhouette_mask`], [`disc_mask`]), drawn by tiny-skia.
@@ -15,7 +15,7 @@
 pub mod depth;
 mod flat;
 pub mod modes;
-pub mod per_pixel;
+pub(crate) mod per_pixel;
 pub mod surface;
 
 use glam::{Vec2, Vec3};
@@ -29,7 +29,8 @@ use crate::triangulate::Mesh;
 pub use modes::{
     FlatProgram, GouraudProgram, PhongProgram, PixelProgram, flat_colours, gouraud_colours,
 };
-use per_pixel::{Target, covered_pixels, fill_spans};
+pub use per_pixel::covered_pixels;
+use per_pixel::{Target, fill_spans};
 
 /// How far the skirts reach beyond the silhouette, in pixels: more than the anti-aliasing fringe.
 pub const SKIRT_PIXELS: f32 = 1.5;
@@ -62,6 +63,21 @@ pub fn try_pixmap(width: u32, height: u32, what: &'static str) -> Result<Pixmap,
     data.try_reserve_exact(bytes).map_err(|_| out_of_memory())?;
     data.resize(bytes, 0);
     Pixmap::from_vec(data, size).ok_or_else(out_of_memory)
+}
+
+/// A new, empty `width`×`height` coverage mask, or [`Error::OutOfMemory`] naming `what` (`mask`,
+/// `clip mask`): as [`try_pixmap`], one byte per pixel reserved fallibly (`Mask::new` aborts the
+/// process on a failed allocation).
+pub fn try_mask(width: u32, height: u32, what: &'static str) -> Result<Mask, Error> {
+    let out_of_memory = || Error::out_of_memory(what, width, height);
+    let size = tiny_skia::IntSize::from_wh(width, height).ok_or_else(out_of_memory)?;
+    let bytes = (width as usize)
+        .checked_mul(height as usize)
+        .ok_or_else(out_of_memory)?;
+    let mut data = Vec::new();
+    data.try_reserve_exact(bytes).map_err(|_| out_of_memory())?;
+    data.resize(bytes, 0);
+    Mask::from_vec(data, size).ok_or_else(out_of_memory)
 }
 
 /// One screen triangle the per-pixel pass fills: a mesh triangle, or half a skirt beyond a
@@ -173,10 +189,19 @@ pub fn draw<P: PixelProgram>(pixmap: &mut Pixmap, regions: &[Region], program: &
 }
 
 /// The colours a [`PixelProgram`] gives before clamping and quantisation, one per pixel, row-major
-/// (NaN where no region covers the pixel): for measuring errors in float.
-pub fn shade_float<P: PixelProgram>(camera: Camera, regions: &[Region], program: &P) -> Vec<Vec3> {
+/// (NaN where no region covers the pixel): for measuring errors in float. A buffer that cannot be
+/// allocated is [`Error::OutOfMemory`] (a "measurement image", 12 bytes per pixel).
+pub fn shade_float<P: PixelProgram>(
+    camera: Camera,
+    regions: &[Region],
+    program: &P,
+) -> Result<Vec<Vec3>, Error> {
     let size = camera.size;
-    let mut out = vec![Vec3::NAN; (size * size) as usize];
+    let pixels = size as usize * size as usize;
+    let mut out = Vec::new();
+    out.try_reserve_exact(pixels)
+        .map_err(|_| Error::out_of_memory("measurement", size, size))?;
+    out.resize(pixels, Vec3::NAN);
     for region in regions {
         if let Some(setup) = program.setup(region) {
             covered_pixels(region.corners, size, 0..size, |i, j| {
@@ -184,7 +209,7 @@ pub fn shade_float<P: PixelProgram>(camera: Camera, regions: &[Region], program:
             });
         }
     }
-    out
+    Ok(out)
 }
 
 /// Flat shading: one colour per triangle (unclamped, as [`Shader::shade`] gives it), the
@@ -281,18 +306,7 @@ pub fn disc_mask(camera: Camera) -> Result<Mask, Error> {
 }
 
 fn mask_of(camera: Camera, builder: PathBuilder) -> Result<Mask, Error> {
-    let (width, height) = (camera.size, camera.size);
-    let out_of_memory = || Error::OutOfMemory {
-        what: "mask",
-        width,
-        height,
-    };
-    let size = tiny_skia::IntSize::from_wh(width, height).ok_or_else(out_of_memory)?;
-    let mut data = Vec::new();
-    let bytes = width as usize * height as usize;
-    data.try_reserve_exact(bytes).map_err(|_| out_of_memory())?;
-    data.resize(bytes, 0);
-    let mut mask = Mask::from_vec(data, size).ok_or_else(out_of_memory)?;
+    let mut mask = try_mask(camera.size, camera.size, "mask")?;
     if let Some(path) = builder.finish() {
         mask.fill_path(&path, FillRule::Winding, true, Transform::identity());
     }
@@ -358,6 +372,11 @@ mod tests {
         assert_eq!(
             err.to_string(),
             "not enough memory for a 536870911×1024 panel image"
+        );
+        let err = try_mask(536_870_911, 4096, "clip mask").unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "not enough memory for a 536870911×4096 clip mask image"
         );
     }
 }
