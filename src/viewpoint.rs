@@ -13,9 +13,7 @@
 
 use glam::{Mat3, Vec3};
 
-use crate::scene::view::DEFAULT_AZIMUTH_DEG;
 use crate::scene::{LightKind, Object, Scene, View};
-use crate::shading::sun;
 
 /// The scene as its stages draw it: the view filled in ([`Scene::view`]), and for the sphere
 /// seen from anywhere but straight down, the world turned into the camera's frame and the view
@@ -39,11 +37,9 @@ pub fn seen(scene: &Scene) -> Scene {
 /// default view, straight down from the south (elevation 90, azimuth 180), is the identity
 /// (to rounding): right = +x, up = north = +y.
 pub fn camera_frame(view: View) -> Mat3 {
-    let az = view.azimuth - DEFAULT_AZIMUTH_DEG;
-    let back = sun::to_sun(az, view.elevation);
-    let az = az.to_radians();
-    let right = Vec3::new(az.cos(), -az.sin(), 0.0);
-    let up = back.cross(right);
+    // The oblique camera's own basis (`View::basis`), so the sphere is seen from where the
+    // terrain and the cube are: azimuth 180 stands in the south.
+    let [right, up, back] = view.basis().map(|axis| axis.as_vec3());
     Mat3::from_cols(right, up, back).transpose()
 }
 

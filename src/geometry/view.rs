@@ -16,8 +16,10 @@ use crate::geometry::terrain::Terrain;
 pub use crate::scene::view::{DEFAULT_AZIMUTH_DEG, DEFAULT_ELEVATION_DEG, View};
 
 impl View {
-    /// The camera's basis in world space: (right, up, towards the camera), orthonormal.
-    fn basis(&self) -> [DVec3; 3] {
+    /// The camera's basis in world space: (right, up, towards the camera), orthonormal. The one
+    /// definition of where a camera at (elevation, azimuth) stands and which way is up the image,
+    /// for the terrain's and the solids' oblique views and the sphere's turned world alike.
+    pub fn basis(&self) -> [DVec3; 3] {
         let (el, az) = (
             (self.elevation as f64).to_radians(),
             (self.azimuth as f64).to_radians(),

@@ -242,3 +242,50 @@ fn refused_sweep_of_the_ellipsoid(dir: &Path) {
     assert!(stderr.contains("--sweep"), "{stderr}");
     assert!(!dir.join("e.png").exists());
 }
+
+/// The sphere turned into the camera's frame is seen from where the cube's oblique camera
+/// stands: at elevation 45°, azimuth 180 (from the south), the sphere's pixel whose normal is
+/// the world's up has the colour of the cube's top face, and the pixel whose normal faces south
+/// the colour of the cube's south face (both analytic, one directional light from the
+/// north-west, so the top is lit and the south face is in shadow). Failed when the sphere was
+/// seen from the north.
+#[test]
+fn the_sphere_and_the_cube_are_seen_from_the_same_place() {
+    let (size, elevation) = (128u32, 45f32);
+    let view = Some(View {
+        elevation,
+        azimuth: 180.0,
+    });
+    let light = DirectionalLight::default();
+    let scene = |object| Scene {
+        size,
+        shading: ShadingMode::Analytic,
+        object,
+        view,
+        light,
+        ..Scene::default()
+    };
+    let sphere = render(&scene(Object::Sphere)).unwrap();
+    let cube = render(&scene(Object::Cube { scale: Vec3::ONE })).unwrap();
+    let at = |pixmap: &phong_figures::tiny_skia::Pixmap, x: f32, y: f32| {
+        let p = pixmap.pixel(x.round() as u32, y.round() as u32).unwrap();
+        assert_eq!(p.alpha(), 255);
+        [p.red(), p.green(), p.blue()]
+    };
+    let (centre, radius) = (size as f32 / 2.0, 0.45 * size as f32);
+    let (up, down) = (elevation.to_radians().cos(), elevation.to_radians().sin());
+    // Up the image is the top face (the cube's centre is the image's, its top half the top face).
+    let top = (
+        at(&sphere, centre, centre - radius * up),
+        at(&cube, centre, centre - size as f32 / 8.0),
+    );
+    let south = (
+        at(&sphere, centre, centre + radius * down),
+        at(&cube, centre, centre + size as f32 / 8.0),
+    );
+    for (what, (sphere, cube)) in [("top", top), ("south", south)] {
+        let gap = (0..3).map(|c| sphere[c].abs_diff(cube[c])).max().unwrap();
+        assert!(gap <= 1, "{what}: sphere {sphere:?}, cube {cube:?}");
+    }
+    assert!(top.1[0] > south.1[0] + 50, "the top is lit, the south face not: {top:?} {south:?}");
+}
