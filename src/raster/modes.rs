@@ -6,9 +6,10 @@ use std::ops::Range;
 use glam::{Vec2, Vec3};
 
 use super::Region;
-use super::per_pixel::Planes;
+use super::per_pixel::{Planes, RowPlanes};
 use crate::scene::Camera;
 use crate::shading::Shader;
+use crate::shading::lanes::{self, Lane, MAX_LANES, Vector, Wide};
 use crate::triangulate::Mesh;
 
 /// One shading mode as the per-pixel pass runs it: a setup once per region, then a colour per
@@ -45,6 +46,85 @@ fn write_span(
     for (i, pixel) in columns.zip(pixels.chunks_exact_mut(4)) {
         let [r, g, b] = shader.encode(colour(i, i as f32 + 0.5));
         pixel.copy_from_slice(&[r, g, b, 255]);
+    }
+}
+
+/// What a span's colour is along one row, before encoding: at column centres x of one pixel
+/// (`Vec3`) or of several at once ([`lanes`]), by one formula.
+trait RowColour: Sync {
+    /// The unclamped colour at column centres `x`.
+    fn colour<V: Vector>(&self, x: V::Lane) -> V;
+}
+
+/// Writes a row's colours for each pixel of a span, encoded by `shader`: several pixels at once
+/// on the instruction set [`lanes::arch`] detected, one at a time if it is switched off. Both
+/// give the same bytes.
+#[inline(always)]
+fn write_row<C: RowColour>(shader: &Shader, columns: Range<u32>, pixels: &mut [u8], row: &C) {
+    match lanes::arch() {
+        Some(arch) => arch.dispatch(RowPass {
+            shader,
+            row,
+            start: columns.start,
+            pixels,
+        }),
+        None => write_span(shader, columns, pixels, |_, x| row.colour::<Vec3>(x)),
+    }
+}
+
+/// [`write_row`] on one instruction set: the span in chunks of as many pixels as it has lanes
+/// (the last chunk's spare lanes are computed and not written).
+struct RowPass<'a, C> {
+    shader: &'a Shader,
+    row: &'a C,
+    start: u32,
+    pixels: &'a mut [u8],
+}
+
+impl<C: RowColour> pulp::WithSimd for RowPass<'_, C> {
+    type Output = ();
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, simd: S) {
+        let width = S::F32_LANES;
+        let (mut r, mut g, mut b) = ([0u8; MAX_LANES], [0u8; MAX_LANES], [0u8; MAX_LANES]);
+        for (n, chunk) in self.pixels.chunks_mut(4 * width).enumerate() {
+            let x = lanes::centres(simd, self.start + (n * width) as u32);
+            let colour = self.shader.levels(self.row.colour::<lanes::V3<Wide<S>>>(x));
+            colour.x.levels(&mut r);
+            colour.y.levels(&mut g);
+            colour.z.levels(&mut b);
+            for (k, pixel) in chunk.chunks_exact_mut(4).enumerate() {
+                pixel.copy_from_slice(&[r[k], g[k], b[k], 255]);
+            }
+        }
+    }
+}
+
+/// Gouraud's row: the interpolated colour.
+struct GouraudRow(RowPlanes<3>);
+
+impl RowColour for GouraudRow {
+    #[inline(always)]
+    fn colour<V: Vector>(&self, x: V::Lane) -> V {
+        let [r, g, b] = self.0.at(x);
+        V::from_lanes(r, g, b)
+    }
+}
+
+/// Phong's row under the lecture's one directional light seen from afar: the interpolated
+/// normal, renormalised and lit.
+struct PhongRow<'a> {
+    shader: &'a Shader,
+    planes: RowPlanes<4>,
+}
+
+impl RowColour for PhongRow<'_> {
+    #[inline(always)]
+    fn colour<V: Vector>(&self, x: V::Lane) -> V {
+        let [nx, ny, nz, _] = self.planes.at(x);
+        let normal = unit(V::from_lanes(nx, ny, nz));
+        self.shader
+            .lit_by_one_light(normal, normal.splat(self.shader.view_dir))
     }
 }
 
@@ -131,10 +211,8 @@ impl PixelProgram for GouraudProgram<'_> {
     }
     #[inline]
     fn fill_span(&self, planes: &Planes<3>, j: u32, columns: Range<u32>, pixels: &mut [u8]) {
-        let row = planes.row(j as f32 + 0.5);
-        write_span(self.shader, columns, pixels, |_, x| {
-            Vec3::from_array(row.at(x))
-        });
+        let row = GouraudRow(planes.row(j as f32 + 0.5));
+        write_row(self.shader, columns, pixels, &row);
     }
 }
 
@@ -176,6 +254,12 @@ impl PixelProgram for PhongProgram<'_> {
             write_span(shader, columns, pixels, |i, x| {
                 self.lit(shader, row.at(x), i, j)
             });
+        } else if shader.one_light_from_afar() {
+            let row = PhongRow {
+                shader,
+                planes: row,
+            };
+            write_row(shader, columns, pixels, &row);
         } else {
             write_span(shader, columns, pixels, |_, x| {
                 let [nx, ny, nz, _] = row.at(x);
@@ -186,15 +270,18 @@ impl PixelProgram for PhongProgram<'_> {
 }
 
 /// The interpolated normal renormalised (Z if it has no length, which interpolating the unit
-/// normals of one triangle cannot give): one square root and one division.
+/// normals of one triangle cannot give): one square root and one division, for one pixel
+/// (`Vec3`) or several at once ([`lanes`]).
 #[inline(always)]
-fn unit(normal: Vec3) -> Vec3 {
-    let length_squared = normal.length_squared();
-    if length_squared > 0.0 {
-        normal * (1.0 / length_squared.sqrt())
-    } else {
-        Vec3::Z
-    }
+fn unit<V: Vector>(normal: V) -> V {
+    let length_squared = normal.dot(normal);
+    let lane = length_squared;
+    let scaled = normal * (lane.splat(1.0) / length_squared.sqrt());
+    normal.select(
+        length_squared.greater_than(lane.splat(0.0)),
+        scaled,
+        normal.splat(Vec3::Z),
+    )
 }
 
 impl PhongProgram<'_> {

@@ -12,6 +12,8 @@ use std::ops::Range;
 
 use glam::Vec2;
 
+use crate::shading::lanes::Lane;
+
 /// Sub-pixel precision of the snapped vertex positions: 8 bits.
 const SUBPIXEL: f32 = 256.0;
 
@@ -76,10 +78,11 @@ pub struct RowPlanes<const K: usize> {
 }
 
 impl<const K: usize> RowPlanes<K> {
-    /// The attributes at column position x, in pixels.
+    /// The attributes at column position x, in pixels: for one pixel (`f32`) or several at once
+    /// ([`lanes`](crate::shading::lanes)), by the same operations.
     #[inline(always)]
-    pub fn at(&self, x: f32) -> [f32; K] {
-        std::array::from_fn(|k| self.at_row[k] + self.dx[k] * x)
+    pub fn at<L: Lane>(&self, x: L) -> [L; K] {
+        std::array::from_fn(|k| x.splat(self.at_row[k]) + x.splat(self.dx[k]) * x)
     }
 }
 

@@ -2,6 +2,7 @@
 //! triangle ([`ShadingMode`](crate::ShadingMode)), plus the final encoding to 8-bit values.
 
 pub mod blinn;
+pub mod lanes;
 pub mod light_syntax;
 pub mod lights;
 pub mod phong;
@@ -16,6 +17,7 @@ pub use scene_lights::SceneLights;
 pub use tone::ToneMap;
 
 use crate::scene::Scene;
+use lanes::{Lane, Vector, round_to_level};
 use lights::{Light, LightKind};
 
 /// Everything needed to turn a surface point and its normal into an output colour: the frame's
@@ -116,14 +118,30 @@ impl Shader {
     /// Whether the specular term can add a visible amount at a point: N·L > 0 and
     /// x = 1 − V·R (as |V − R|²/2) is small enough that (1 − x)^shininess could exceed the
     /// [`NEGLIGIBLE_SPECULAR_LEVELS`]. A cheap test that spares the power where it cannot matter.
-    #[inline]
-    pub fn highlight_may_show(&self, normal: Vec3, to_viewer: Vec3) -> bool {
+    /// For one point (`Vec3`, a `bool`) or several at once ([`lanes`], one truth value a lane).
+    #[inline(always)]
+    pub fn highlight_may_show<V: Vector>(
+        &self,
+        normal: V,
+        to_viewer: V,
+    ) -> <V::Lane as Lane>::Mask {
         let to_light = self.lighting.to_light;
-        if normal.dot(to_light) <= 0.0 {
-            return false;
-        }
-        let reflection = phong::reflect(-to_light, normal);
-        0.5 * (to_viewer - reflection).length_squared() < self.highlight_cutoff
+        let lane = normal.any_lane();
+        let lit = normal
+            .dot(normal.splat(to_light))
+            .greater_than(lane.splat(0.0));
+        let reflection = phong::reflect(normal.splat(-to_light), normal);
+        let off = to_viewer - reflection;
+        let x = lane.splat(0.5) * off.dot(off);
+        lane.and(lit, x.less_than(lane.splat(self.highlight_cutoff)))
+    }
+
+    /// Whether the frame is lit by the lecture's one directional light with Phong's specular
+    /// term, seen from infinitely far away: then [`Shader::lit_by_one_light`] is its colour and
+    /// the per-pixel passes may shade several pixels at once.
+    #[inline]
+    pub fn one_light_from_afar(&self) -> bool {
+        self.many.is_none() && self.viewer.is_none()
     }
 
     /// V: the unit vector from `position` towards the viewer.
@@ -146,31 +164,47 @@ impl Shader {
         if let Some(many) = &self.many {
             return many.shade(position, normal, to_viewer);
         }
+        self.lit_by_one_light(normal, to_viewer)
+    }
+
+    /// fragColour under the lecture's one directional light, at one point (`Vec3`) or at several
+    /// at once ([`lanes`]): [`TermColours::terms`]'s sum with the per-frame colours hoisted and
+    /// the specular power computed only where [`Shader::highlight_may_show`] says it can show
+    /// (per lane, by the scalar [`phong::specular_factor`], so every path has the same `exp`
+    /// and `ln_1p`).
+    #[inline(always)]
+    pub fn lit_by_one_light<V: Vector>(&self, normal: V, to_viewer: V) -> V {
         let l = self.lighting.to_light;
-        let specular = if self.highlight_may_show(normal, to_viewer) {
-            phong::specular_factor(normal, l, to_viewer, self.lighting.shininess)
-        } else {
-            0.0
-        };
+        let shows = self.highlight_may_show(normal, to_viewer);
+        let specular = normal.any_lane().where_true(shows, |k| {
+            phong::specular_factor(normal.get(k), l, to_viewer.get(k), self.lighting.shininess)
+        });
+        let diffuse = phong::diffuse_factor(normal, normal.splat(l));
         self.colours
-            .terms(phong::diffuse_factor(normal, l), specular)
-            .frag_colour(self.lighting.object_colour)
+            .terms_at(normal, diffuse, specular)
+            .frag_colour(normal.splat(self.lighting.object_colour))
     }
 
     /// The 8-bit output of a shaded value: brought into [0, 1] by the tone map (by default
     /// clamped) and written as round(255·c), after sRGB encoding in linear mode.
     #[inline]
     pub fn encode(&self, colour: Vec3) -> [u8; 3] {
+        self.levels(colour).to_array().map(round_to_level)
+    }
+
+    /// [`Shader::encode`] before the rounding, 255·c, for one colour (`Vec3`) or several at once
+    /// ([`lanes`]; [`Lane::levels`] rounds them).
+    #[inline(always)]
+    pub fn levels<V: Vector>(&self, colour: V) -> V {
         let c = self.tone.apply(colour, self.white);
         let c = if self.linear {
-            c.map(linear_to_srgb)
+            c.map(|channel| channel.map(linear_to_srgb))
         } else {
             c
         };
-        (255.0 * c).to_array().map(round_to_level)
+        c * colour.any_lane().splat(255.0)
     }
 }
-
 /// The cutoff on x = 1 − V·R beyond which the specular term adds less than
 /// [`NEGLIGIBLE_SPECULAR_LEVELS`] to every channel: (1 − x)^s · peak < ε ⟺ x > 1 − (ε/peak)^(1/s),
 /// with peak the term's largest value in output levels (times sRGB's steepest slope, 12.92, in
@@ -186,25 +220,6 @@ fn highlight_cutoff(lighting: &Lighting, linear: bool) -> f32 {
         f32::INFINITY // (1 − x)⁰ = 1 wherever lit
     } else {
         (1.0 - (NEGLIGIBLE_SPECULAR_LEVELS / peak).powf(1.0 / shininess)) as f32
-    }
-}
-
-/// round(v) for v in [0, 255], exactly as `f32::round` (halves away from zero), without its
-/// library call or a float-to-integer conversion (Rust's saturating `as` costs about ten
-/// instructions a channel): adding 2²³ rounds v to an integer (ties to even) held in the low
-/// mantissa bits, and a tie that went down, v − r = ½ exactly, is taken up. Checked against
-/// `f32::round` for every one of the 1.13·10⁹ floats in [0, 255] (once, by hand; the test below
-/// checks each half-step and a sweep between).
-#[inline]
-fn round_to_level(v: f32) -> u8 {
-    const SHIFT: f32 = 8_388_608.0; // 2²³: at this size one unit in the last place is 1
-    let shifted = v + SHIFT;
-    let rounded = shifted - SHIFT; // exact
-    let level = (shifted.to_bits() & 0xFF) as u8;
-    if v - rounded == 0.5 {
-        level.wrapping_add(1)
-    } else {
-        level
     }
 }
 

@@ -13,17 +13,24 @@
 
 use glam::Vec3;
 
+use super::lanes::{Lane, Vector};
+
 /// GLSL's `reflect(incident, normal)`: `incident − 2·(normal·incident)·normal`.
 ///
 /// `normal` must be a unit vector. Reflecting −L (the light's travel direction) gives R, the
-/// direction the light leaves the surface in.
-pub fn reflect(incident: Vec3, normal: Vec3) -> Vec3 {
-    incident - 2.0 * normal.dot(incident) * normal
+/// direction the light leaves the surface in. For one point (`Vec3`) or several at once
+/// ([`lanes`](super::lanes)).
+#[inline(always)]
+pub fn reflect<V: Vector>(incident: V, normal: V) -> V {
+    let d = normal.dot(incident);
+    incident - normal * (d * d.splat(2.0))
 }
 
 /// The diffuse factor max(N·L, 0) = max(cos θ, 0): 1 facing the light, 0 side-on or behind.
-pub fn diffuse_factor(normal: Vec3, to_light: Vec3) -> f32 {
-    normal.dot(to_light).max(0.0)
+#[inline(always)]
+pub fn diffuse_factor<V: Vector>(normal: V, to_light: V) -> V::Lane {
+    let cos = normal.dot(to_light);
+    cos.max(cos.splat(0.0))
 }
 
 /// The specular factor max(V·R, 0)^shininess, with no highlight where the surface faces away
@@ -59,16 +66,17 @@ pub fn lobe(x: f32, shininess: f32) -> f32 {
     (shininess * (-x.min(1.0)).ln_1p()).exp()
 }
 
-/// The three Phong terms at one point, each already multiplied by its strength and the light's
-/// colour (but not yet by the object's colour).
+/// The three Phong terms at one point (`Vec3`) or at several at once ([`lanes`](super::lanes)),
+/// each already multiplied by its strength and the light's colour (but not yet by the object's
+/// colour).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PhongTerms {
+pub struct PhongTerms<V = Vec3> {
     /// lightColour · ambientStrength.
-    pub ambient: Vec3,
+    pub ambient: V,
     /// max(N·L, 0) · diffuseStrength · lightColour.
-    pub diffuse: Vec3,
+    pub diffuse: V,
     /// max(V·R, 0)^shininess · specularStrength · lightColour.
-    pub specular: Vec3,
+    pub specular: V,
 }
 
 impl PhongTerms {
@@ -78,16 +86,18 @@ impl PhongTerms {
         diffuse: Vec3::ZERO,
         specular: Vec3::ZERO,
     };
+}
 
+impl<V: Vector> PhongTerms<V> {
     /// fragColour = objectColour · (ambient + diffuse + specular), before clamping.
     #[inline(always)]
-    pub fn frag_colour(&self, object_colour: Vec3) -> Vec3 {
+    pub fn frag_colour(&self, object_colour: V) -> V {
         object_colour * (self.ambient + self.diffuse + self.specular)
     }
 
     /// The terms of two lights, summed term by term (the lecture adds lights' contributions).
     #[inline(always)]
-    pub fn plus(self, other: PhongTerms) -> PhongTerms {
+    pub fn plus(self, other: PhongTerms<V>) -> PhongTerms<V> {
         PhongTerms {
             ambient: self.ambient + other.ambient,
             diffuse: self.diffuse + other.diffuse,
@@ -128,10 +138,22 @@ impl TermColours {
     /// with their intensities). Every shading path of the crate ends here: the one Phong sum.
     #[inline(always)]
     pub fn terms(&self, diffuse: f32, specular: f32) -> PhongTerms {
+        self.terms_at(Vec3::ZERO, diffuse, specular)
+    }
+
+    /// [`TermColours::terms`] at several points at once (`like` names the lanes' instruction
+    /// set; its value is not used): the same sum.
+    #[inline(always)]
+    pub fn terms_at<V: Vector>(
+        &self,
+        like: V,
+        diffuse: V::Lane,
+        specular: V::Lane,
+    ) -> PhongTerms<V> {
         PhongTerms {
-            ambient: self.ambient,
-            diffuse: diffuse * self.diffuse,
-            specular: specular * self.specular,
+            ambient: like.splat(self.ambient),
+            diffuse: like.splat(self.diffuse) * diffuse,
+            specular: like.splat(self.specular) * specular,
         }
     }
 }

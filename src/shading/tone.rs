@@ -7,6 +7,8 @@
 
 use glam::Vec3;
 
+use super::lanes::{Lane, Vector};
+
 /// How shaded values are brought into [0, 1] before 8-bit encoding (`--tone`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum ToneMap {
@@ -30,18 +32,23 @@ impl ToneMap {
         }
     }
 
-    /// Maps a shaded value into [0, 1]. `white` is the frame's white point; NaN maps to 0.
-    pub fn apply(self, colour: Vec3, white: f32) -> Vec3 {
-        let c = colour.max(Vec3::ZERO); // also turns NaN into 0
+    /// Maps a shaded value into [0, 1]. `white` is the frame's white point; NaN maps to 0. For
+    /// one colour (`Vec3`) or several at once ([`lanes`](super::lanes)).
+    #[inline(always)]
+    pub fn apply<V: Vector>(self, colour: V, white: f32) -> V {
+        let c = colour.map(|c| c.max(c.splat(0.0))); // also turns NaN into 0
         let mapped = match self {
             ToneMap::Clamp => c,
             ToneMap::Reinhard if white <= 1.0 => c,
             ToneMap::Reinhard => {
                 let w2 = white * white;
-                c * (Vec3::ONE + c / w2) / (Vec3::ONE + c)
+                c.map(|c| {
+                    let one = c.splat(1.0);
+                    c * (one + c / c.splat(w2)) / (one + c)
+                })
             }
         };
-        mapped.min(Vec3::ONE)
+        mapped.map(|c| c.min(c.splat(1.0)))
     }
 }
 

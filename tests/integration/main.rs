@@ -20,6 +20,7 @@ mod raster;
 mod reference;
 mod safety;
 mod serve;
+mod simd;
 mod solids;
 mod support;
 mod tradeoff;

@@ -1,0 +1,533 @@
+//! Lanes: the arithmetic the lighting needs, for one pixel at a time (`f32`, glam's [`Vec3`]) or
+//! for several pixels of a span at once (a SIMD vector of the `pulp` crate, [`Wide`]), so that
+//! the lecture's formulas ([`phong`](super::phong)) are written once, generic over the lane type.
+//!
+//! Both kinds do the same IEEE operations in the same order — `max`/`min` as x86's `maxps`/`minps`
+//! and glam's `max`/`min` (`a > b ? a : b`), no fused multiply-add anywhere, and whatever has no
+//! vector form (the specular lobe's `exp`/`ln_1p`, sRGB's `powf`) computed per lane by the very
+//! same scalar function — so a SIMD render and a scalar render give the same bytes on any CPU.
+//!
+//! Which instruction set runs is chosen at run time ([`arch`]): AVX2 (8 lanes) where the CPU has
+//! it, otherwise `pulp`'s one-lane scalar backend. `PHONG_FIGURES_SIMD=off` forces the scalar
+//! per-pixel path, for comparing the two.
+
+use std::ops::{Add, Div, Mul, Sub};
+use std::sync::OnceLock;
+
+use glam::Vec3;
+use pulp::Simd;
+use pulp::bytemuck;
+
+/// The most lanes any backend has (AVX-512 would have 16).
+pub const MAX_LANES: usize = 16;
+
+/// One value per lane: `f32` for one pixel, [`Wide`] for several.
+pub trait Lane:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self>
+{
+    /// One truth value per lane.
+    type Mask: Copy;
+    /// How many pixels one value holds.
+    const LANES: usize;
+    /// `v` in every lane (`self` only says which instruction set).
+    fn splat(self, v: f32) -> Self;
+    /// Per lane, `self > other ? self : other` (so NaN in `self` gives `other`).
+    fn max(self, other: Self) -> Self;
+    /// Per lane, `self < other ? self : other`.
+    fn min(self, other: Self) -> Self;
+    /// The correctly rounded square root.
+    fn sqrt(self) -> Self;
+    /// Per lane, `self < other`.
+    fn less_than(self, other: Self) -> Self::Mask;
+    /// Per lane, `self > other`.
+    fn greater_than(self, other: Self) -> Self::Mask;
+    /// Per lane, both.
+    fn and(self, a: Self::Mask, b: Self::Mask) -> Self::Mask;
+    /// Per lane, `yes` where `mask` holds, else `no`.
+    fn select(self, mask: Self::Mask, yes: Self, no: Self) -> Self;
+    /// `f(k)` in each lane k where `mask` holds, 0 elsewhere; `f` is not called when no lane
+    /// holds.
+    fn where_true(self, mask: Self::Mask, f: impl FnMut(usize) -> f32) -> Self;
+    /// `f` of each lane's value.
+    fn map(self, f: impl Fn(f32) -> f32) -> Self;
+    /// Lane k's value.
+    fn get(self, k: usize) -> f32;
+    /// The 8-bit levels round(v) of values v in [0, 255] (ties away from zero, as `f32::round`),
+    /// one per lane, into `out` (up to its length).
+    fn levels(self, out: &mut [u8]);
+}
+
+impl Lane for f32 {
+    type Mask = bool;
+    const LANES: usize = 1;
+    #[inline(always)]
+    fn splat(self, v: f32) -> f32 {
+        v
+    }
+    #[inline(always)]
+    fn max(self, other: f32) -> f32 {
+        if self > other { self } else { other }
+    }
+    #[inline(always)]
+    fn min(self, other: f32) -> f32 {
+        if self < other { self } else { other }
+    }
+    #[inline(always)]
+    fn sqrt(self) -> f32 {
+        f32::sqrt(self)
+    }
+    #[inline(always)]
+    fn less_than(self, other: f32) -> bool {
+        self < other
+    }
+    #[inline(always)]
+    fn greater_than(self, other: f32) -> bool {
+        self > other
+    }
+    #[inline(always)]
+    fn and(self, a: bool, b: bool) -> bool {
+        a && b
+    }
+    #[inline(always)]
+    fn select(self, mask: bool, yes: f32, no: f32) -> f32 {
+        if mask { yes } else { no }
+    }
+    #[inline(always)]
+    fn where_true(self, mask: bool, mut f: impl FnMut(usize) -> f32) -> f32 {
+        if mask { f(0) } else { 0.0 }
+    }
+    #[inline(always)]
+    fn map(self, f: impl Fn(f32) -> f32) -> f32 {
+        f(self)
+    }
+    #[inline(always)]
+    fn get(self, _: usize) -> f32 {
+        self
+    }
+    #[inline(always)]
+    fn levels(self, out: &mut [u8]) {
+        if let Some(first) = out.first_mut() {
+            *first = round_to_level(self);
+        }
+    }
+}
+
+/// round(v) for v in [0, 255], exactly as `f32::round` (halves away from zero), without its
+/// library call or a float-to-integer conversion (Rust's saturating `as` costs about ten
+/// instructions a channel): adding 2²³ rounds v to an integer (ties to even) held in the low
+/// mantissa bits, and a tie that went down, v − r = ½ exactly, is taken up. Checked against
+/// `f32::round` for every one of the 1.13·10⁹ floats in [0, 255] (once, by hand; the test in
+/// `shading` checks each half-step and a sweep between). [`Wide::levels`] does the same
+/// operations lane by lane.
+#[inline(always)]
+pub fn round_to_level(v: f32) -> u8 {
+    let shifted = v + SHIFT;
+    let rounded = shifted - SHIFT; // exact
+    let level = (shifted.to_bits() & 0xFF) as u8;
+    if v - rounded == 0.5 {
+        level.wrapping_add(1)
+    } else {
+        level
+    }
+}
+
+/// 2²³: at this size one unit in the last place is 1.
+const SHIFT: f32 = 8_388_608.0;
+
+/// Several pixels' values at once, in the registers of the instruction set `S`.
+#[derive(Clone, Copy, Debug)]
+pub struct Wide<S: Simd> {
+    simd: S,
+    v: S::f32s,
+}
+
+impl<S: Simd> Wide<S> {
+    /// `v` in every lane.
+    #[inline(always)]
+    pub fn splat_in(simd: S, v: f32) -> Self {
+        Wide {
+            simd,
+            v: simd.splat_f32s(v),
+        }
+    }
+
+    /// The first lanes from `values` (at least [`Lane::LANES`] of them).
+    #[inline(always)]
+    pub fn load(simd: S, values: &[f32]) -> Self {
+        let bytes = bytemuck::cast_slice::<f32, u8>(&values[..S::F32_LANES]);
+        Wide {
+            simd,
+            v: bytemuck::pod_read_unaligned(bytes),
+        }
+    }
+
+    #[inline(always)]
+    fn with(self, v: S::f32s) -> Self {
+        Wide { simd: self.simd, v }
+    }
+
+    #[inline(always)]
+    fn lanes(&self) -> &[f32] {
+        bytemuck::cast_slice(std::slice::from_ref(&self.v))
+    }
+}
+
+macro_rules! wide_binop {
+    ($trait:ident, $method:ident, $simd_op:ident) => {
+        impl<S: Simd> $trait for Wide<S> {
+            type Output = Self;
+            #[inline(always)]
+            fn $method(self, other: Self) -> Self {
+                self.with(self.simd.$simd_op(self.v, other.v))
+            }
+        }
+    };
+}
+wide_binop!(Add, add, add_f32s);
+wide_binop!(Sub, sub, sub_f32s);
+wide_binop!(Mul, mul, mul_f32s);
+wide_binop!(Div, div, div_f32s);
+
+impl<S: Simd> Lane for Wide<S> {
+    type Mask = S::m32s;
+    const LANES: usize = S::F32_LANES;
+    #[inline(always)]
+    fn splat(self, v: f32) -> Self {
+        Wide::splat_in(self.simd, v)
+    }
+    #[inline(always)]
+    fn max(self, other: Self) -> Self {
+        self.with(self.simd.max_f32s(self.v, other.v))
+    }
+    #[inline(always)]
+    fn min(self, other: Self) -> Self {
+        self.with(self.simd.min_f32s(self.v, other.v))
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        self.with(self.simd.sqrt_f32s(self.v))
+    }
+    #[inline(always)]
+    fn less_than(self, other: Self) -> S::m32s {
+        self.simd.less_than_f32s(self.v, other.v)
+    }
+    #[inline(always)]
+    fn greater_than(self, other: Self) -> S::m32s {
+        self.simd.greater_than_f32s(self.v, other.v)
+    }
+    #[inline(always)]
+    fn and(self, a: S::m32s, b: S::m32s) -> S::m32s {
+        self.simd.and_m32s(a, b)
+    }
+    #[inline(always)]
+    fn select(self, mask: S::m32s, yes: Self, no: Self) -> Self {
+        self.with(self.simd.select_f32s(mask, yes.v, no.v))
+    }
+    #[inline(always)]
+    fn where_true(self, mask: S::m32s, mut f: impl FnMut(usize) -> f32) -> Self {
+        let simd = self.simd;
+        let flags = Wide {
+            simd,
+            v: simd.select_f32s(mask, simd.splat_f32s(1.0), simd.splat_f32s(0.0)),
+        };
+        if simd.reduce_max_f32s(flags.v) == 0.0 {
+            return self.splat(0.0);
+        }
+        let mut out = [0.0f32; MAX_LANES];
+        for (k, (o, &flag)) in out.iter_mut().zip(flags.lanes()).enumerate() {
+            if flag != 0.0 {
+                *o = f(k);
+            }
+        }
+        Wide::load(simd, &out)
+    }
+    #[inline(always)]
+    fn map(self, f: impl Fn(f32) -> f32) -> Self {
+        let mut out = [0.0f32; MAX_LANES];
+        for (o, &v) in out.iter_mut().zip(self.lanes()) {
+            *o = f(v);
+        }
+        Wide::load(self.simd, &out)
+    }
+    #[inline(always)]
+    fn get(self, k: usize) -> f32 {
+        self.lanes()[k]
+    }
+    #[inline(always)]
+    fn levels(self, out: &mut [u8]) {
+        // round_to_level's operations, lane by lane.
+        let simd = self.simd;
+        let shift = simd.splat_f32s(SHIFT);
+        let shifted = simd.add_f32s(self.v, shift);
+        let rounded = simd.sub_f32s(shifted, shift);
+        let tie = simd.equal_f32s(simd.sub_f32s(self.v, rounded), simd.splat_f32s(0.5));
+        let bits = simd.and_u32s(simd.transmute_u32s_f32s(shifted), simd.splat_u32s(0xFF));
+        let up = simd.add_u32s(bits, simd.splat_u32s(1));
+        let level = simd.select_u32s(tie, up, bits);
+        let level: &[u32] = bytemuck::cast_slice(std::slice::from_ref(&level));
+        for (o, &l) in out.iter_mut().zip(level) {
+            *o = l as u8; // a tie at 255.5 cannot occur: v ≤ 255
+        }
+    }
+}
+
+/// Three lanes of values: x, y and z of a vector, or r, g and b of a colour, for several pixels
+/// (a structure of arrays).
+#[derive(Clone, Copy, Debug)]
+pub struct V3<L> {
+    /// x, or red.
+    pub x: L,
+    /// y, or green.
+    pub y: L,
+    /// z, or blue.
+    pub z: L,
+}
+
+/// A vector of three lanes: glam's [`Vec3`] for one pixel, [`V3`] for several. The lecture's
+/// formulas are written once against this.
+pub trait Vector:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Mul<<Self as Vector>::Lane, Output = Self>
+{
+    /// One component's type.
+    type Lane: Lane;
+    /// The dot product, as glam sums it: (x·x′ + y·y′) + z·z′.
+    fn dot(self, other: Self) -> Self::Lane;
+    /// `v` in every pixel's lanes (`self` only says which instruction set).
+    fn splat(self, v: Vec3) -> Self;
+    /// Any component (to reach the lane's instruction set).
+    fn any_lane(self) -> Self::Lane;
+    /// Per lane, `yes` where `mask` holds, else `no`.
+    fn select(self, mask: <Self::Lane as Lane>::Mask, yes: Self, no: Self) -> Self;
+    /// Each component by `f`.
+    fn map(self, f: impl Fn(Self::Lane) -> Self::Lane) -> Self;
+    /// Pixel k's vector.
+    fn get(self, k: usize) -> Vec3;
+    /// The vector of these components.
+    fn from_lanes(x: Self::Lane, y: Self::Lane, z: Self::Lane) -> Self;
+}
+
+impl Vector for Vec3 {
+    type Lane = f32;
+    #[inline(always)]
+    fn dot(self, other: Vec3) -> f32 {
+        Vec3::dot(self, other)
+    }
+    #[inline(always)]
+    fn splat(self, v: Vec3) -> Vec3 {
+        v
+    }
+    #[inline(always)]
+    fn any_lane(self) -> f32 {
+        self.x
+    }
+    #[inline(always)]
+    fn select(self, mask: bool, yes: Vec3, no: Vec3) -> Vec3 {
+        if mask { yes } else { no }
+    }
+    #[inline(always)]
+    fn map(self, f: impl Fn(f32) -> f32) -> Vec3 {
+        Vec3::new(f(self.x), f(self.y), f(self.z))
+    }
+    #[inline(always)]
+    fn get(self, _: usize) -> Vec3 {
+        self
+    }
+    #[inline(always)]
+    fn from_lanes(x: f32, y: f32, z: f32) -> Vec3 {
+        Vec3::new(x, y, z)
+    }
+}
+
+impl<L: Lane> Add for V3<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        V3 {
+            x: self.x + o.x,
+            y: self.y + o.y,
+            z: self.z + o.z,
+        }
+    }
+}
+
+impl<L: Lane> Sub for V3<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        V3 {
+            x: self.x - o.x,
+            y: self.y - o.y,
+            z: self.z - o.z,
+        }
+    }
+}
+
+impl<L: Lane> Mul for V3<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        V3 {
+            x: self.x * o.x,
+            y: self.y * o.y,
+            z: self.z * o.z,
+        }
+    }
+}
+
+impl<L: Lane> Mul<L> for V3<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, s: L) -> Self {
+        V3 {
+            x: self.x * s,
+            y: self.y * s,
+            z: self.z * s,
+        }
+    }
+}
+
+impl<L: Lane> Vector for V3<L> {
+    type Lane = L;
+    #[inline(always)]
+    fn dot(self, o: Self) -> L {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+    #[inline(always)]
+    fn splat(self, v: Vec3) -> Self {
+        V3 {
+            x: self.x.splat(v.x),
+            y: self.x.splat(v.y),
+            z: self.x.splat(v.z),
+        }
+    }
+    #[inline(always)]
+    fn any_lane(self) -> L {
+        self.x
+    }
+    #[inline(always)]
+    fn select(self, mask: L::Mask, yes: Self, no: Self) -> Self {
+        let l = self.x;
+        V3 {
+            x: l.select(mask, yes.x, no.x),
+            y: l.select(mask, yes.y, no.y),
+            z: l.select(mask, yes.z, no.z),
+        }
+    }
+    #[inline(always)]
+    fn map(self, f: impl Fn(L) -> L) -> Self {
+        V3 {
+            x: f(self.x),
+            y: f(self.y),
+            z: f(self.z),
+        }
+    }
+    #[inline(always)]
+    fn get(self, k: usize) -> Vec3 {
+        Vec3::new(self.x.get(k), self.y.get(k), self.z.get(k))
+    }
+    #[inline(always)]
+    fn from_lanes(x: L, y: L, z: L) -> Self {
+        V3 { x, y, z }
+    }
+}
+
+/// The instruction set the SIMD passes run on, detected once: AVX2 where the CPU has it, else
+/// `pulp`'s scalar backend; `PHONG_FIGURES_SIMD=off` gives `None`, the plain per-pixel path.
+pub fn arch() -> Option<pulp::Arch> {
+    static ARCH: OnceLock<Option<pulp::Arch>> = OnceLock::new();
+    *ARCH.get_or_init(|| match std::env::var("PHONG_FIGURES_SIMD").as_deref() {
+        Ok("off") => None,
+        _ => Some(pulp::Arch::new()),
+    })
+}
+
+/// The column coordinates i + 0.5 of the pixel centres `start`, `start` + 1, … in lanes, exactly
+/// as `i as f32 + 0.5` gives each (the integers are exact in f32, and so is adding ½ to them).
+#[inline(always)]
+pub fn centres<S: Simd>(simd: S, start: u32) -> Wide<S> {
+    const IOTA: [f32; MAX_LANES] = [
+        0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0,
+    ];
+    let base = Wide::splat_in(simd, start as f32);
+    base + Wide::load(simd, &IOTA) + Wide::splat_in(simd, 0.5)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::Scene;
+    use crate::shading::Shader;
+
+    #[test]
+    fn this_cpu_gets_avx2_when_it_has_it() {
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            assert!(matches!(pulp::Arch::new(), pulp::Arch::V3(_)));
+        }
+    }
+
+    #[test]
+    fn lanes_round_and_light_as_one_pixel_does() {
+        struct Check;
+        impl pulp::WithSimd for Check {
+            type Output = ();
+            fn with_simd<S: Simd>(self, simd: S) {
+                let n = S::F32_LANES;
+                // Rounding: every half-step and values between, against the scalar function.
+                let values: Vec<f32> = (0..=255 * 64)
+                    .flat_map(|k| {
+                        let v = k as f32 / 64.0;
+                        [v, v.next_up(), v.next_down().max(0.0)]
+                    })
+                    .collect();
+                for chunk in values.chunks_exact(n) {
+                    let mut out = [0u8; MAX_LANES];
+                    Wide::load(simd, chunk).levels(&mut out);
+                    for (k, &v) in chunk.iter().enumerate() {
+                        assert_eq!(out[k], round_to_level(v), "{v}");
+                    }
+                }
+                // The one light's colour and its encoding, over many normals and scenes.
+                for shininess in [0.0, 0.5, 32.0, 1e6, 1e7] {
+                    for linear in [false, true] {
+                        let mut scene = Scene::default();
+                        scene.material.shininess = shininess;
+                        scene.linear = linear;
+                        let shader = Shader::new(&scene);
+                        let normals: Vec<Vec3> = (0..4096)
+                            .map(|k| {
+                                let (a, b) = (k as f32 * 0.618_034, k as f32 / 4096.0);
+                                Vec3::new(a.cos() * b.sqrt(), a.sin() * b.sqrt(), (1.0 - b).sqrt())
+                            })
+                            .collect();
+                        for chunk in normals.chunks_exact(n) {
+                            let lane = |f: fn(&Vec3) -> f32| {
+                                Wide::load(simd, &chunk.iter().map(f).collect::<Vec<_>>())
+                            };
+                            let normal = V3 {
+                                x: lane(|v| v.x),
+                                y: lane(|v| v.y),
+                                z: lane(|v| v.z),
+                            };
+                            let to_viewer = normal.splat(Vec3::Z);
+                            let wide = shader.levels(shader.lit_by_one_light(normal, to_viewer));
+                            for (k, &one) in chunk.iter().enumerate() {
+                                let scalar = shader.levels(shader.lit_by_one_light(one, Vec3::Z));
+                                assert_eq!(
+                                    wide.get(k).to_array().map(f32::to_bits),
+                                    scalar.to_array().map(f32::to_bits),
+                                    "{one}"
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        pulp::Arch::new().dispatch(Check);
+    }
+}

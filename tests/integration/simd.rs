@@ -1,0 +1,76 @@
+//! The SIMD per-pixel passes (several pixels at once, `src/shading/lanes.rs`) against the plain
+//! per-pixel path (`PHONG_FIGURES_SIMD=off`): the same bytes for every mode, on the extremes of
+//! docs/stability.md.
+
+use super::support::phong_figures;
+
+/// The PNG `render ARGS` writes, with the SIMD passes on or off.
+fn render(args: &[&str], simd: bool) -> Vec<u8> {
+    let mut command = phong_figures();
+    if !simd {
+        command.env("PHONG_FIGURES_SIMD", "off");
+    }
+    let assert = command
+        .arg("render")
+        .args(args)
+        .args(["-o", "-"])
+        .assert()
+        .success();
+    assert.get_output().stdout.clone()
+}
+
+#[test]
+fn simd_and_scalar_passes_give_the_same_bytes_in_every_mode_at_the_extremes() {
+    // Odd sizes, so spans end inside a chunk of lanes; the stability table's extremes.
+    let scenes: &[&[&str]] = &[
+        &["--size", "97"],
+        &[
+            "--size",
+            "131",
+            "--shininess",
+            "1e6",
+            "--light-dir",
+            "0,0,-1",
+        ],
+        &[
+            "--size",
+            "131",
+            "--shininess",
+            "1e7",
+            "--light-dir",
+            "0,0,-1",
+        ],
+        &["--size", "101", "--shininess", "0"],
+        &["--size", "101", "--shininess", "0.5"],
+        &["--size", "89", "--light-dir", "-1,0,0"],
+        &["--size", "89", "--light-dir", "0.3,0.1,0.999"],
+        &["--size", "89", "--light-dir", "0,0,1"],
+        &[
+            "--size",
+            "83",
+            "--ambient",
+            "0",
+            "--diffuse",
+            "0",
+            "--specular",
+            "0",
+        ],
+        &["--size", "83", "--light-colour", "0,0,0"],
+        &["--size", "95", "--tone", "reinhard", "--specular", "2"],
+        &["--size", "95", "--linear", "--colour", "1,0,0.5"],
+        &["--size", "77", "--vertices", "5"],
+        &["--size", "160", "--vertices", "20000"],
+        &["--size", "99", "--object", "terrain"],
+        &["--size", "99", "--object", "terrain", "--elevation", "40"],
+        &["--size", "99", "--object", "cube"],
+    ];
+    for scene in scenes {
+        for mode in ["flat", "gouraud", "phong", "analytic"] {
+            let mut args = scene.to_vec();
+            args.extend(["--shading", mode]);
+            let (wide, one) = (render(&args, true), render(&args, false));
+            assert!(!wide.is_empty());
+            assert!(wide == one, "{args:?}: the SIMD and scalar passes differ");
+        }
+    }
+}
