@@ -3,7 +3,6 @@
 
 pub mod blinn;
 pub mod lanes;
-pub mod light_syntax;
 pub mod lights;
 pub mod phong;
 pub mod scene_lights;
@@ -15,6 +14,9 @@ use glam::{Vec2, Vec3};
 pub use phong::{Lighting, PhongTerms, TermColours};
 pub use scene_lights::SceneLights;
 pub use tone::ToneMap;
+
+/// The `--light` syntax, which is the scene data's ([`crate::scene::light_syntax`]).
+pub use crate::scene::light_syntax;
 
 use crate::scene::Scene;
 use lanes::{Lane, Vector, round_to_level};
