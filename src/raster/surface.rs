@@ -9,7 +9,6 @@ use crate::Error;
 use crate::object::{Object, fitted};
 use crate::scene::Camera;
 use crate::shading::Shader;
-use crate::shading::lanes::{self, Lane, MAX_LANES, V3, Vector, Wide};
 
 /// Anti-aliased coverage of the object's exact outline: the sphere's disc, the ellipse of the
 /// fitted semi-axes, or the terrain's square [−1, 1]².
@@ -81,86 +80,22 @@ pub fn draw_seen(
 ) {
     let coverage = mask.data();
     let width = camera.size as usize;
-    let simd = lanes::arch().filter(|_| shader.one_light_from_afar());
     for_each_band(pixmap, BAND_ROWS, |_, target| {
         let first = target.rows.start as usize * width;
         let band_coverage = &coverage[first..first + target.data.len() / 4];
-        let seen = |index: usize| {
+        for (index, pixel) in target.data.chunks_exact_mut(4).enumerate() {
             if band_coverage[index] == 0 {
-                return None;
+                continue;
             }
             let index = first + index;
             let (i, j) = ((index % width) as u32, (index / width) as u32);
-            surface(camera.pixel_centre(i, j))
-        };
-        if let Some(arch) = simd {
-            arch.dispatch(SeenBand {
-                shader,
-                data: target.data,
-                seen,
-            });
-            return;
-        }
-        for (index, pixel) in target.data.chunks_exact_mut(4).enumerate() {
-            let Some((position, normal)) = seen(index) else {
+            let Some((position, normal)) = surface(camera.pixel_centre(i, j)) else {
                 continue;
             };
             let [r, g, b] = shader.encode(shader.shade(position, normal));
             pixel.copy_from_slice(&[r, g, b, 255]);
         }
     });
-}
-
-/// [`draw_seen`]'s band under the lecture's one light seen from afar, on one instruction set:
-/// the normals of as many seen pixels as it has lanes gathered, then lit and encoded at once by
-/// the same [`Shader::lit_by_one_light`] as one pixel.
-struct SeenBand<'a, F> {
-    shader: &'a Shader,
-    data: &'a mut [u8],
-    seen: F,
-}
-
-impl<F: Fn(usize) -> Option<(Vec3, Vec3)>> pulp::WithSimd for SeenBand<'_, F> {
-    type Output = ();
-    #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, simd: S) {
-        let width = S::F32_LANES;
-        let mut slots = [0usize; MAX_LANES];
-        let mut normals = [[0.0f32; MAX_LANES]; 3];
-        let mut count = 0;
-        let (shader, data) = (self.shader, self.data);
-        let pixels = data.len() / 4;
-        let mut flush = |slots: &[usize], normals: &[[f32; MAX_LANES]; 3]| {
-            let [x, y, z] = normals.map(|c| Wide::load(simd, &c));
-            let normal = V3 { x, y, z };
-            let colour =
-                shader.levels(shader.lit_by_one_light(normal, normal.splat(shader.view_dir)));
-            let (mut r, mut g, mut b) = ([0u8; MAX_LANES], [0u8; MAX_LANES], [0u8; MAX_LANES]);
-            colour.x.levels(&mut r);
-            colour.y.levels(&mut g);
-            colour.z.levels(&mut b);
-            for (k, &slot) in slots.iter().enumerate() {
-                data[4 * slot..4 * slot + 4].copy_from_slice(&[r[k], g[k], b[k], 255]);
-            }
-        };
-        for index in 0..pixels {
-            let Some((_, normal)) = (self.seen)(index) else {
-                continue;
-            };
-            slots[count] = index;
-            for (c, v) in normals.iter_mut().zip(normal.to_array()) {
-                c[count] = v;
-            }
-            count += 1;
-            if count == width {
-                flush(&slots[..count], &normals);
-                count = 0;
-            }
-        }
-        if count > 0 {
-            flush(&slots[..count], &normals);
-        }
-    }
 }
 
 /// Anti-aliased coverage of the convex hull of `points` (in pixels): the exact outline of a convex
