@@ -9,7 +9,7 @@ use super::Region;
 use super::per_pixel::{Planes, RowPlanes};
 use crate::scene::Camera;
 use crate::shading::Shader;
-use crate::shading::lanes::{self, Lane, MAX_LANES, Vector, Wide};
+use crate::shading::lanes::{self, Lane, Vector, Wide};
 use crate::triangulate::Mesh;
 
 /// One shading mode as the per-pixel pass runs it: a setup once per region, then a colour per
@@ -86,16 +86,10 @@ impl<C: RowColour> pulp::WithSimd for RowPass<'_, C> {
     #[inline(always)]
     fn with_simd<S: pulp::Simd>(self, simd: S) {
         let width = S::F32_LANES;
-        let (mut r, mut g, mut b) = ([0u8; MAX_LANES], [0u8; MAX_LANES], [0u8; MAX_LANES]);
         for (n, chunk) in self.pixels.chunks_mut(4 * width).enumerate() {
             let x = lanes::centres(simd, self.start + (n * width) as u32);
             let colour = self.shader.levels(self.row.colour::<lanes::V3<Wide<S>>>(x));
-            colour.x.levels(&mut r);
-            colour.y.levels(&mut g);
-            colour.z.levels(&mut b);
-            for (k, pixel) in chunk.chunks_exact_mut(4).enumerate() {
-                pixel.copy_from_slice(&[r[k], g[k], b[k], 255]);
-            }
+            colour.x.rgba(colour.y, colour.z, chunk);
         }
     }
 }

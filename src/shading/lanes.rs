@@ -55,6 +55,9 @@ pub trait Lane:
     /// The 8-bit levels round(v) of values v in [0, 255] (ties away from zero, as `f32::round`),
     /// one per lane, into `out` (up to its length).
     fn levels(self, out: &mut [u8]);
+    /// The opaque RGBA bytes [round(r), round(g), round(b), 255] of values in [0, 255], `self`
+    /// being r, one pixel per lane, into `out` (4 bytes a pixel, up to its length).
+    fn rgba(self, g: Self, b: Self, out: &mut [u8]);
 }
 
 impl Lane for f32 {
@@ -108,6 +111,17 @@ impl Lane for f32 {
     fn levels(self, out: &mut [u8]) {
         if let Some(first) = out.first_mut() {
             *first = round_to_level(self);
+        }
+    }
+    #[inline(always)]
+    fn rgba(self, g: f32, b: f32, out: &mut [u8]) {
+        if let Some(pixel) = out.get_mut(..4) {
+            pixel.copy_from_slice(&[
+                round_to_level(self),
+                round_to_level(g),
+                round_to_level(b),
+                255,
+            ]);
         }
     }
 }
@@ -255,7 +269,31 @@ impl<S: Simd> Lane for Wide<S> {
     }
     #[inline(always)]
     fn levels(self, out: &mut [u8]) {
-        // round_to_level's operations, lane by lane.
+        let level = self.level_words();
+        let level: &[u32] = bytemuck::cast_slice(std::slice::from_ref(&level));
+        for (o, &l) in out.iter_mut().zip(level) {
+            *o = l as u8;
+        }
+    }
+    #[inline(always)]
+    fn rgba(self, g: Self, b: Self, out: &mut [u8]) {
+        let simd = self.simd;
+        let word = |level: S::u32s, shift: u32| simd.mul_u32s(level, simd.splat_u32s(1 << shift));
+        let pixels = simd.add_u32s(
+            simd.add_u32s(self.level_words(), word(g.level_words(), 8)),
+            simd.add_u32s(word(b.level_words(), 16), simd.splat_u32s(0xFF00_0000)),
+        );
+        let pixels: &[u32] = bytemuck::cast_slice(std::slice::from_ref(&pixels));
+        for (pixel, &p) in out.chunks_exact_mut(4).zip(pixels) {
+            pixel.copy_from_slice(&p.to_le_bytes());
+        }
+    }
+}
+
+impl<S: Simd> Wide<S> {
+    /// round_to_level's operations, lane by lane: each lane's level in [0, 255] as a u32.
+    #[inline(always)]
+    fn level_words(self) -> S::u32s {
         let simd = self.simd;
         let shift = simd.splat_f32s(SHIFT);
         let shifted = simd.add_f32s(self.v, shift);
@@ -263,11 +301,7 @@ impl<S: Simd> Lane for Wide<S> {
         let tie = simd.equal_f32s(simd.sub_f32s(self.v, rounded), simd.splat_f32s(0.5));
         let bits = simd.and_u32s(simd.transmute_u32s_f32s(shifted), simd.splat_u32s(0xFF));
         let up = simd.add_u32s(bits, simd.splat_u32s(1));
-        let level = simd.select_u32s(tie, up, bits);
-        let level: &[u32] = bytemuck::cast_slice(std::slice::from_ref(&level));
-        for (o, &l) in out.iter_mut().zip(level) {
-            *o = l as u8; // a tie at 255.5 cannot occur: v ≤ 255
-        }
+        simd.select_u32s(tie, up, bits) // a tie at 255.5 cannot occur: v ≤ 255
     }
 }
 
@@ -487,8 +521,14 @@ mod tests {
                 for chunk in values.chunks_exact(n) {
                     let mut out = [0u8; MAX_LANES];
                     Wide::load(simd, chunk).levels(&mut out);
+                    let mut rgba = [0u8; 4 * MAX_LANES];
+                    let w = Wide::load(simd, chunk);
+                    w.rgba(w, w, &mut rgba);
                     for (k, &v) in chunk.iter().enumerate() {
                         assert_eq!(out[k], round_to_level(v), "{v}");
+                        let mut one = [0u8; 4];
+                        v.rgba(v, v, &mut one);
+                        assert_eq!(rgba[4 * k..4 * k + 4], one, "{v}");
                     }
                 }
                 // The one light's colour and its encoding, over many normals and scenes.
