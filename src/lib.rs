@@ -52,12 +52,15 @@ pub mod text;
 pub mod tradeoff;
 pub mod transform;
 pub mod triangulate;
+pub mod viewpoint;
 
 mod frame;
 
 pub use error::Error;
 pub use frame::{Frame, ShadedMesh, StageTimes};
-pub use pipeline::{draw_mesh, float_colours, render, render_frame, render_oblique_frame};
+pub use pipeline::{
+    draw_mesh, float_colours, frame_float_colours, render, render_frame, render_oblique_frame,
+};
 pub use scene::{Background, Camera, DirectionalLight, Material, Scene, ShadingMode};
 pub use shading::Shader;
 pub use tiny_skia;

@@ -3,8 +3,8 @@
 //! The same [`Drawing`] the diagrams use, built from a [`Figure`] and its [`Grid`], so the vector
 //! files are laid out exactly as the PNG ([`Figure::compose`]): each panel at
 //! [`Grid::panel_origin`], clipped to the rows the PNG crops it to ([`Figure::panel_rows`]);
-//! captions, title and signs where `Figure::labels` puts them, as glyph outlines of the same
-//! size.
+//! captions, title and signs where `Figure::labels` puts them, as lines of text of the same size
+//! (outlines in the SVG, text in the embedded font in the PDF).
 //!
 //! What a panel becomes:
 //! - **flat shading, seen from above**: one filled polygon per triangle, in the colour the PNG
@@ -12,8 +12,11 @@
 //!   (half of it inside the triangle, half in its neighbour, and all of it clipped to the
 //!   silhouette): anti-aliasing renderers otherwise let the background show through every
 //!   shared edge, at any zoom;
-//! - **per-pixel modes** (Gouraud, Phong, analytic) and oblique views (whose hidden surfaces are
-//!   the renderer's): the panel's raster, embedded losslessly at its pixel size;
+//! - **flat shading of a solid** (cube, cylinder): the same, for the triangles its camera sees
+//!   (back faces culled, so a convex solid's polygons never overlap), far to near, coloured
+//!   exactly as the PNG (lit in world space, projected from view space);
+//! - **per-pixel modes** (Gouraud, Phong, analytic) and the oblique terrain (whose hidden
+//!   surfaces are the renderer's): the panel's raster, embedded losslessly at its pixel size;
 //! - **overlays** (wireframe, normals, the light arrow and its label): the paths
 //!   [`overlay::draw`] strokes and fills on the PNG, recorded through [`Canvas`] instead of
 //!   rasterised, so they stay vector over either kind of panel.
@@ -101,7 +104,8 @@ fn rect_path(x: f32, y: f32, w: f32, h: f32) -> Option<Path> {
 
 /// Whether a panel of `scene` is written as polygons (else as its raster).
 pub fn is_polygons(scene: &Scene) -> bool {
-    scene.shading == ShadingMode::Flat && !crate::oblique::is_oblique(scene)
+    scene.shading == ShadingMode::Flat
+        && (!crate::oblique::is_oblique(scene) || scene.object.solid().is_some())
 }
 
 /// One panel of `scene` (validated, at its panel size): polygons or raster, then the overlays,
@@ -115,6 +119,8 @@ pub fn panel(
     (top, height): (u32, u32),
     background: Background,
 ) -> Result<Item, Error> {
+    // The camera filled in, a sphere's world turned into it (as the raster pipeline does).
+    let scene = &crate::viewpoint::seen(scene);
     let size = scene.size as f32;
     let visible = rect_path(origin.x, origin.y, size, height as f32);
     // Where the uncropped square's corner lands.
@@ -131,8 +137,16 @@ pub fn panel(
                 stroke: None,
             });
         }
-        let shaded = crate::object::shaded_mesh(scene, true)?;
-        items.extend(triangles(scene, &shaded, origin));
+        let shaded = if scene.object.solid().is_some() {
+            let flat = crate::solid::flat_polygons(scene)?;
+            let mesh = &flat.shaded.mesh;
+            items.extend(polygons(scene, mesh, &flat.colours, &flat.order, origin));
+            flat.shaded
+        } else {
+            let shaded = crate::object::shaded_mesh(scene, true)?;
+            items.extend(triangles(scene, &shaded, origin));
+            shaded
+        };
         Some(shaded)
     } else {
         let frame = crate::render_frame(scene)?;
@@ -165,10 +179,27 @@ pub fn panel(
 
 /// A flat-shaded mesh as one polygon per triangle, inside the silhouette (a [`Shape::Clip`]).
 fn triangles(scene: &Scene, shaded: &crate::ShadedMesh, origin: Vec2) -> Option<Item> {
-    let camera = scene.camera();
-    let mesh = &shaded.mesh;
     let shader = PhongShader::new(scene);
-    let colours = crate::raster::flat_colours(mesh, &shaded.face_normals, &shader);
+    let colours: Vec<[u8; 3]> =
+        crate::raster::flat_colours(&shaded.mesh, &shaded.face_normals, &shader)
+            .into_iter()
+            .map(|c| shader.encode(c))
+            .collect();
+    let order: Vec<usize> = (0..colours.len()).collect();
+    polygons(scene, &shaded.mesh, &colours, &order, origin)
+}
+
+/// Triangles of `mesh` (projected by the scene's camera) filled with their 8-bit `colours`, in
+/// `order` (painter's: later over earlier), inside the silhouette (a [`Shape::Clip`]). A solid's
+/// mesh is the front faces in view space, back faces already culled.
+fn polygons(
+    scene: &Scene,
+    mesh: &crate::Mesh,
+    colours: &[[u8; 3]],
+    order: &[usize],
+    origin: Vec2,
+) -> Option<Item> {
+    let camera = scene.camera();
     let project = |p| camera.project(p) + origin;
     let mut outline = PathBuilder::new();
     for (k, v) in mesh.silhouette_loop().into_iter().enumerate() {
@@ -180,26 +211,35 @@ fn triangles(scene: &Scene, shaded: &crate::ShadedMesh, origin: Vec2) -> Option<
         }
     }
     outline.close();
-    let polygons = colours
-        .iter()
-        .enumerate()
-        .map(|(t, &colour)| {
-            let [r, g, b] = shader.encode(colour);
-            let colour = [r, g, b, 255];
-            Item {
-                shape: Shape::Polyline {
-                    points: mesh.corners(t).map(project).to_vec(),
-                    closed: true,
-                },
-                fill: Some(colour),
-                stroke: Some(Stroke {
-                    colour,
-                    width: 1.0,
-                    dash: None,
-                }),
-            }
-        })
-        .collect();
+    let polygon = |t: usize, fill: bool, stroke: bool| {
+        let [r, g, b] = colours[t];
+        let colour = [r, g, b, 255];
+        Item {
+            shape: Shape::Polyline {
+                points: mesh.corners(t).map(project).to_vec(),
+                closed: true,
+            },
+            fill: fill.then_some(colour),
+            stroke: stroke.then_some(Stroke {
+                colour,
+                width: 1.0,
+                dash: None,
+            }),
+        }
+    };
+    let polygons = if scene.object.solid().is_some() {
+        // Sharp creases between faces of very different colours: a seam stroke drawn with its
+        // own fill would push the later face half a pixel over the earlier one. Every stroke
+        // goes underneath instead and the fills on top, so the edges lie exactly where the PNG
+        // has them and what shows through an anti-aliased shared edge is a neighbour's colour,
+        // not the background.
+        let strokes = order.iter().map(|&t| polygon(t, false, true));
+        strokes
+            .chain(order.iter().map(|&t| polygon(t, true, false)))
+            .collect()
+    } else {
+        order.iter().map(|&t| polygon(t, true, true)).collect()
+    };
     Some(Item {
         shape: Shape::Clip {
             clip: outline.finish()?,
@@ -271,7 +311,7 @@ pub fn figure(figure: &Figure) -> Result<Drawing, Error> {
     })
 }
 
-/// The captions, title and signs as outlines ([`Figure::labels`]: the sizes and places
+/// The captions, title and signs as text ([`Figure::labels`]: the sizes and places
 /// [`Figure::compose`] uses).
 fn labels(figure: &Figure, grid: &Grid, background: Background) -> Vec<Item> {
     let ink = text_colour(background).to_color_u8();
@@ -281,12 +321,10 @@ fn labels(figure: &Figure, grid: &Grid, background: Background) -> Vec<Item> {
         .into_iter()
         .filter_map(|label| {
             let (x, y) = label.centre;
-            let outline = text::text_path(label.text, label.size, x, y, Anchor::Centre)?;
+            let line = text::line(label.text, label.size, x, y, Anchor::Centre);
+            let outline = line.outline()?;
             Some(Item {
-                shape: Shape::Text {
-                    text: label.text.to_string(),
-                    outline,
-                },
+                shape: Shape::Text { line, outline },
                 fill: Some(ink),
                 stroke: None,
             })

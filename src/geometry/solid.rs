@@ -128,20 +128,7 @@ impl Solid {
 }
 
 /// The solids' default view: three faces of the cube and the cylinder's top cap in sight.
-pub const DEFAULT_VIEW: View = View {
-    elevation: 30.0,
-    azimuth: 35.0,
-};
-
-/// The view a solid is seen from: the scene's, or [`DEFAULT_VIEW`] where the scene keeps the
-/// default top-down view (which would show a solid's top face only).
-pub fn view_of(view: View) -> View {
-    if view == View::default() {
-        DEFAULT_VIEW
-    } else {
-        view
-    }
-}
+pub const DEFAULT_VIEW: View = crate::scene::view::SOLID_VIEW;
 
 /// The oblique camera framing the solid scaled by `scale`: its outline centred, filling the image
 /// as the terrain does.

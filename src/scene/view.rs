@@ -8,6 +8,12 @@ pub const DEFAULT_ELEVATION_DEG: f32 = 90.0;
 /// The default `--azimuth`: the camera in the south, so north is up the image.
 pub const DEFAULT_AZIMUTH_DEG: f32 = 180.0;
 
+/// The solids' default view: three faces of the cube and the cylinder's top cap in sight.
+pub const SOLID_VIEW: View = View {
+    elevation: 30.0,
+    azimuth: 35.0,
+};
+
 /// Where the orthographic camera looks at the terrain from, in degrees.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct View {

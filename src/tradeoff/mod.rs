@@ -241,11 +241,7 @@ pub fn measure(
     // A solid is seen by its own oblique camera (crate::solid): its view and light filled in, its
     // exact surface ray-cast, its interior the pixels away from its outline.
     let solid = scene.object.solid().is_some();
-    let scene = &if solid {
-        crate::solid::seen_scene(scene)
-    } else {
-        scene.clone()
-    };
+    let scene = &crate::viewpoint::seen(scene);
     let camera = scene.camera();
     let reference = reference(scene)?;
     let size = camera.size as usize;
@@ -270,7 +266,7 @@ pub fn measure(
             });
             let colours = if solid {
                 let shader = Shader::new(&scene);
-                let float = crate::solid::shade_float(&scene)?;
+                let float = crate::frame_float_colours(&scene)?;
                 float
                     .into_iter()
                     .map(|c| output_value(&shader, c))

@@ -25,3 +25,4 @@ mod simd;
 mod solids;
 mod support;
 mod tradeoff;
+mod views;
