@@ -8,8 +8,8 @@
 //! phong-figures render --object cube --shading flat --elevation 90 --azimuth 180 --size 200 \
 //!     --dpi 150 --vertices 200 --wireframe -o output/cube_top.png
 //! phong-figures compare --size 200 --dpi 150 --shading phong --panel 'caption=From above' \
-//!     --panel 'caption=Elevation 45°; elevation=45' \
-//!     --panel 'caption=Elevation 45°, azimuth 270; elevation=45; azimuth=270' \
+//!     --panel 'caption=From the south, 45° up; elevation=45' \
+//!     --panel 'caption=From the west, 45° up; elevation=45; azimuth=270' \
 //!     -o output/sphere_orbit_views.png
 //! phong-figures render --object cube --shading flat --size 256 --vertices 200 \
 //!     -o output/flat_cube.svg
@@ -66,8 +66,8 @@ fn main() -> Result<(), phong_figures::Error> {
     let plan = Figure::new(
         vec![
             seen(None, "From above"),
-            seen(at(45.0, 180.0), "Elevation 45°"),
-            seen(at(45.0, 270.0), "Elevation 45°, azimuth 270"),
+            seen(at(45.0, 180.0), "From the south, 45° up"),
+            seen(at(45.0, 270.0), "From the west, 45° up"),
         ],
         layout,
         Overlays::default(),

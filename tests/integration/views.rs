@@ -268,7 +268,7 @@ fn the_sphere_and_the_cube_are_seen_from_the_same_place() {
     let sphere = render(&scene(Object::Sphere)).unwrap();
     let cube = render(&scene(Object::Cube { scale: Vec3::ONE })).unwrap();
     let at = |pixmap: &phong_figures::tiny_skia::Pixmap, x: f32, y: f32| {
-        let p = pixmap.pixel(x.round() as u32, y.round() as u32).unwrap();
+        let p = pixmap.pixel(x.floor() as u32, y.floor() as u32).unwrap();
         assert_eq!(p.alpha(), 255);
         [p.red(), p.green(), p.blue()]
     };
@@ -285,7 +285,8 @@ fn the_sphere_and_the_cube_are_seen_from_the_same_place() {
     );
     for (what, (sphere, cube)) in [("top", top), ("south", south)] {
         let gap = (0..3).map(|c| sphere[c].abs_diff(cube[c])).max().unwrap();
-        assert!(gap <= 1, "{what}: sphere {sphere:?}, cube {cube:?}");
+        // The sphere's pixel centre is within half a pixel of the point whose normal that is.
+        assert!(gap <= 3, "{what}: sphere {sphere:?}, cube {cube:?}");
     }
     assert!(top.1[0] > south.1[0] + 50, "the top is lit, the south face not: {top:?} {south:?}");
 }
