@@ -197,6 +197,20 @@ fn png_levels() {
         }
         println!();
     }
+    // The default: zlib-3 + Paeth in 64-row strips deflated in parallel (output::encode_png).
+    print!("{:<13}", "balanced");
+    for pixmap in &frames {
+        let mut times = vec![];
+        let mut size = 0;
+        for _ in 0..REPEATS {
+            let start = Instant::now();
+            let png = encode_png(pixmap, 300.0, PngCompression::Balanced).expect("encodes");
+            times.push(start.elapsed());
+            size = png.len();
+        }
+        print!(" {:>8.1} / {:>5.0}", median(times), size as f64 / 1024.0);
+    }
+    println!();
 }
 
 fn stages() {

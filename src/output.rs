@@ -23,7 +23,8 @@ pub enum PngCompression {
     /// fdeflate, the png crate's `Fast`: quick to write, larger files, for drafts.
     Fast,
     /// zlib level 3 with the Paeth filter on every row: about a third of the time of level 3 with
-    /// the adaptive filter, for files within 5 % of its size.
+    /// the adaptive filter, for files within 5 % of its size. Filtered and deflated in strips of
+    /// 64 rows on every thread (the bytes are the same on any number of threads).
     #[default]
     Balanced,
     /// zlib level 9 with the adaptive per-row filter: smallest files, slowest.
@@ -43,10 +44,191 @@ pub fn encode_png(
             png::DeflateCompression::FdeflateUltraFast,
             png::Filter::Adaptive,
         ),
-        PngCompression::Balanced => (png::DeflateCompression::Level(3), png::Filter::Paeth),
+        PngCompression::Balanced => return encode_png_in_strips(pixmap, dpi, 3),
         PngCompression::Best => (png::DeflateCompression::Level(9), png::Filter::Adaptive),
     };
     encode_png_with(pixmap, dpi, deflate, filter)
+}
+
+/// Rows per independently compressed strip of [`encode_png_in_strips`]: fixed, so the bytes do
+/// not depend on how many threads compress them.
+const STRIP_ROWS: usize = 64;
+
+/// The balanced encoding: the Paeth filter on every row and zlib-rs deflate at `level`, with the
+/// image cut into strips of [`STRIP_ROWS`] rows that are filtered and deflated in parallel.
+///
+/// A PNG's image data is one zlib stream, but a deflate stream may be any sequence of blocks, so
+/// each strip is compressed on its own (a fresh window) and ended with a sync flush (an empty
+/// stored block that byte-aligns it), the last one with the final block; the strips' bytes then
+/// concatenate into one valid stream, framed by the zlib header and the Adler-32 of all the
+/// filtered rows, combined from the strips' own. Each strip loses the window of the one before,
+/// a few hundred bytes an image.
+fn encode_png_in_strips(pixmap: &Pixmap, dpi: f32, level: u32) -> Result<Vec<u8>, Error> {
+    use rayon::prelude::*;
+
+    let (width, height) = (pixmap.width() as usize, pixmap.height() as usize);
+    let opaque = pixmap.pixels().iter().all(|p| p.alpha() == 255);
+    let channels = if opaque { 3 } else { 4 };
+    let row_bytes = channels * width;
+    // One row as the PNG stores it: RGB as is (opaque pixels are unpremultiplied already), or
+    // RGBA unpremultiplied.
+    let unpack = |y: usize, out: &mut [u8]| {
+        let source = &pixmap.pixels()[y * width..(y + 1) * width];
+        if opaque {
+            for (out, pixel) in out.chunks_exact_mut(3).zip(source) {
+                out.copy_from_slice(&[pixel.red(), pixel.green(), pixel.blue()]);
+            }
+        } else {
+            for (out, pixel) in out.chunks_exact_mut(4).zip(source) {
+                let c = pixel.demultiply();
+                out.copy_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
+            }
+        }
+    };
+    let strips = height.div_ceil(STRIP_ROWS);
+    let compressed: Vec<Result<(Vec<u8>, u32, usize), Error>> = (0..strips)
+        .into_par_iter()
+        .map(|strip| {
+            let rows = strip * STRIP_ROWS..((strip + 1) * STRIP_ROWS).min(height);
+            let mut filtered = Vec::new();
+            filtered
+                .try_reserve_exact(rows.len() * (row_bytes + 1))
+                .map_err(|_| Error::out_of_memory("PNG strip", width as u32, STRIP_ROWS as u32))?;
+            let (mut previous, mut current) = (vec![0u8; row_bytes], vec![0u8; row_bytes]);
+            if rows.start > 0 {
+                unpack(rows.start - 1, &mut previous);
+            }
+            for y in rows {
+                unpack(y, &mut current);
+                filtered.push(4); // Paeth
+                paeth_filter(&current, &previous, channels, &mut filtered);
+                std::mem::swap(&mut previous, &mut current);
+            }
+            let adler = adler32(&filtered);
+            let last = strip + 1 == strips;
+            Ok((
+                deflate_strip(&filtered, level, last)?,
+                adler,
+                filtered.len(),
+            ))
+        })
+        .collect();
+    // zlib's header for deflate with a 32 KiB window at a fast level (RFC 1950: CMF·256 + FLG is
+    // a multiple of 31).
+    let mut zlib = vec![0x78, 0x5e];
+    let mut adler = 1u32;
+    for strip in compressed {
+        let (bytes, strip_adler, length) = strip?;
+        zlib.extend_from_slice(&bytes);
+        adler = adler32_combine(adler, strip_adler, length);
+    }
+    zlib.extend_from_slice(&adler.to_be_bytes());
+
+    let mut bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut bytes, width as u32, height as u32);
+    encoder.set_color(if opaque {
+        png::ColorType::Rgb
+    } else {
+        png::ColorType::Rgba
+    });
+    encoder.set_depth(png::BitDepth::Eight);
+    let per_metre = (dpi as f64 / 0.0254).round() as u32;
+    encoder.set_pixel_dims(Some(png::PixelDimensions {
+        xppu: per_metre,
+        yppu: per_metre,
+        unit: png::Unit::Meter,
+    }));
+    let encode_error = |e: png::EncodingError| Error::Encode(e.to_string());
+    let mut writer = encoder.write_header().map_err(encode_error)?;
+    // IDAT chunks of at most 2³¹ − 1 bytes (the PNG limit); one chunk for any figure we draw.
+    for chunk in zlib.chunks(i32::MAX as usize) {
+        writer
+            .write_chunk(png::chunk::IDAT, chunk)
+            .map_err(encode_error)?;
+    }
+    writer.finish().map_err(encode_error)?;
+    Ok(bytes)
+}
+
+/// PNG filter type 4 (Paeth) of one row against the row above, appended to `out`: each byte
+/// minus whichever of its left (a), upper (b) and upper-left (c) neighbours is nearest to
+/// a + b − c (ties to a, then b). Written over zipped slices without branches, so the compiler
+/// vectorises it.
+fn paeth_filter(row: &[u8], above: &[u8], channels: usize, out: &mut Vec<u8>) {
+    // The first pixel has no left neighbours: a = c = 0, so the predictor is b.
+    out.extend(
+        row[..channels]
+            .iter()
+            .zip(above)
+            .map(|(x, b)| x.wrapping_sub(*b)),
+    );
+    let rest = row[channels..]
+        .iter()
+        .zip(&row[..row.len() - channels])
+        .zip(above[channels..].iter().zip(&above[..row.len() - channels]))
+        .map(|((&x, &a), (&b, &c))| {
+            let (a16, b16, c16) = (a as i16, b as i16, c as i16);
+            let pa = (b16 - c16).abs(); // |p − a| with p = a + b − c
+            let pb = (a16 - c16).abs(); // |p − b|
+            let pc = (a16 + b16 - 2 * c16).abs(); // |p − c|
+            let predictor = if pa <= pb && pa <= pc {
+                a
+            } else if pb <= pc {
+                b
+            } else {
+                c
+            };
+            x.wrapping_sub(predictor)
+        });
+    out.extend(rest);
+}
+
+/// One strip as raw deflate blocks: ended by a sync flush (byte-aligned, not final) or, for the
+/// last strip, the final block.
+fn deflate_strip(data: &[u8], level: u32, last: bool) -> Result<Vec<u8>, Error> {
+    use flate2::{Compress, Compression, FlushCompress, Status};
+    let mut compress = Compress::new(Compression::new(level), false);
+    let flush = if last {
+        FlushCompress::Finish
+    } else {
+        FlushCompress::Sync
+    };
+    let mut out = Vec::with_capacity(data.len() / 4 + 64);
+    loop {
+        if out.len() == out.capacity() {
+            out.reserve(out.capacity().max(4096));
+        }
+        let read = compress.total_in() as usize;
+        let status = compress
+            .compress_vec(&data[read..], &mut out, flush)
+            .map_err(|e| Error::Encode(e.to_string()))?;
+        let all_read = compress.total_in() as usize == data.len();
+        // Finished: the final block written, or the sync flush done with output space to spare.
+        if (last && status == Status::StreamEnd)
+            || (!last && all_read && out.len() < out.capacity())
+        {
+            return Ok(out);
+        }
+    }
+}
+
+/// Adler-32 (RFC 1950) of `data` (simd-adler32: exact integer sums, the same on every CPU).
+fn adler32(data: &[u8]) -> u32 {
+    let mut adler = simd_adler32::Adler32::new();
+    adler.write(data);
+    adler.finish()
+}
+
+/// The Adler-32 of two byte strings one after the other, from each one's Adler-32 and the second
+/// one's length (zlib's `adler32_combine`).
+fn adler32_combine(first: u32, second: u32, second_length: usize) -> u32 {
+    const BASE: u64 = 65521;
+    let rem = second_length as u64 % BASE;
+    let (a1, b1) = ((first & 0xffff) as u64, (first >> 16) as u64);
+    let (a2, b2) = ((second & 0xffff) as u64, (second >> 16) as u64);
+    let a = (a1 + a2 + BASE - 1) % BASE;
+    let b = (b1 + b2 + rem * a1 + BASE - rem) % BASE;
+    ((b as u32) << 16) | a as u32
 }
 
 /// [`encode_png`] with the `png` crate's own settings: for measuring what each level costs
@@ -670,6 +852,97 @@ fn parent_dir(path: &Path) -> &Path {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn adler32_of_strips_combines_to_the_whole() {
+        let data: Vec<u8> = (0..40_000u32).map(|i| (i * 7919 % 251) as u8).collect();
+        // Known value: Adler-32 of "Wikipedia" is 0x11E60398 (RFC 1950's example in the wild).
+        assert_eq!(adler32(b"Wikipedia"), 0x11E6_0398);
+        let whole = adler32(&data);
+        for cut in [0, 1, 5552, 5553, 20_000, 39_999, 40_000] {
+            let (head, tail) = data.split_at(cut);
+            assert_eq!(
+                adler32_combine(adler32(head), adler32(tail), tail.len()),
+                whole,
+                "cut at {cut}"
+            );
+        }
+    }
+
+    /// A pixmap of smooth gradients and a transparent corner, `size` px.
+    fn gradient(size: u32, transparent: bool) -> Pixmap {
+        let mut p = Pixmap::new(size, size).unwrap();
+        for (i, px) in p.pixels_mut().iter_mut().enumerate() {
+            let (x, y) = (i as u32 % size, i as u32 / size);
+            let alpha = if transparent && x < 10 { 0 } else { 255 };
+            *px = tiny_skia::ColorU8::from_rgba((x * 255 / size) as u8, (y % 256) as u8, 90, alpha)
+                .premultiply();
+        }
+        p
+    }
+
+    /// The zlib stream of a PNG's IDAT chunks, and its decoded pixels (straight RGBA).
+    fn idat_and_pixels(png_bytes: &[u8]) -> (Vec<u8>, Vec<u8>) {
+        let mut zlib = Vec::new();
+        let mut at = 8;
+        while at < png_bytes.len() {
+            let length = u32::from_be_bytes(png_bytes[at..at + 4].try_into().unwrap()) as usize;
+            if &png_bytes[at + 4..at + 8] == b"IDAT" {
+                zlib.extend_from_slice(&png_bytes[at + 8..at + 8 + length]);
+            }
+            at += 12 + length;
+        }
+        let image = image::load_from_memory(png_bytes).expect("our PNG decodes");
+        (zlib, image.to_rgba8().into_raw())
+    }
+
+    #[test]
+    fn the_balanced_png_is_one_valid_zlib_stream_of_the_exact_pixels() {
+        for (size, transparent) in [
+            (1, false),
+            (63, false),
+            (64, true),
+            (65, false),
+            (300, true),
+        ] {
+            let pixmap = gradient(size, transparent);
+            let bytes = encode_png(&pixmap, 300.0, PngCompression::Balanced).unwrap();
+            let (zlib, pixels) = idat_and_pixels(&bytes);
+            // zlib-rs' decoder checks the Adler-32 at the end of the stream.
+            let mut inflated = Vec::new();
+            std::io::Read::read_to_end(
+                &mut flate2::read::ZlibDecoder::new(&zlib[..]),
+                &mut inflated,
+            )
+            .expect("the strips make one valid zlib stream, checksum included");
+            let channels = if transparent { 4 } else { 3 };
+            assert_eq!(inflated.len(), (size * (size * channels + 1)) as usize);
+            let expected: Vec<u8> = pixmap
+                .pixels()
+                .iter()
+                .flat_map(|p| {
+                    let c = p.demultiply();
+                    [c.red(), c.green(), c.blue(), c.alpha()]
+                })
+                .collect();
+            assert_eq!(pixels, expected, "{size} px");
+        }
+    }
+
+    #[test]
+    fn the_balanced_png_is_the_same_bytes_on_any_number_of_threads() {
+        let pixmap = gradient(300, false);
+        let on = |threads| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| encode_png(&pixmap, 300.0, PngCompression::Balanced).unwrap())
+        };
+        let one = on(1);
+        assert_eq!(one, on(2));
+        assert_eq!(one, on(3));
+    }
 
     /// The frames of a GIF, decoded to straight RGBA.
     fn gif_frames(bytes: &[u8]) -> Vec<Vec<u8>> {

@@ -288,5 +288,8 @@ fn the_sphere_and_the_cube_are_seen_from_the_same_place() {
         // The sphere's pixel centre is within half a pixel of the point whose normal that is.
         assert!(gap <= 3, "{what}: sphere {sphere:?}, cube {cube:?}");
     }
-    assert!(top.1[0] > south.1[0] + 50, "the top is lit, the south face not: {top:?} {south:?}");
+    assert!(
+        top.1[0] > south.1[0] + 50,
+        "the top is lit, the south face not: {top:?} {south:?}"
+    );
 }
