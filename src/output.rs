@@ -86,7 +86,13 @@ fn encode_png_in_strips(pixmap: &Pixmap, dpi: f32, level: u32) -> Result<Vec<u8>
         }
     };
     let strips = height.div_ceil(STRIP_ROWS);
-    let compressed: Vec<Result<(Vec<u8>, u32, usize), Error>> = (0..strips)
+    /// A strip deflated, the Adler-32 of its filtered bytes and their count.
+    struct Strip {
+        deflated: Vec<u8>,
+        adler: u32,
+        length: usize,
+    }
+    let compressed: Vec<Result<Strip, Error>> = (0..strips)
         .into_par_iter()
         .map(|strip| {
             let rows = strip * STRIP_ROWS..((strip + 1) * STRIP_ROWS).min(height);
@@ -118,9 +124,9 @@ fn encode_png_in_strips(pixmap: &Pixmap, dpi: f32, level: u32) -> Result<Vec<u8>
     let mut zlib = vec![0x78, 0x5e];
     let mut adler = 1u32;
     for strip in compressed {
-        let (bytes, strip_adler, length) = strip?;
-        zlib.extend_from_slice(&bytes);
-        adler = adler32_combine(adler, strip_adler, length);
+        let strip = strip?;
+        zlib.extend_from_slice(&strip.deflated);
+        adler = adler32_combine(adler, strip.adler, strip.length);
     }
     zlib.extend_from_slice(&adler.to_be_bytes());
 
