@@ -19,14 +19,18 @@ use crate::Error;
 /// balanced setting (miniz_oxide level 3, adaptive filter, RGBA: 207 KB) in the same sitting:
 /// balanced 2.5–2.9× faster for 203 KB, best 123 KB instead of 160 KB (docs/speed-accuracy.md).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum PngCompression {
     /// fdeflate, the png crate's `Fast`: quick to write, larger files, for drafts.
+    #[cfg_attr(feature = "cli", value(help = "Quick to write, larger file"))]
     Fast,
     /// zlib level 3 with the Paeth filter on every row: about a third of the time of level 3 with
     /// the adaptive filter, for files within 5 % of its size.
     #[default]
+    #[cfg_attr(feature = "cli", value(help = "The default"))]
     Balanced,
     /// zlib level 9 with the adaptive per-row filter: smallest files, slowest.
+    #[cfg_attr(feature = "cli", value(help = "Smallest file, slowest"))]
     Best,
 }
 

@@ -15,7 +15,7 @@ pub mod view;
 
 pub use light::{Attenuation, Light, LightKind};
 pub use object::{
-    MIN_SCALE_RATIO, MeshKind, NormalTransform, Object, SOLID_SUN_DEG, TERRAIN_SUN_DEG,
+    MIN_SCALE_RATIO, MeshKind, NormalTransform, Object, ObjectKind, SOLID_SUN_DEG, TERRAIN_SUN_DEG,
     TerrainPreset, to_sun, validate_scale,
 };
 pub use view::View;
@@ -23,15 +23,29 @@ pub use view::View;
 /// How a surface's colour is computed across each triangle (the lecture's "flat" vs "Phong
 /// shading", plus Gouraud and an exact reference).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum ShadingMode {
     /// One colour per triangle, lit with the face normal.
+    #[cfg_attr(
+        feature = "cli",
+        value(help = "One colour per triangle, from its face normal")
+    )]
     Flat,
     /// Lit at the vertices with the averaged normals; colours interpolated across each triangle.
+    #[cfg_attr(
+        feature = "cli",
+        value(help = "Lit at the vertices, colour interpolated")
+    )]
     Gouraud,
     /// Averaged vertex normals interpolated across each triangle, renormalised, lit per pixel.
     #[default]
+    #[cfg_attr(feature = "cli", value(help = "Normals interpolated, lit per pixel"))]
     Phong,
     /// The exact sphere normal at every pixel: the reference every other mode is measured against.
+    #[cfg_attr(
+        feature = "cli",
+        value(help = "The exact sphere normal per pixel (the reference)")
+    )]
     Analytic,
 }
 
@@ -62,16 +76,25 @@ impl ShadingMode {
 
 /// How shaded values are brought into [0, 1] before 8-bit encoding (`--tone`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum ToneMap {
     /// clamp(c, 0, 1), the lecture's shader arithmetic. The default, so that every figure shows
     /// the formula the students are taught.
     #[default]
+    #[cfg_attr(
+        feature = "cli",
+        value(help = "clamp(c, 0, 1), as the lecture's shader writes it")
+    )]
     Clamp,
     /// Reinhard's operator with a white point, per channel: c·(1 + c/w²)/(1 + c), where w is the
     /// largest value the frame can produce (see
     /// [`white_point`](crate::shading::tone::white_point)). Values at w map to 1; when w ≤ 1
     /// nothing can clip and the operator is the identity, so it differs from `Clamp` only where
     /// clamping would have flattened something.
+    #[cfg_attr(
+        feature = "cli",
+        value(help = "Reinhard with the frame's largest possible value as white")
+    )]
     Reinhard,
 }
 
@@ -87,11 +110,14 @@ impl ToneMap {
 
 /// Which specular term a scene uses (`--specular-model`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum SpecularModel {
     /// The lecture's max(V·R, 0)^shininess, R = reflect(−L, N).
     #[default]
+    #[cfg_attr(feature = "cli", value(help = "The lecture's reflection vector"))]
     Phong,
     /// Blinn–Phong's max(N·H, 0)^shininess, H = normalize(L + V).
+    #[cfg_attr(feature = "cli", value(help = "Blinn–Phong's halfway vector"))]
     Blinn,
 }
 

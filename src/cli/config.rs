@@ -6,14 +6,16 @@ use clap::parser::ValueSource;
 use phong_figures::figure::sweep::MAX_VALUES;
 use phong_figures::figure::{Layout, NormalKind, Overlays, PanelSize, SweepParam, sweep};
 
+use phong_figures::output::PngCompression;
+use phong_figures::shading::ToneMap;
 use phong_figures::shading::blinn::SpecularModel;
 use phong_figures::shading::lights::Light;
 use phong_figures::shading::sun;
 use phong_figures::transform::NormalTransform;
 use phong_figures::{Background, Error, Scene, ShadingMode};
 
-use super::figure_args::{FigureArgs, LayoutArgs, Normals as OverlayNormals, OverlayArgs, RunArgs};
-use super::scene_args::{Normals, Png, SceneArgs, Shading, Specular, Tone, object_of};
+use super::figure_args::{FigureArgs, LayoutArgs, OverlayArgs, RunArgs};
+use super::scene_args::SceneArgs;
 use super::scene_file::{Loaded, OneOrMany, SceneFile, TripleOr, narrow3};
 
 /// Everything a figure subcommand needs, merged and ready.
@@ -38,7 +40,7 @@ pub struct Config {
     /// `--caption-pt`.
     pub caption_pt: f32,
     /// `--png`.
-    pub png: Png,
+    pub png: PngCompression,
     /// `--sweep PARAM=VALUES`.
     pub sweep: Option<(SweepParam, Vec<f32>)>,
     /// Every `--specular-model` given (the scene has the first).
@@ -159,7 +161,7 @@ impl Config {
                 }
             };
         }
-        take!("shading", shading, v => shadings = words::<Shading, _>("shading", &v, &bad)?);
+        take!("shading", shading, v => shadings = words::<ShadingMode>("shading", &v, &bad)?);
         scene.shading = shadings.first().copied().unwrap_or_default();
         take!("size", size, v => scene.size = v);
         take!("vertices", vertices, v => scene.vertices = v);
@@ -195,11 +197,10 @@ impl Config {
         });
         take!("dpi", dpi, v => scene.dpi = v as f32);
         take!("linear", linear, v => scene.linear = v);
-        take!("tone", tone, v => scene.tone = word::<Tone>("tone", &v, &bad)?.into());
-        let mut specular_models: Vec<SpecularModel> =
-            a.specular_model.iter().map(|&m| m.into()).collect();
+        take!("tone", tone, v => scene.tone = word::<ToneMap>("tone", &v, &bad)?);
+        let mut specular_models = a.specular_model.clone();
         take!("specular_model", specular_model, v => {
-            specular_models = words::<Specular, _>("specular-model", &v, &bad)?;
+            specular_models = words::<SpecularModel>("specular-model", &v, &bad)?;
         });
         scene.specular_model = specular_models.first().copied().unwrap_or_default();
         take!("lights", light, v => {
@@ -212,12 +213,11 @@ impl Config {
         take!("area_samples", area_samples, v => scene.area_samples = v);
         let (mut kind, mut scale, mut terrain, mut seed) =
             (a.object, a.scale, a.terrain, a.terrain_seed);
-        let mut normal_transforms: Vec<NormalTransform> =
-            a.normal_transform.iter().map(|&n| n.into()).collect();
+        let mut normal_transforms = a.normal_transform.clone();
         take!("object", object, v => kind = word("object", &v, &bad)?);
         take!("scale", scale, v => scale = Some(narrow3(v)));
         take!("normal_transform", normal_transform, v => {
-            normal_transforms = words::<Normals, _>("normal-transform", &v, &bad)?;
+            normal_transforms = words::<NormalTransform>("normal-transform", &v, &bad)?;
         });
         take!("terrain", terrain, v => terrain = word("terrain", &v, &bad)?);
         take!("terrain_seed", terrain_seed, v => seed = v);
@@ -230,16 +230,15 @@ impl Config {
                 checked?;
             }
         }
-        scene.object = object_of(
-            kind,
+        scene.object = kind.object(
             scale,
             normal_transforms.first().copied().unwrap_or_default(),
-            terrain.into(),
+            terrain,
             seed,
         );
         let mut mesh = a.mesh;
         take!("mesh", mesh, v => mesh = word("mesh", &v, &bad)?);
-        scene.mesh = mesh.into();
+        scene.mesh = mesh;
         take!("crease", crease, v => scene.crease = Some(v as f32));
         let (mut elevation, mut azimuth) = (a.elevation, a.azimuth);
         take!("elevation", elevation, v => elevation = Some(v as f32));
@@ -295,7 +294,7 @@ impl Config {
         let o = flags.overlays;
         let mut overlays = Overlays {
             wireframe: o.wireframe,
-            normals: o.normals.map(NormalKind::from),
+            normals: o.normals,
             light_arrow: o.light_arrow,
         };
         take!("wireframe", wireframe, v => overlays.wireframe = v);
@@ -305,11 +304,11 @@ impl Config {
             overlays.normals = match v.as_str() {
                 "none" => None,
                 _ => {
-                    let kind = OverlayNormals::from_str(&v, false).map_err(|_| {
-                        let allowed = names::<OverlayNormals>();
+                    let kind = NormalKind::from_str(&v, false).map_err(|_| {
+                        let allowed = names::<NormalKind>();
                         bad("normals", format!("'{v}' is not one of none, {allowed}"))
                     })?;
-                    Some(kind.into())
+                    Some(kind)
                 }
             }
         });
@@ -546,55 +545,56 @@ fn word<E: ValueEnum>(
     E::from_str(v, false).map_err(|_| bad(key, format!("'{v}' is not one of {}", names::<E>())))
 }
 
-/// A scene-file word or list of words, each read as [`word`] and converted.
-fn words<E: ValueEnum, T: From<E>>(
+/// A scene-file word or list of words, each read as [`word`].
+fn words<E: ValueEnum>(
     key: &str,
     v: &OneOrMany<String>,
     bad: &impl Fn(&str, String) -> Error,
-) -> Result<Vec<T>, Error> {
+) -> Result<Vec<E>, Error> {
     v.to_vec()
         .iter()
-        .map(|name| word::<E>(key, name, bad).map(T::from))
+        .map(|name| word::<E>(key, name, bad))
         .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cli::scene_args::{MeshArg, ObjectKind, TerrainArg};
+    use phong_figures::object::MeshKind;
+    use phong_figures::scene::{ObjectKind, TerrainPreset};
 
     /// The scene-file errors list each flag's words in this order; a reordered or renamed
     /// variant would change a message.
     #[test]
     fn word_lists_are_the_flags_values_in_order() {
-        assert_eq!(names::<Shading>(), "flat, gouraud, phong, analytic");
-        assert_eq!(names::<Tone>(), "clamp, reinhard");
-        assert_eq!(names::<Specular>(), "phong, blinn");
+        assert_eq!(names::<ShadingMode>(), "flat, gouraud, phong, analytic");
+        assert_eq!(names::<ToneMap>(), "clamp, reinhard");
+        assert_eq!(names::<SpecularModel>(), "phong, blinn");
         assert_eq!(
             names::<ObjectKind>(),
             "sphere, ellipsoid, terrain, cube, cylinder"
         );
-        assert_eq!(names::<Normals>(), "correct, naive");
-        assert_eq!(names::<TerrainArg>(), "hills, waves, crater");
-        assert_eq!(names::<MeshArg>(), "uniform, adaptive");
-        assert_eq!(names::<Png>(), "fast, balanced, best");
-        assert_eq!(names::<OverlayNormals>(), "face, vertex");
+        assert_eq!(names::<NormalTransform>(), "correct, naive");
+        assert_eq!(names::<TerrainPreset>(), "hills, waves, crater");
+        assert_eq!(names::<MeshKind>(), "uniform, adaptive");
+        assert_eq!(names::<PngCompression>(), "fast, balanced, best");
+        assert_eq!(names::<NormalKind>(), "face, vertex");
     }
 
     #[test]
     fn a_word_outside_the_list_is_refused_by_name() {
         let bad = |key: &str, msg: String| Error::invalid("scene", key, msg);
         assert_eq!(
-            word::<Tone>("tone", "reinhard", &bad).ok(),
-            Some(Tone::Reinhard)
+            word::<ToneMap>("tone", "reinhard", &bad).ok(),
+            Some(ToneMap::Reinhard)
         );
-        let err = word::<Tone>("tone", "Clamp", &bad).unwrap_err();
+        let err = word::<ToneMap>("tone", "Clamp", &bad).unwrap_err();
         assert_eq!(
             err.to_string(),
             Error::invalid("scene", "tone", "'Clamp' is not one of clamp, reinhard").to_string()
         );
         let list = OneOrMany::Many(vec!["flat".to_string(), "phong".to_string()]);
-        let modes: Vec<ShadingMode> = words::<Shading, _>("shading", &list, &bad).unwrap();
+        let modes: Vec<ShadingMode> = words("shading", &list, &bad).unwrap();
         assert_eq!(modes, [ShadingMode::Flat, ShadingMode::Phong]);
     }
 }

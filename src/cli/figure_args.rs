@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use clap::{Args, ValueEnum};
+use clap::Args;
 use phong_figures::figure::NormalKind;
 
 use super::SceneArgs;
@@ -15,28 +15,10 @@ pub struct OverlayArgs {
     pub wireframe: bool,
     /// Draw normals as arrows: one per face (from its centroid) or one per vertex (averaged).
     #[arg(long, value_enum)]
-    pub normals: Option<Normals>,
+    pub normals: Option<NormalKind>,
     /// Draw an arrow along the direction the light travels, ending where the surface faces it.
     #[arg(long)]
     pub light_arrow: bool,
-}
-
-/// `--normals`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Normals {
-    /// One arrow per triangle, along its face normal.
-    Face,
-    /// One arrow per vertex, along its averaged normal.
-    Vertex,
-}
-
-impl From<Normals> for NormalKind {
-    fn from(n: Normals) -> Self {
-        match n {
-            Normals::Face => NormalKind::Face,
-            Normals::Vertex => NormalKind::Vertex,
-        }
-    }
 }
 
 /// `--width-cm`, `--columns`, `--caption-pt`: how panels are arranged on the sheet.

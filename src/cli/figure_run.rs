@@ -128,5 +128,5 @@ pub fn render(figure: &Figure) -> Result<(Vec<Pixmap>, Pixmap), Error> {
 
 /// The PNG bytes of `pixmap` at the figure's resolution and PNG setting.
 pub fn encode_png(config: &Config, pixmap: &Pixmap) -> Result<Vec<u8>, Error> {
-    output::encode_png(pixmap, config.scene.dpi, config.png.into())
+    output::encode_png(pixmap, config.scene.dpi, config.png)
 }

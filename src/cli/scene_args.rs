@@ -1,10 +1,11 @@
 //! The scene and lighting flags every figure shares, and their translation into a [`Scene`].
 
-use clap::{Args, ValueEnum};
+use clap::Args;
 use glam::Vec3;
 use phong_figures::geometry::terrain::TerrainPreset;
-use phong_figures::object::{MeshKind, Object};
+use phong_figures::object::MeshKind;
 use phong_figures::output::PngCompression;
+use phong_figures::scene::ObjectKind;
 use phong_figures::shading::ToneMap;
 use phong_figures::shading::blinn::SpecularModel;
 use phong_figures::shading::lights::Light;
@@ -16,7 +17,7 @@ use phong_figures::{Background, DirectionalLight, Material, Scene, ShadingMode};
 pub struct SceneArgs {
     /// How colour is computed across each triangle.
     #[arg(long, value_enum, value_delimiter = ',', default_value = "phong")]
-    pub shading: Vec<Shading>,
+    pub shading: Vec<ShadingMode>,
     /// Image width and height in pixels; the sphere's silhouette has radius 0.45·size.
     #[arg(long, default_value_t = 512, allow_hyphen_values = true)]
     pub size: u32,
@@ -59,11 +60,11 @@ pub struct SceneArgs {
     pub linear: bool,
     /// Values above 1: clamp (the lecture's shader) or reinhard (compressed so the brightest
     /// possible value is white and nothing clips).
-    #[arg(long, value_enum, default_value_t = Tone::Clamp)]
-    pub tone: Tone,
+    #[arg(long, value_enum, default_value_t = ToneMap::Clamp)]
+    pub tone: ToneMap,
     /// PNG compression: fast (drafts), balanced, best (smallest files).
-    #[arg(long, value_enum, default_value_t = Png::Balanced)]
-    pub png: Png,
+    #[arg(long, value_enum, default_value_t = PngCompression::Balanced)]
+    pub png: PngCompression,
     /// A light, repeatable, contributions summed (replaces --light-dir/--light-colour):
     /// directional:dir=X,Y,Z | point:pos=X,Y,Z[:atten=C,L,Q] |
     /// spot:pos=X,Y,Z:dir=X,Y,Z[:cone=INNER,OUTER][:atten=C,L,Q] |
@@ -77,7 +78,7 @@ pub struct SceneArgs {
     /// The specular term: phong (max(V·R, 0)^s) or blinn (max(N·H, 0)^s, H = normalize(L + V);
     /// an exponent about 4× Phong's gives a similar highlight).
     #[arg(long, value_enum, value_delimiter = ',', default_value = "phong")]
-    pub specular_model: Vec<Specular>,
+    pub specular_model: Vec<SpecularModel>,
     /// What to draw: the unit sphere, an ellipsoid (the sphere scaled by --scale) or a terrain.
     #[arg(long, value_enum, default_value_t = ObjectKind::Sphere)]
     pub object: ObjectKind,
@@ -89,12 +90,12 @@ pub struct SceneArgs {
     /// How the ellipsoid's normals are transformed: correct (the normal matrix,
     /// mat3(transpose(inverse(model)))) or naive (the model matrix).
     #[arg(long, value_enum, value_delimiter = ',', default_value = "correct")]
-    pub normal_transform: Vec<Normals>,
+    pub normal_transform: Vec<NormalTransform>,
     /// The terrain: hills (h = Σ aₖ·exp(−|p − cₖ|²/(2σₖ²)), 6 Gaussians placed by the seed),
     /// waves (h = 0.15·sin(1.5πx)·sin(1.5πy)) or crater (h = 0.25·exp(−((r² − 0.3025)/0.12)²)
     /// − 0.35·exp(−r²/0.12)), over [−1, 1]².
-    #[arg(long, value_enum, default_value_t = TerrainArg::Hills)]
-    pub terrain: TerrainArg,
+    #[arg(long, value_enum, default_value_t = TerrainPreset::Hills)]
+    pub terrain: TerrainPreset,
     /// The seed of the hills terrain.
     #[arg(long, default_value_t = 1)]
     pub terrain_seed: u64,
@@ -117,8 +118,8 @@ pub struct SceneArgs {
     pub azimuth: Option<f32>,
     /// Where the vertices go: uniform, or adaptive (where the shading changes fastest, same
     /// --vertices budget).
-    #[arg(long, value_enum, default_value_t = MeshArg::Uniform)]
-    pub mesh: MeshArg,
+    #[arg(long, value_enum, default_value_t = MeshKind::Uniform)]
+    pub mesh: MeshKind,
     /// Split vertex normals where faces meet at more than DEG degrees, in [0, 180] (each side
     /// keeps its own normal: the fix for the cube's and the cylinder's edges); by default every
     /// vertex averages all its faces, as the lecture says.
@@ -126,188 +127,8 @@ pub struct SceneArgs {
     pub crease: Option<f32>,
 }
 
-/// `--specular-model`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Specular {
-    /// The lecture's reflection vector.
-    Phong,
-    /// Blinn–Phong's halfway vector.
-    Blinn,
-}
-
-impl From<Specular> for SpecularModel {
-    fn from(s: Specular) -> Self {
-        match s {
-            Specular::Phong => SpecularModel::Phong,
-            Specular::Blinn => SpecularModel::Blinn,
-        }
-    }
-}
-
-/// `--object`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum ObjectKind {
-    /// The unit sphere.
-    Sphere,
-    /// The unit sphere under the model matrix scale(--scale).
-    Ellipsoid,
-    /// A heightfield over a square, from above.
-    Terrain,
-    /// The cube [-1, 1]³ under scale(--scale), seen obliquely (default elevation 30, azimuth 35).
-    Cube,
-    /// The cylinder of radius 1 and height 2 with both caps, under scale(--scale), seen obliquely.
-    Cylinder,
-}
-
-/// `--normal-transform`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Normals {
-    /// mat3(transpose(inverse(model))).
-    Correct,
-    /// mat3(model): the wrongly skewed normals.
-    Naive,
-}
-
-impl From<Normals> for NormalTransform {
-    fn from(n: Normals) -> Self {
-        match n {
-            Normals::Correct => NormalTransform::NormalMatrix,
-            Normals::Naive => NormalTransform::Naive,
-        }
-    }
-}
-
-/// `--terrain`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum TerrainArg {
-    /// Six Gaussian hills.
-    Hills,
-    /// A product of sines.
-    Waves,
-    /// A rim around a bowl.
-    Crater,
-}
-
-impl From<TerrainArg> for TerrainPreset {
-    fn from(t: TerrainArg) -> Self {
-        match t {
-            TerrainArg::Hills => TerrainPreset::Hills,
-            TerrainArg::Waves => TerrainPreset::Waves,
-            TerrainArg::Crater => TerrainPreset::Crater,
-        }
-    }
-}
-
-/// `--mesh`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum MeshArg {
-    /// The uniform pattern.
-    Uniform,
-    /// Error-driven refinement.
-    Adaptive,
-}
-
-impl From<MeshArg> for MeshKind {
-    fn from(m: MeshArg) -> Self {
-        match m {
-            MeshArg::Uniform => MeshKind::Uniform,
-            MeshArg::Adaptive => MeshKind::Adaptive,
-        }
-    }
-}
-
 fn parse_light(text: &str) -> Result<Light, String> {
     text.parse()
-}
-
-/// The object the flags describe, with the first `--normal-transform`.
-pub fn object_of(
-    kind: ObjectKind,
-    scale: Option<Vec3>,
-    normals: NormalTransform,
-    terrain: TerrainPreset,
-    seed: u64,
-) -> Object {
-    match kind {
-        ObjectKind::Sphere => Object::Sphere,
-        ObjectKind::Ellipsoid => Object::Ellipsoid {
-            scale: scale.unwrap_or(Vec3::new(2.0, 1.0, 0.5)),
-            normals,
-        },
-        ObjectKind::Terrain => Object::Terrain {
-            preset: terrain,
-            seed,
-        },
-        ObjectKind::Cube => Object::Cube {
-            scale: scale.unwrap_or(Vec3::ONE),
-        },
-        ObjectKind::Cylinder => Object::Cylinder {
-            scale: scale.unwrap_or(Vec3::ONE),
-        },
-    }
-}
-
-/// `--shading`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Shading {
-    /// One colour per triangle, from its face normal.
-    Flat,
-    /// Lit at the vertices, colour interpolated.
-    Gouraud,
-    /// Normals interpolated, lit per pixel.
-    Phong,
-    /// The exact sphere normal per pixel (the reference).
-    Analytic,
-}
-
-/// `--tone`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Tone {
-    /// clamp(c, 0, 1), as the lecture's shader writes it.
-    Clamp,
-    /// Reinhard with the frame's largest possible value as white.
-    Reinhard,
-}
-
-impl From<Tone> for ToneMap {
-    fn from(tone: Tone) -> Self {
-        match tone {
-            Tone::Clamp => ToneMap::Clamp,
-            Tone::Reinhard => ToneMap::Reinhard,
-        }
-    }
-}
-
-/// `--png`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Png {
-    /// Quick to write, larger file.
-    Fast,
-    /// The default.
-    Balanced,
-    /// Smallest file, slowest.
-    Best,
-}
-
-impl From<Png> for PngCompression {
-    fn from(png: Png) -> Self {
-        match png {
-            Png::Fast => PngCompression::Fast,
-            Png::Balanced => PngCompression::Balanced,
-            Png::Best => PngCompression::Best,
-        }
-    }
-}
-
-impl From<Shading> for ShadingMode {
-    fn from(shading: Shading) -> Self {
-        match shading {
-            Shading::Flat => ShadingMode::Flat,
-            Shading::Gouraud => ShadingMode::Gouraud,
-            Shading::Phong => ShadingMode::Phong,
-            Shading::Analytic => ShadingMode::Analytic,
-        }
-    }
 }
 
 /// The numbers one `--shininess` item stands for: `32`, or a range such as `1..1024`.
@@ -321,7 +142,7 @@ fn parse_values(text: &str) -> Result<Values, String> {
 impl SceneArgs {
     /// Every `--shading` mode given, in order.
     pub fn shadings(&self) -> Vec<ShadingMode> {
-        self.shading.iter().map(|&s| s.into()).collect()
+        self.shading.clone()
     }
 
     /// Every `--shininess` value given, ranges expanded, in order.
@@ -335,13 +156,10 @@ impl SceneArgs {
     /// The scene these flags describe (not yet validated). Where a list was given, the scene
     /// takes its first value.
     pub fn to_scene(&self) -> Scene {
-        let object = object_of(
-            self.object,
+        let object = self.object.object(
             self.scale,
-            self.normal_transform
-                .first()
-                .map_or_else(Default::default, |&n| n.into()),
-            self.terrain.into(),
+            self.normal_transform.first().copied().unwrap_or_default(),
+            self.terrain,
             self.terrain_seed,
         );
         Scene {
@@ -363,15 +181,12 @@ impl SceneArgs {
             background: self.background,
             dpi: self.dpi,
             linear: self.linear,
-            tone: self.tone.into(),
+            tone: self.tone,
             lights: self.lights.clone(),
-            specular_model: self
-                .specular_model
-                .first()
-                .map_or_else(Default::default, |&s| s.into()),
+            specular_model: self.specular_model.first().copied().unwrap_or_default(),
             area_samples: self.area_samples,
             object,
-            mesh: self.mesh.into(),
+            mesh: self.mesh,
             view: phong_figures::scene::given_view(&object, self.elevation, self.azimuth),
             crease: self.crease,
         }

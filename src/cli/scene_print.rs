@@ -4,10 +4,8 @@ use clap::ValueEnum;
 use phong_figures::Background;
 use phong_figures::figure::NormalKind;
 use phong_figures::object::Object;
-use phong_figures::transform::NormalTransform;
 
 use super::config::Config;
-use super::scene_args::{Normals, Png};
 use super::scene_file::{OneOrMany, SceneFile, TripleOr, widen, widen3};
 
 impl Config {
@@ -40,7 +38,7 @@ impl Config {
             dpi: Some(widen(s.dpi)),
             linear: Some(s.linear),
             tone: Some(s.tone.name().to_string()),
-            png: Some(flag_word::<Png, _>(self.png)),
+            png: Some(flag_word(self.png)),
             wireframe: Some(self.overlays.wireframe),
             normals: Some(
                 self.overlays
@@ -78,7 +76,7 @@ impl Config {
                 Object::Ellipsoid { .. } => Some(OneOrMany::from_vec(
                     self.normal_transforms
                         .iter()
-                        .map(|&n| flag_word::<Normals, NormalTransform>(n))
+                        .map(|&n| flag_word(n))
                         .collect(),
                 )),
                 _ => None,
@@ -106,13 +104,11 @@ impl Config {
     }
 }
 
-/// The flag's word for a value: the name clap gives the `E` variant that converts to it.
-fn flag_word<E: ValueEnum, T: From<E> + PartialEq>(value: T) -> String {
-    E::value_variants()
-        .iter()
-        .find(|e| T::from((*e).clone()) == value)
-        .and_then(E::to_possible_value)
-        .expect("every value has a flag variant")
+/// The flag's word for a value, as clap names it.
+fn flag_word<E: ValueEnum>(value: E) -> String {
+    value
+        .to_possible_value()
+        .expect("no value is skipped")
         .get_name()
         .to_string()
 }
@@ -120,12 +116,13 @@ fn flag_word<E: ValueEnum, T: From<E> + PartialEq>(value: T) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use phong_figures::output::PngCompression;
+    use phong_figures::transform::NormalTransform;
 
     #[test]
     fn flag_words_are_the_flags_values() {
-        let word = flag_word::<Normals, NormalTransform>;
-        assert_eq!(word(NormalTransform::NormalMatrix), "correct");
-        assert_eq!(word(NormalTransform::Naive), "naive");
-        assert_eq!(flag_word::<Png, _>(Png::Balanced), "balanced");
+        assert_eq!(flag_word(NormalTransform::NormalMatrix), "correct");
+        assert_eq!(flag_word(NormalTransform::Naive), "naive");
+        assert_eq!(flag_word(PngCompression::Balanced), "balanced");
     }
 }

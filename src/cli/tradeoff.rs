@@ -88,13 +88,7 @@ pub fn run(args: &TradeoffArgs, matches: &ArgMatches) -> Result<(), Error> {
     }
     let rows = match &args.from_csv {
         Some(path) => read_csv(path)?,
-        None => tradeoff::measure(
-            &scene,
-            &MODES,
-            &args.ladder,
-            args.repeats,
-            args.scene.png.into(),
-        )?,
+        None => tradeoff::measure(&scene, &MODES, &args.ladder, args.repeats, args.scene.png)?,
     };
     print!("{}", table(&rows));
     // Both files are made, then written together: a failure leaves both as they were.

@@ -18,10 +18,19 @@ use crate::triangulate::Mesh;
 
 /// Which normals to draw as arrows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum NormalKind {
     /// One arrow per triangle, from its centroid, along its face normal (flat shading's normals).
+    #[cfg_attr(
+        feature = "cli",
+        value(help = "One arrow per triangle, along its face normal")
+    )]
     Face,
     /// One arrow per vertex, along its averaged normal (Gouraud and Phong shading's normals).
+    #[cfg_attr(
+        feature = "cli",
+        value(help = "One arrow per vertex, along its averaged normal")
+    )]
     Vertex,
 }
 

@@ -44,14 +44,64 @@ pub enum Object {
     },
 }
 
+/// Which [`Object`] a scene draws, without its parameters (`--object`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
+pub enum ObjectKind {
+    /// The unit sphere.
+    #[default]
+    Sphere,
+    /// The unit sphere under the model matrix scale(--scale).
+    Ellipsoid,
+    /// A heightfield over a square, from above.
+    Terrain,
+    /// The cube [-1, 1]³ under scale(--scale), seen obliquely (default elevation 30, azimuth 35).
+    Cube,
+    /// The cylinder of radius 1 and height 2 with both caps, under scale(--scale), seen obliquely.
+    Cylinder,
+}
+
+impl ObjectKind {
+    /// The object of this kind with the given parameters, each used only where the kind has it;
+    /// a scale not given is the ellipsoid's 2,1,0.5 or the solids' 1,1,1.
+    pub fn object(
+        self,
+        scale: Option<Vec3>,
+        normals: NormalTransform,
+        terrain: TerrainPreset,
+        seed: u64,
+    ) -> Object {
+        match self {
+            ObjectKind::Sphere => Object::Sphere,
+            ObjectKind::Ellipsoid => Object::Ellipsoid {
+                scale: scale.unwrap_or(Vec3::new(2.0, 1.0, 0.5)),
+                normals,
+            },
+            ObjectKind::Terrain => Object::Terrain {
+                preset: terrain,
+                seed,
+            },
+            ObjectKind::Cube => Object::Cube {
+                scale: scale.unwrap_or(Vec3::ONE),
+            },
+            ObjectKind::Cylinder => Object::Cylinder {
+                scale: scale.unwrap_or(Vec3::ONE),
+            },
+        }
+    }
+}
+
 /// Where a mesh's vertices go (`--mesh`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum MeshKind {
     /// The object's uniform pattern.
     #[default]
+    #[cfg_attr(feature = "cli", value(help = "The uniform pattern"))]
     Uniform,
     /// Error-driven insertion where the shading changes fastest
     /// ([`crate::geometry::adaptive`]), same vertex budget.
+    #[cfg_attr(feature = "cli", value(help = "Error-driven refinement"))]
     Adaptive,
 }
 
@@ -66,6 +116,17 @@ impl MeshKind {
 }
 
 impl Object {
+    /// Which object this is, without its parameters.
+    pub fn kind(&self) -> ObjectKind {
+        match self {
+            Object::Sphere => ObjectKind::Sphere,
+            Object::Ellipsoid { .. } => ObjectKind::Ellipsoid,
+            Object::Terrain { .. } => ObjectKind::Terrain,
+            Object::Cube { .. } => ObjectKind::Cube,
+            Object::Cylinder { .. } => ObjectKind::Cylinder,
+        }
+    }
+
     /// The name used on the command line (`sphere`, `ellipsoid`, `terrain`).
     pub fn name(&self) -> &'static str {
         match self {
@@ -128,13 +189,17 @@ pub fn to_sun(azimuth_deg: f32, altitude_deg: f32) -> Vec3 {
 
 /// The named heightfields of `--terrain`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum TerrainPreset {
     /// A sum of six Gaussian hills placed by the seed.
     #[default]
+    #[cfg_attr(feature = "cli", value(help = "Six Gaussian hills"))]
     Hills,
     /// A product of sines: a regular egg-box of bumps and dips.
+    #[cfg_attr(feature = "cli", value(help = "A product of sines"))]
     Waves,
     /// A raised rim around a sunken bowl.
+    #[cfg_attr(feature = "cli", value(help = "A rim around a bowl"))]
     Crater,
 }
 
@@ -186,11 +251,20 @@ pub const MIN_SCALE_RATIO: f32 = 1e-4;
 
 /// Which matrix transforms the normals.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum NormalTransform {
     /// `mat3(transpose(inverse(model)))`: normals stay perpendicular to the surface.
     #[default]
+    #[cfg_attr(
+        feature = "cli",
+        value(help = "mat3(transpose(inverse(model)))", name = "correct")
+    )]
     NormalMatrix,
     /// The model matrix's own linear part, `mat3(model)`: the lecture's wrongly skewed normals.
+    #[cfg_attr(
+        feature = "cli",
+        value(help = "mat3(model): the wrongly skewed normals")
+    )]
     Naive,
 }
 
