@@ -203,7 +203,7 @@ impl Config {
             specular_models = words::<SpecularModel>("specular-model", &v, &bad)?;
         });
         scene.specular_model = specular_models.first().copied().unwrap_or_default();
-        take!("lights", light, v => {
+        take!("light", light, v => {
             scene.lights = v
                 .to_vec()
                 .iter()

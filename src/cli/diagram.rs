@@ -8,7 +8,7 @@ use phong_figures::output::Format;
 use phong_figures::scene::Background;
 use phong_figures::{Error, output};
 
-use super::scene_args::parse_background;
+use super::params::parse_background;
 
 /// `phong-figures diagram`.
 #[derive(Args, Debug)]

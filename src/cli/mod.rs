@@ -5,6 +5,7 @@ mod config;
 mod diagram;
 mod figure_args;
 mod figure_run;
+mod params;
 mod render;
 #[cfg(any(test, fuzzing))]
 pub mod robust;
