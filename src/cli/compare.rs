@@ -10,6 +10,7 @@ use serde::Deserialize;
 use super::config::Config;
 use super::figure_args::FigureArgs;
 use super::figure_run;
+use super::params::figure_keys;
 use super::scene_file::SceneFile;
 
 /// `phong-figures compare`: its own help and default for the flags that take a list here.
@@ -110,18 +111,6 @@ pub fn run(args: &CompareArgs, matches: &ArgMatches) -> Result<(), Error> {
     figure_run::write_figure(&config, &plan, &args.output, format)
 }
 
-/// The scene-file keys that belong to the whole figure, never to one panel.
-const FIGURE_KEYS: [&str; 8] = [
-    "size",
-    "dpi",
-    "width-cm",
-    "columns",
-    "caption-pt",
-    "png",
-    "sweep",
-    "title",
-];
-
 /// One `--panel` text as the scene-file keys it sets: `KEY=VALUE` items split at `;`, each value
 /// read as TOML would read it (a number, a boolean, `1,-1,-1` as a list), else as text;
 /// `caption` and `light` are always text, and `light` may repeat.
@@ -139,7 +128,7 @@ pub fn parse_panel(text: &str) -> Result<SceneFile, Error> {
             return Err(bad(item, format!("'{item}' is not KEY=VALUE")));
         };
         let (key, value) = (key.trim(), value.trim());
-        if FIGURE_KEYS.contains(&key) || key == "panel" {
+        if figure_keys().iter().any(|k| k == key) || key == "panel" {
             return Err(bad(
                 key,
                 "is the figure's, not a panel's: give it once, outside --panel".into(),

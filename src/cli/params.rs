@@ -21,16 +21,21 @@ use phong_figures::{Background, ShadingMode};
 use serde::{Deserialize, Serialize};
 
 /// Declares the flag groups and the scene file from one table. Each entry is a flag's doc
-/// comment and `#[arg]` attributes, `name: FlagType`, then `file KeyType` (with `serde(...)`
-/// attributes for the key where it needs them). `file_only` lists the keys whose flags are one
+/// comment and `#[arg]` attributes, `@figure` if the key is the whole figure's (not a panel's),
+/// `name: FlagType`, then `file KeyType` (with `serde(...)` attributes for the key where it
+/// needs them). `file_only` lists the keys whose flags are one
 /// subcommand's own (`render --caption`, `sweep --sweep`, `compare --panel`).
 macro_rules! parameters {
+    (@figure $key:expr) => {
+        $key
+    };
     (
         $(
             $(#[$group_attr:meta])*
             pub struct $group:ident {
                 $(
                     $(#[$attr:meta])*
+                    $(@$scope:ident)?
                     $name:ident: $flag:ty, file $key:ty $(, serde($($key_attr:tt)*))?;
                 )*
             }
@@ -38,6 +43,7 @@ macro_rules! parameters {
         file_only {
             $(
                 $(#[$only_attr:meta])*
+                $(@$only_scope:ident)?
                 $only:ident: $only_key:ty;
             )*
         }
@@ -66,6 +72,18 @@ macro_rules! parameters {
             )*
         }
 
+        /// The keys marked `@figure`: the whole figure's, never one panel's (a `--panel` or a
+        /// `[[panel]]` table may not set them).
+        pub fn figure_keys() -> Vec<String> {
+            [
+                $($($(parameters!(@$scope stringify!($name)),)?)*)*
+                $($(parameters!(@$only_scope stringify!($only)),)?)*
+            ]
+            .iter()
+            .map(|k: &&str| k.replace('_', "-"))
+            .collect()
+        }
+
         /// Every scene-file key (as written in a file: `light-dir`), in the order
         /// `--print-scene` writes them.
         #[cfg(test)]
@@ -87,7 +105,7 @@ parameters! {
         shading: Vec<ShadingMode>, file Option<OneOrMany<String>>;
         /// Image width and height in pixels; the sphere's silhouette has radius 0.45·size.
         #[arg(long, default_value_t = 512, allow_hyphen_values = true)]
-        size: u32, file Option<u32>;
+        @figure size: u32, file Option<u32>;
         /// Approximate number of mesh vertices on the visible hemisphere (at least 5).
         #[arg(long, default_value_t = 400, allow_hyphen_values = true)]
         vertices: u32, file Option<u32>;
@@ -121,7 +139,7 @@ parameters! {
         background: Background, file Option<TripleOr>;
         /// Resolution recorded in the PNG (pHYs), in dots per inch.
         #[arg(long, default_value_t = 300.0, allow_hyphen_values = true)]
-        dpi: f32, file Option<f64>;
+        @figure dpi: f32, file Option<f64>;
         /// Light in linear space: read colours as sRGB, decode, light, encode back to sRGB.
         #[arg(long)]
         linear: bool, file Option<bool>;
@@ -131,7 +149,7 @@ parameters! {
         tone: ToneMap, file Option<String>;
         /// PNG compression: fast (drafts), balanced, best (smallest files).
         #[arg(long, value_enum, default_value_t = PngCompression::Balanced)]
-        png: PngCompression, file Option<String>;
+        @figure png: PngCompression, file Option<String>;
         /// A light, repeatable, contributions summed (replaces --light-dir/--light-colour):
         /// directional:dir=X,Y,Z | point:pos=X,Y,Z[:atten=C,L,Q] |
         /// spot:pos=X,Y,Z:dir=X,Y,Z[:cone=INNER,OUTER][:atten=C,L,Q] |
@@ -213,21 +231,21 @@ parameters! {
     pub struct LayoutArgs {
         /// Make the whole figure this wide, in centimetres at --dpi (overrides --size).
         #[arg(long, allow_hyphen_values = true)]
-        width_cm: Option<f32>, file Option<f64>;
+        @figure width_cm: Option<f32>, file Option<f64>;
         /// Panels per row (0: one row of up to 5 panels, else a near-square grid).
         #[arg(long, default_value_t = 0)]
-        columns: u32, file Option<u32>;
+        @figure columns: u32, file Option<u32>;
         /// Caption size in points (shrunk only where a caption would not fit its panel).
         #[arg(long, default_value_t = 9.0, allow_hyphen_values = true)]
-        caption_pt: f32, file Option<f64>;
+        @figure caption_pt: f32, file Option<f64>;
         /// A title over the whole figure.
         #[arg(long, allow_hyphen_values = true)]
-        title: Option<String>, file Option<String>;
+        @figure title: Option<String>, file Option<String>;
     }
 
     file_only {
         /// `sweep --sweep`.
-        sweep: Option<String>;
+        @figure sweep: Option<String>;
         /// `render --caption`.
         caption: Option<String>;
         /// `[[panel]]` tables: each panel's own keys over the figure's (`compare --panel`).
@@ -593,5 +611,31 @@ mod tests {
             .collect();
         declared.sort();
         assert_eq!(shown, declared);
+    }
+
+    /// The keys marked `@figure` are the ones a panel may not set, each refused by name; every
+    /// other key is a panel's.
+    #[test]
+    fn the_figure_keys_are_refused_in_a_panel() {
+        assert_eq!(
+            figure_keys(),
+            [
+                "size",
+                "dpi",
+                "png",
+                "width-cm",
+                "columns",
+                "caption-pt",
+                "title",
+                "sweep"
+            ]
+        );
+        for key in keys() {
+            let refused = compare::parse_panel(&format!("{key}=x"))
+                .err()
+                .is_some_and(|e| e.to_string().contains("is the figure's, not a panel's"));
+            let figure = figure_keys().contains(&key) || key == "panel";
+            assert_eq!(refused, figure, "{key}");
+        }
     }
 }
