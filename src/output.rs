@@ -98,7 +98,7 @@ fn encode_png_in_strips(pixmap: &Pixmap, dpi: f32, level: u32) -> Result<Vec<u8>
     }
     let compressed: Vec<Result<Strip, Error>> = (0..strips)
         .into_par_iter()
-        .map(|strip| {
+        .map(|strip| -> Result<Strip, Error> {
             let rows = strip * STRIP_ROWS..((strip + 1) * STRIP_ROWS).min(height);
             let mut filtered = Vec::new();
             filtered
@@ -116,11 +116,11 @@ fn encode_png_in_strips(pixmap: &Pixmap, dpi: f32, level: u32) -> Result<Vec<u8>
             }
             let adler = adler32(&filtered);
             let last = strip + 1 == strips;
-            Ok((
-                deflate_strip(&filtered, level, last)?,
+            Ok(Strip {
+                deflated: deflate_strip(&filtered, level, last)?,
                 adler,
-                filtered.len(),
-            ))
+                length: filtered.len(),
+            })
         })
         .collect();
     // zlib's header for deflate with a 32 KiB window at a fast level (RFC 1950: CMF·256 + FLG is
