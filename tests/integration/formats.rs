@@ -806,22 +806,11 @@ fn a_sphere_seen_from_the_other_side_is_lit_from_the_other_side() {
     // the world is the same picture as the light turned half a turn the other way: the default
     // light travels along (1, −1, −1), so from azimuth 360 it travels along (−1, 1, −1).
     let dir = tempfile::tempdir().unwrap();
-    let each = dir.path().join("frames");
-    std::fs::create_dir(&each).unwrap();
-    phong_figures()
-        .args([
-            "sweep",
-            "--size",
-            "96",
-            "--sweep",
-            "azimuth=180,360",
-            "--each",
-        ])
-        .arg(&each)
-        .arg("-o")
-        .arg(dir.path().join("orbit.apng"))
-        .assert()
-        .success();
+    let each = crate::support::sweep_frames(
+        dir.path(),
+        &["--size", "96", "--sweep", "azimuth=180,360"],
+        "orbit.apng",
+    );
     for (azimuth, light) in [("180", "1,-1,-1"), ("360", "-1,1,-1")] {
         let frame = load_png(&each.join(format!("azimuth-{azimuth}.png")));
         let out = dir.path().join(format!("render-{azimuth}.png"));
@@ -857,22 +846,11 @@ fn a_sun_sweep_frame_is_the_render_with_that_sun() {
     // The default light travels along (1, −1, −1): a sun at azimuth 315°. Sweeping its altitude
     // keeps the azimuth, so the 60° panel is `render --sun-azimuth 315 --sun-altitude 60`.
     let dir = tempfile::tempdir().unwrap();
-    let each = dir.path().join("frames");
-    std::fs::create_dir(&each).unwrap();
-    phong_figures()
-        .args([
-            "sweep",
-            "--size",
-            "96",
-            "--sweep",
-            "sun-altitude=20,60",
-            "--each",
-        ])
-        .arg(&each)
-        .arg("-o")
-        .arg(dir.path().join("sun.gif"))
-        .assert()
-        .success();
+    let each = crate::support::sweep_frames(
+        dir.path(),
+        &["--size", "96", "--sweep", "sun-altitude=20,60"],
+        "sun.gif",
+    );
     let out = dir.path().join("render.png");
     phong_figures()
         .args([

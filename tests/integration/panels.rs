@@ -175,11 +175,9 @@ fn title_and_caption_are_drawn_and_take_room() {
 #[test]
 fn an_orbit_of_a_fitted_shape_animates_with_frames_of_one_size() {
     let dir = tempfile::tempdir().unwrap();
-    let each = dir.path().join("frames");
-    std::fs::create_dir(&each).unwrap();
-    phong_figures()
-        .args([
-            "sweep",
+    let each = crate::support::sweep_frames(
+        dir.path(),
+        &[
             "--object",
             "terrain",
             "--terrain",
@@ -190,13 +188,9 @@ fn an_orbit_of_a_fitted_shape_animates_with_frames_of_one_size() {
             "azimuth=0..270:4",
             "--size",
             "64",
-            "--each",
-        ])
-        .arg(&each)
-        .arg("-o")
-        .arg(dir.path().join("orbit.apng"))
-        .assert()
-        .success();
+        ],
+        "orbit.apng",
+    );
     let sizes: Vec<(u32, u32)> = ["0", "90", "180", "270"]
         .iter()
         .map(|a| {

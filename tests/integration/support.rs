@@ -56,3 +56,20 @@ pub fn max_difference(a: &[u8], b: &[u8]) -> u8 {
         .max()
         .unwrap_or(0)
 }
+
+/// Runs `phong-figures sweep ARGS --each DIR/frames -o DIR/OUTPUT`, which must succeed, and
+/// returns the frames' directory, where each panel is a PNG named after its value.
+pub fn sweep_frames(dir: &std::path::Path, args: &[&str], output: &str) -> std::path::PathBuf {
+    let each = dir.join("frames");
+    std::fs::create_dir_all(&each).unwrap();
+    phong_figures()
+        .arg("sweep")
+        .args(args)
+        .arg("--each")
+        .arg(&each)
+        .arg("-o")
+        .arg(dir.join(output))
+        .assert()
+        .success();
+    each
+}

@@ -150,24 +150,18 @@ fn the_sphere_seen_from_the_opposite_side_is_lit_by_the_light_turned_half_round(
 #[test]
 fn a_sweep_orbit_frame_is_render_at_that_azimuth() {
     let dir = tempfile::tempdir().unwrap();
-    let each = dir.path().join("frames");
-    std::fs::create_dir(&each).unwrap();
-    phong_figures()
-        .args([
-            "sweep",
+    let each = crate::support::sweep_frames(
+        dir.path(),
+        &[
             "--size",
             "96",
             "--elevation",
             "40",
             "--sweep",
             "azimuth=100,250",
-            "--each",
-        ])
-        .arg(&each)
-        .arg("-o")
-        .arg(dir.path().join("orbit.apng"))
-        .assert()
-        .success();
+        ],
+        "orbit.apng",
+    );
     for azimuth in ["100", "250"] {
         let frame = std::fs::read(each.join(format!("azimuth-{azimuth}.png"))).unwrap();
         let png = cli_png(
@@ -186,24 +180,18 @@ fn a_sweep_orbit_frame_is_render_at_that_azimuth() {
 #[test]
 fn the_camera_orbits_the_cube_as_render_draws_it() {
     let dir = tempfile::tempdir().unwrap();
-    let each = dir.path().join("frames");
-    std::fs::create_dir(&each).unwrap();
-    phong_figures()
-        .args([
-            "sweep",
+    let each = crate::support::sweep_frames(
+        dir.path(),
+        &[
             "--object",
             "cube",
             "--size",
             "96",
             "--sweep",
             "azimuth=35,125",
-            "--each",
-        ])
-        .arg(&each)
-        .arg("-o")
-        .arg(dir.path().join("orbit.apng"))
-        .assert()
-        .success();
+        ],
+        "orbit.apng",
+    );
     let decode = |bytes: &[u8]| phong_figures::tiny_skia::Pixmap::decode_png(bytes).unwrap();
     let first = decode(&std::fs::read(each.join("azimuth-35.png")).unwrap());
     let turned = decode(&std::fs::read(each.join("azimuth-125.png")).unwrap());
