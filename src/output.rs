@@ -58,6 +58,46 @@ pub fn encode_png(
 /// not depend on how many threads compress them.
 const STRIP_ROWS: usize = 64;
 
+/// One row of `pixmap` as a PNG stores it: RGB as is when `opaque` (opaque pixels are
+/// unpremultiplied already: alpha 255 divides by one), else RGBA unpremultiplied.
+fn unpack_row(pixmap: &Pixmap, y: usize, opaque: bool, out: &mut [u8]) {
+    let width = pixmap.width() as usize;
+    let source = &pixmap.pixels()[y * width..(y + 1) * width];
+    if opaque {
+        for (out, pixel) in out.chunks_exact_mut(3).zip(source) {
+            out.copy_from_slice(&[pixel.red(), pixel.green(), pixel.blue()]);
+        }
+    } else {
+        for (out, pixel) in out.chunks_exact_mut(4).zip(source) {
+            let c = pixel.demultiply();
+            out.copy_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
+        }
+    }
+}
+
+/// A PNG encoder for `pixmap`: 8-bit RGB when `opaque`, else RGBA, `dpi` in its pHYs chunk.
+fn png_encoder<'w>(
+    bytes: &'w mut Vec<u8>,
+    pixmap: &Pixmap,
+    opaque: bool,
+    dpi: f32,
+) -> png::Encoder<'w, &'w mut Vec<u8>> {
+    let mut encoder = png::Encoder::new(bytes, pixmap.width(), pixmap.height());
+    encoder.set_color(if opaque {
+        png::ColorType::Rgb
+    } else {
+        png::ColorType::Rgba
+    });
+    encoder.set_depth(png::BitDepth::Eight);
+    let per_metre = (dpi as f64 / 0.0254).round() as u32;
+    encoder.set_pixel_dims(Some(png::PixelDimensions {
+        xppu: per_metre,
+        yppu: per_metre,
+        unit: png::Unit::Meter,
+    }));
+    encoder
+}
+
 /// The balanced encoding: the Paeth filter on every row and zlib-rs deflate at `level`, with the
 /// image cut into strips of [`STRIP_ROWS`] rows that are filtered and deflated in parallel.
 ///
@@ -74,21 +114,6 @@ fn encode_png_in_strips(pixmap: &Pixmap, dpi: f32, level: u32) -> Result<Vec<u8>
     let opaque = pixmap.pixels().iter().all(|p| p.alpha() == 255);
     let channels = if opaque { 3 } else { 4 };
     let row_bytes = channels * width;
-    // One row as the PNG stores it: RGB as is (opaque pixels are unpremultiplied already), or
-    // RGBA unpremultiplied.
-    let unpack = |y: usize, out: &mut [u8]| {
-        let source = &pixmap.pixels()[y * width..(y + 1) * width];
-        if opaque {
-            for (out, pixel) in out.chunks_exact_mut(3).zip(source) {
-                out.copy_from_slice(&[pixel.red(), pixel.green(), pixel.blue()]);
-            }
-        } else {
-            for (out, pixel) in out.chunks_exact_mut(4).zip(source) {
-                let c = pixel.demultiply();
-                out.copy_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
-            }
-        }
-    };
     let strips = height.div_ceil(STRIP_ROWS);
     /// A strip deflated, the Adler-32 of its filtered bytes and their count.
     struct Strip {
@@ -106,10 +131,10 @@ fn encode_png_in_strips(pixmap: &Pixmap, dpi: f32, level: u32) -> Result<Vec<u8>
                 .map_err(|_| Error::out_of_memory("PNG strip", width as u32, STRIP_ROWS as u32))?;
             let (mut previous, mut current) = (vec![0u8; row_bytes], vec![0u8; row_bytes]);
             if rows.start > 0 {
-                unpack(rows.start - 1, &mut previous);
+                unpack_row(pixmap, rows.start - 1, opaque, &mut previous);
             }
             for y in rows {
-                unpack(y, &mut current);
+                unpack_row(pixmap, y, opaque, &mut current);
                 filtered.push(4); // Paeth
                 paeth_filter(&current, &previous, channels, &mut filtered);
                 std::mem::swap(&mut previous, &mut current);
@@ -135,19 +160,7 @@ fn encode_png_in_strips(pixmap: &Pixmap, dpi: f32, level: u32) -> Result<Vec<u8>
     zlib.extend_from_slice(&adler.to_be_bytes());
 
     let mut bytes = Vec::new();
-    let mut encoder = png::Encoder::new(&mut bytes, width as u32, height as u32);
-    encoder.set_color(if opaque {
-        png::ColorType::Rgb
-    } else {
-        png::ColorType::Rgba
-    });
-    encoder.set_depth(png::BitDepth::Eight);
-    let per_metre = (dpi as f64 / 0.0254).round() as u32;
-    encoder.set_pixel_dims(Some(png::PixelDimensions {
-        xppu: per_metre,
-        yppu: per_metre,
-        unit: png::Unit::Meter,
-    }));
+    let encoder = png_encoder(&mut bytes, pixmap, opaque, dpi);
     let encode_error = |e: png::EncodingError| Error::Encode(e.to_string());
     let mut writer = encoder.write_header().map_err(encode_error)?;
     // IDAT chunks of at most 2³¹ − 1 bytes (the PNG limit); one chunk for any figure we draw.
@@ -249,43 +262,20 @@ pub fn encode_png_with(
     deflate: png::DeflateCompression,
     filter: png::Filter,
 ) -> Result<Vec<u8>, Error> {
-    let (width, height) = (pixmap.width(), pixmap.height());
-    // Opaque pixels are stored unpremultiplied already (alpha 255 divides by one).
     let opaque = pixmap.pixels().iter().all(|p| p.alpha() == 255);
     let mut bytes = Vec::new();
-    let mut encoder = png::Encoder::new(&mut bytes, width, height);
-    encoder.set_color(if opaque {
-        png::ColorType::Rgb
-    } else {
-        png::ColorType::Rgba
-    });
-    encoder.set_depth(png::BitDepth::Eight);
+    let mut encoder = png_encoder(&mut bytes, pixmap, opaque, dpi);
     encoder.set_deflate_compression(deflate);
     encoder.set_filter(filter);
-    let per_metre = (dpi as f64 / 0.0254).round() as u32;
-    encoder.set_pixel_dims(Some(png::PixelDimensions {
-        xppu: per_metre,
-        yppu: per_metre,
-        unit: png::Unit::Meter,
-    }));
     let encode_error = |e: png::EncodingError| Error::Encode(e.to_string());
     let mut writer = encoder.write_header().map_err(encode_error)?;
     {
         // Stream row by row, un-premultiplying as we go, so no second full-size copy is made.
         let mut stream = writer.stream_writer().map_err(encode_error)?;
         let channels = if opaque { 3 } else { 4 };
-        let mut row = vec![0u8; channels * width as usize];
-        for source in pixmap.pixels().chunks_exact(width as usize) {
-            if opaque {
-                for (out, pixel) in row.chunks_exact_mut(3).zip(source) {
-                    out.copy_from_slice(&[pixel.red(), pixel.green(), pixel.blue()]);
-                }
-            } else {
-                for (out, pixel) in row.chunks_exact_mut(4).zip(source) {
-                    let c = pixel.demultiply();
-                    out.copy_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
-                }
-            }
+        let mut row = vec![0u8; channels * pixmap.width() as usize];
+        for y in 0..pixmap.height() as usize {
+            unpack_row(pixmap, y, opaque, &mut row);
             stream
                 .write_all(&row)
                 .map_err(|e| Error::Encode(e.to_string()))?;
