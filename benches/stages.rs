@@ -7,7 +7,7 @@ use std::time::Duration;
 
 use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use phong_figures::object::Object;
+use phong_figures::object::{MeshKind, Object};
 use phong_figures::output::{PngCompression, encode_png};
 use phong_figures::raster;
 use phong_figures::{
@@ -68,6 +68,36 @@ fn mesh_stages(c: &mut Criterion) {
         group.bench_with_input(BenchmarkId::from_parameter(vertices), &vertices, |b, &v| {
             b.iter(|| geometry::sphere_mesh(black_box(v)).unwrap())
         });
+    }
+    group.finish();
+    // The terrain's uniform mesh, and the adaptive meshes against it (object::model_mesh, as
+    // render makes them: Gouraud's colour interpolation, 512 px, the default light).
+    let hills = Object::Terrain {
+        preset: phong_figures::geometry::terrain::TerrainPreset::Hills,
+        seed: 1,
+    };
+    let mut group = c.benchmark_group("adaptive");
+    group.sample_size(10);
+    for (name, object) in [("sphere", Object::Sphere), ("hills", hills)] {
+        for vertices in [400, 1600, 6400] {
+            for mesh in [MeshKind::Uniform, MeshKind::Adaptive] {
+                let scene = Scene {
+                    size: 512,
+                    vertices,
+                    object,
+                    mesh,
+                    shading: ShadingMode::Gouraud,
+                    ..Scene::default()
+                };
+                let shader = Shader::new(&scene);
+                let id = BenchmarkId::new(format!("{name}-{}", mesh.name()), vertices);
+                group.bench_function(id, |b| {
+                    b.iter(|| {
+                        phong_figures::object::model_mesh(black_box(&scene), &shader).unwrap()
+                    })
+                });
+            }
+        }
     }
     group.finish();
     let mesh = geometry::sphere_mesh(6400).unwrap();

@@ -7,6 +7,7 @@
 
 use std::time::{Duration, Instant};
 
+use phong_figures::object::without_mesh_cache;
 use phong_figures::output::{PngCompression, encode_png, encode_png_with};
 use phong_figures::{Scene, ShadingMode, render_frame};
 
@@ -110,7 +111,8 @@ fn scaling() {
                 ..Scene::default()
             };
             let r = median_of(3, || {
-                let frame = render_frame(&scene).expect("the scene is valid");
+                let frame =
+                    without_mesh_cache(|| render_frame(&scene)).expect("the scene is valid");
                 vec![frame.times.triangulate, frame.times.normals]
             });
             println!("{vertices:>8} {:>10.3} {:>10.3}", r[0], r[1]);
@@ -235,7 +237,9 @@ fn stages() {
                 let mut stages: [Vec<Duration>; 4] = Default::default();
                 let mut triangles = 0;
                 for _ in 0..REPEATS + 1 {
-                    let frame = render_frame(&scene).expect("the scene is valid");
+                    // The mesh made every time: the table is what each stage costs.
+                    let frame =
+                        without_mesh_cache(|| render_frame(&scene)).expect("the scene is valid");
                     let start = Instant::now();
                     let png = encode_png(&frame.pixmap, scene.dpi, PngCompression::Balanced);
                     let encode = start.elapsed();

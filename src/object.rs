@@ -53,10 +53,10 @@ pub fn model_mesh(scene: &Scene, shader: &Shader) -> Result<Mesh, Error> {
     let adaptive = scene.mesh == MeshKind::Adaptive;
     let tolerance = 0.25 / scene.camera().scale() as f64;
     let colour = |p: Vec3, n: Vec3| shader.shade(p, n);
-    let interpolation = if scene.shading == crate::ShadingMode::Phong {
-        adaptive::Interpolation::Normal
-    } else {
-        adaptive::Interpolation::Colour
+    let interpolation = match scene.shading {
+        crate::ShadingMode::Phong => adaptive::Interpolation::Normal,
+        crate::ShadingMode::Flat => adaptive::Interpolation::Face,
+        _ => adaptive::Interpolation::Colour,
     };
     match scene.object {
         Object::Sphere if adaptive => {
@@ -72,7 +72,10 @@ pub fn model_mesh(scene: &Scene, shader: &Shader) -> Result<Mesh, Error> {
             if adaptive {
                 adaptive::adaptive_mesh(&t, scene.vertices, tolerance, interpolation, colour)
             } else {
-                triangulate::triangulate(&terrain::grid_samples(scene.vertices), |p| t.point(p))
+                // The grid's points are at least 10⁻³ apart: distinct.
+                triangulate::triangulate_distinct(&terrain::grid_samples(scene.vertices), |p| {
+                    t.point(p)
+                })
             }
         }
     }
@@ -116,18 +119,106 @@ pub fn world_mesh(scene: &Scene, model: Mesh, flat: bool) -> (Mesh, Vec<Vec3>, V
 /// [`model_mesh`] timed as `times.triangulate`, then [`world_mesh`] as
 /// `times.normals` (the stages of
 /// [`crate::render_frame`] and the oblique view).
+///
+/// A uniform mesh depends only on [`MeshKey`]'s fields, so the last few are kept
+/// (`MESH_CACHE`, per thread): the frames of a sweep over the lighting, the material or the camera mesh
+/// once, and the later ones copy the mesh (their `times.triangulate` is that copy, their
+/// `times.normals` zero). An adaptive mesh depends on the whole shading and is always made.
 pub fn timed_world_mesh(
     scene: &Scene,
     shader: &Shader,
     times: &mut crate::frame::StageTimes,
 ) -> Result<(Mesh, Vec<Vec3>, Vec<Vec3>), Error> {
     let start = std::time::Instant::now();
+    let flat = scene.shading == crate::ShadingMode::Flat;
+    let key = MeshKey::of(scene, flat);
+    if let Some(world) = key.as_ref().and_then(MeshKey::cached) {
+        times.triangulate = start.elapsed();
+        return Ok(world);
+    }
     let mesh = model_mesh(scene, shader)?;
     times.triangulate = start.elapsed();
     let start = std::time::Instant::now();
-    let world = world_mesh(scene, mesh, scene.shading == crate::ShadingMode::Flat);
+    let world = world_mesh(scene, mesh, flat);
     times.normals = start.elapsed();
+    if let Some(key) = key {
+        key.keep(&world);
+    }
     Ok(world)
+}
+
+/// A mesh in world space with its face and vertex normals.
+type WorldMesh = (Mesh, Vec<Vec3>, Vec<Vec3>);
+
+/// Everything a uniform world mesh depends on: the object (its kind, terrain, solid, model
+/// matrix and normal transform), the vertex count, the crease angle and whether vertex normals
+/// are needed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct MeshKey {
+    object: Object,
+    vertices: u32,
+    crease: Option<f32>,
+    flat: bool,
+}
+
+const MESH_CACHE_ENTRIES: usize = 4;
+const MESH_CACHE_VERTICES: u32 = 1 << 17;
+
+thread_local! {
+    /// The uniform meshes this thread made last, newest last: at most [`MESH_CACHE_ENTRIES`],
+    /// each of at most [`MESH_CACHE_VERTICES`] vertices (so the copies kept cost a few MB). Per
+    /// thread, so no lock: a sweep's panels on rayon's pool mesh once per worker thread.
+    static MESH_CACHE: std::cell::RefCell<Vec<(MeshKey, WorldMesh)>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+    /// Set while [`without_mesh_cache`] runs on this thread.
+    static CACHE_OFF: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Runs `f` with the mesh cache bypassed on this thread (neither read nor filled): for
+/// measurements of what meshing costs (`tradeoff`, the stage table), whose warm renders would
+/// otherwise time the cache's copy.
+pub fn without_mesh_cache<R>(f: impl FnOnce() -> R) -> R {
+    let before = CACHE_OFF.with(|off| off.replace(true));
+    let result = f();
+    CACHE_OFF.with(|off| off.set(before));
+    result
+}
+
+impl MeshKey {
+    /// The key of a scene's uniform map mesh, `None` for what is not cached (adaptive meshes,
+    /// large ones, and everything inside [`without_mesh_cache`]).
+    fn of(scene: &Scene, flat: bool) -> Option<MeshKey> {
+        let off = CACHE_OFF.with(|off| off.get());
+        (!off && scene.mesh == MeshKind::Uniform && scene.vertices <= MESH_CACHE_VERTICES)
+            .then_some(MeshKey {
+                object: scene.object,
+                vertices: scene.vertices,
+                crease: scene.crease,
+                flat,
+            })
+    }
+
+    /// A copy of the kept mesh of this key.
+    fn cached(&self) -> Option<WorldMesh> {
+        MESH_CACHE.with_borrow(|cache| {
+            cache
+                .iter()
+                .find(|(key, _)| key == self)
+                .map(|(_, mesh)| mesh.clone())
+        })
+    }
+
+    fn keep(self, world: &WorldMesh) {
+        MESH_CACHE.with_borrow_mut(|cache| {
+            if cache.iter().any(|(key, _)| *key == self) {
+                return;
+            }
+            if cache.len() == MESH_CACHE_ENTRIES {
+                cache.remove(0);
+            }
+            cache.push((self, world.clone()));
+        })
+    }
 }
 
 /// The scene's mesh in world space with its face normals and (unless `flat`) averaged vertex
@@ -191,5 +282,72 @@ pub fn terrain_of(object: &Object) -> Option<Terrain> {
     match *object {
         Object::Terrain { preset, seed } => Some(Terrain::new(preset, seed)),
         _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{ShadingMode, render};
+
+    /// A sweep's frames share the mesh and differ in what is lit: the cached mesh must give the
+    /// bytes the mesh made afresh gives, and a scene with another mesh must not get it.
+    #[test]
+    fn the_mesh_cache_changes_no_byte_and_keys_everything_the_mesh_depends_on() {
+        let base = Scene {
+            size: 48,
+            vertices: 611,
+            ..Scene::default()
+        };
+        let mut shinier = base.clone();
+        shinier.material.shininess = 80.0;
+        let scenes = [
+            base.clone(),
+            shinier,
+            Scene {
+                vertices: 612,
+                ..base.clone()
+            },
+            Scene {
+                shading: ShadingMode::Flat,
+                ..base.clone()
+            },
+            Scene {
+                crease: Some(20.0),
+                ..base.clone()
+            },
+            Scene {
+                object: Object::Terrain {
+                    preset: crate::scene::TerrainPreset::Hills,
+                    seed: 1,
+                },
+                ..base.clone()
+            },
+        ];
+        for scene in &scenes {
+            let fresh = without_mesh_cache(|| render(scene)).unwrap();
+            // Twice through the cache: the first fills it, the second reads it.
+            for _ in 0..2 {
+                assert_eq!(render(scene).unwrap().data(), fresh.data(), "{scene:?}");
+            }
+            let key = MeshKey::of(scene, scene.shading == ShadingMode::Flat).unwrap();
+            assert!(key.cached().is_some(), "{scene:?} was not kept");
+        }
+        // A sweep over the light: the later frames read the first one's mesh.
+        let key = MeshKey::of(&base, false).unwrap();
+        key.keep(&world_mesh(
+            &base,
+            model_mesh(&base, &Shader::new(&base)).unwrap(),
+            false,
+        ));
+        let frame = crate::render_frame(&base).unwrap();
+        assert_eq!(frame.times.normals, std::time::Duration::ZERO);
+        // Adaptive meshes (which depend on the lighting) are never kept.
+        let adaptive = Scene {
+            mesh: MeshKind::Adaptive,
+            ..base
+        };
+        assert!(MeshKey::of(&adaptive, false).is_none());
+        assert!(without_mesh_cache(|| MeshKey::of(&scenes[0], false)).is_none());
     }
 }

@@ -144,21 +144,31 @@ pub const MERGE_DISTANCE: f64 = 1e-6;
 /// input. A triangle that still rounds to zero projected area in f32 after lifting is dropped:
 /// it covers no pixel centre at any image size allowed.
 pub fn triangulate(points: &[DVec2], lift: impl Fn(DVec2) -> Vec3) -> Result<Mesh, Error> {
-    let input = merge_near_duplicates(points);
+    triangulate_points(merge_near_duplicates(points), points.len(), lift)
+}
+
+/// [`triangulate`] for sample points known to be finite and further than [`MERGE_DISTANCE`]
+/// apart (the sphere's rings and the terrain's grid are spaced by at least 10⁻³ at the largest
+/// `--vertices`), which skips the merge (its grid of cells was 8 % of the sphere's mesh stage).
+/// The mesh is the one [`triangulate`] makes: the merge would keep every point, in order.
+pub fn triangulate_distinct(points: &[DVec2], lift: impl Fn(DVec2) -> Vec3) -> Result<Mesh, Error> {
+    let input: Vec<Point2<f64>> = points.iter().map(|p| Point2::new(p.x, p.y)).collect();
+    debug_assert_eq!(input, merge_near_duplicates(points));
+    triangulate_points(input, points.len(), lift)
+}
+
+fn triangulate_points(
+    input: Vec<Point2<f64>>,
+    asked: usize,
+    lift: impl Fn(DVec2) -> Vec3,
+) -> Result<Mesh, Error> {
     let delaunay = DelaunayTriangulation::<Point2<f64>>::bulk_load_stable(input).map_err(|e| {
         Error::invalid(
             "vertices",
-            points.len(),
+            asked,
             format!("the sample points cannot be triangulated: {e:?}"),
         )
     })?;
-    if delaunay.num_inner_faces() == 0 {
-        return Err(Error::invalid(
-            "vertices",
-            points.len(),
-            "the sample points are collinear: no triangle can be formed",
-        ));
-    }
     let positions: Vec<Vec3> = delaunay
         .vertices()
         .map(|v| {
@@ -166,16 +176,57 @@ pub fn triangulate(points: &[DVec2], lift: impl Fn(DVec2) -> Vec3) -> Result<Mes
             lift(DVec2::new(p.x, p.y))
         })
         .collect();
+    mesh_of(&delaunay, positions, asked)
+}
+
+/// The mesh of a triangulation whose vertices lift to `positions` (indexed as its vertices);
+/// `asked` is the vertex count named in the error if it has no triangle.
+pub(crate) fn mesh_of(
+    delaunay: &DelaunayTriangulation<Point2<f64>>,
+    positions: Vec<Vec3>,
+    asked: usize,
+) -> Result<Mesh, Error> {
+    if delaunay.num_inner_faces() == 0 {
+        return Err(Error::invalid(
+            "vertices",
+            asked,
+            "the sample points are collinear: no triangle can be formed",
+        ));
+    }
     // spade's faces are counter-clockwise in (x, y), which is counter-clockwise seen from +z.
-    let triangles: Vec<[u32; 3]> = delaunay
-        .inner_faces()
-        .map(|face| face.vertices().map(|v| v.fix().index() as u32))
-        .filter(|tri| {
-            let [a, b, c] = tri.map(|i| positions[i as usize].truncate());
-            (b - a).perp_dot(c - a) > 0.0
-        })
-        .collect();
-    let silhouette = silhouette_edges(&triangles);
+    // Each face's triangle index, NONE for the outer face and the faces dropped.
+    const NONE: u32 = u32::MAX;
+    let mut triangle_of = vec![NONE; delaunay.num_all_faces()];
+    let mut triangles: Vec<[u32; 3]> = Vec::with_capacity(delaunay.num_inner_faces());
+    for face in delaunay.inner_faces() {
+        let tri = face.vertices().map(|v| v.fix().index() as u32);
+        let [a, b, c] = tri.map(|i| positions[i as usize].truncate());
+        if (b - a).perp_dot(c - a) > 0.0 {
+            triangle_of[face.fix().index()] = triangles.len() as u32;
+            triangles.push(tri);
+        }
+    }
+    // The silhouette read from the triangulation's adjacency, in the order of
+    // [`silhouette_edges`] (by triangle, then by the edge's place in it): edge k of a face runs
+    // from its vertex k to vertex k + 1, and is on the outline if the face across it is the outer
+    // face or was dropped. (No hashing: this was a tenth of the mesh stage.)
+    let mut silhouette = Vec::new();
+    for face in delaunay.inner_faces() {
+        let t = triangle_of[face.fix().index()];
+        if t == NONE {
+            continue;
+        }
+        let tri = triangles[t as usize];
+        for (k, edge) in face.adjacent_edges().into_iter().enumerate() {
+            if triangle_of[edge.rev().face().fix().index()] == NONE {
+                silhouette.push(SilhouetteEdge {
+                    vertices: [tri[k], tri[(k + 1) % 3]],
+                    triangle: t,
+                });
+            }
+        }
+    }
+    debug_assert_eq!(silhouette, silhouette_edges(&triangles));
     Ok(Mesh {
         positions,
         triangles,

@@ -8,15 +8,22 @@
 //! ```text
 //! deviation(triangle, point) = |colour the renderer draws there − exact colour at that pixel|
 //!     (Gouraud: interpolated corner colours; Phong: the colour of the interpolated normal)
-//! drop, in rounds, every vertex off the outline whose triangles all have no deviation
-//!     (the unlit side: ambient only, any mesh draws it exactly), never two neighbours at once
-//! repeat until the budget is spent:
-//!   for each triangle, at its centroid and its three edge midpoints m:
-//!     score = deviation(m)² · projected area          (its share of the image's squared error)
+//! drop, in two rounds, every vertex off the outline whose triangles all have no deviation
+//!     (the unlit side: ambient only, any mesh draws it exactly)
+//! score each triangle at its centroid and its three edge midpoints m:
+//!   score = deviation(m)² · projected area          (its share of the image's squared error)
 //!   an outline edge further than the tolerance from the true outline goes first
-//!   insert the best candidate of the highest-scoring eighth of the triangles
-//! keep the uniform mesh instead if it is predicted closer (with the averaged normals)
+//! repeat until the budget is spent:
+//!   insert the best candidate of the highest-scoring triangle (a priority queue)
+//!   score again only the triangles around the new vertex and their neighbours
+//! keep the uniform mesh instead unless the adaptive one is predicted clearly closer (with the
+//! averaged normals, by at least a fifth of the squared error)
 //! ```
+//!
+//! Each insertion is located from a corner of the triangle it refines and changes only the
+//! triangles around the new vertex, so a vertex costs O(log n) (the queue) and the whole
+//! sampler O(n log n); an earlier version rescanned every triangle per batch of n/8 insertions,
+//! which grew as n² (docs/speed-accuracy.md, "Issue 12, third pass").
 //!
 //! "Exact colour at that pixel" is the curved surface under the pixel where the flat triangle's
 //! point projects, as the analytic reference sees it, so the score is the error the renderer will
@@ -26,7 +33,10 @@
 //! (measured in docs/objects-and-lights.md). Everything is deterministic: the same scene gives
 //! the same points in the same order.
 
+use std::collections::BinaryHeap;
+
 use glam::{DVec2, Vec3};
+use spade::handles::{FixedFaceHandle, InnerTag};
 use spade::{DelaunayTriangulation, Point2, Triangulation};
 
 use super::sphere;
@@ -46,7 +56,8 @@ pub trait MapSurface {
     fn surface(&self, map: DVec2) -> (Vec3, Vec3) {
         (self.lift(map), self.normal(map))
     }
-    /// About `vertices` uniform samples of the map, covering its outline.
+    /// About `vertices` uniform samples of the map, covering its outline, further apart than
+    /// [`MERGE_DISTANCE`] (they are triangulated without the merge).
     fn uniform_samples(&self, vertices: u32) -> Vec<DVec2>;
     /// The point of the exact outline halfway between outline points `a` and `b`.
     fn outline_midpoint(&self, a: DVec2, b: DVec2) -> DVec2;
@@ -125,6 +136,10 @@ impl MapSurface for Terrain {
 /// rounding noise never attracts vertices.
 const NEGLIGIBLE_DEVIATION: f32 = 1e-4;
 
+/// Rounds of [`Sampler::decimate`]: the first drops every quiet vertex, the second what the
+/// first made quiet.
+const DECIMATION_ROUNDS: usize = 2;
+
 /// What the renderer interpolates across a triangle, and so what the sampler refines for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Interpolation {
@@ -133,6 +148,8 @@ pub enum Interpolation {
     Colour,
     /// Vertex normals, the colour computed per pixel (Phong).
     Normal,
+    /// One colour per triangle, lit at its centroid with its face normal (flat shading).
+    Face,
 }
 
 /// What the sampler keeps per vertex: the exact surface point, normal and colour there.
@@ -156,6 +173,26 @@ pub fn adaptive_samples(
     interpolation: Interpolation,
     colour: impl Fn(Vec3, Vec3) -> Vec3,
 ) -> Vec<DVec2> {
+    let (delaunay, _) = refine(surface, budget, outline_tolerance, interpolation, &colour);
+    delaunay.vertices().map(map_point).collect()
+}
+
+/// The triangulation [`adaptive_samples`] ends with, and the exact surface at its vertices
+/// (indexed as the triangulation's vertices).
+///
+/// The refinement is greedy and local: every triangle's best candidate waits in a priority queue
+/// keyed by its score; the best is inserted (located from a corner of its triangle, so in constant
+/// time), and only the triangles around the new vertex, whose corners changed, and their
+/// neighbours, whose outline edges may have become interior, are scored again. Entries of
+/// triangles changed since they were queued are recognised by a stamp and skipped. So a vertex
+/// costs O(log n), not a rescan of the mesh.
+fn refine<S: MapSurface, C: Fn(Vec3, Vec3) -> Vec3>(
+    surface: &S,
+    budget: u32,
+    outline_tolerance: f64,
+    interpolation: Interpolation,
+    colour: &C,
+) -> (Delaunay, Vec<Vertex>) {
     let exact = |map: DVec2| {
         let (position, normal) = surface.surface(map);
         Vertex {
@@ -166,43 +203,141 @@ pub fn adaptive_samples(
     };
     let sampler = Sampler {
         surface,
-        colour: &colour,
+        colour,
         interpolation,
         outline_tolerance,
     };
     let asked = ((budget as f64 * surface.start_fraction()) as u32).clamp(5, budget.max(5));
-    let mut delaunay = DelaunayTriangulation::<Point2<f64>>::new();
+    let mut delaunay = bulk_load(surface.uniform_samples(asked));
     let mut vertices: Vec<Vertex> = Vec::with_capacity(budget as usize);
-    for p in surface.uniform_samples(asked) {
-        insert(&mut delaunay, &mut vertices, p, exact(p));
-    }
+    vertices.extend(delaunay.vertices().map(|v| exact(map_point(v))));
     sampler.decimate(&mut delaunay, &mut vertices);
-    while delaunay.num_vertices() < budget as usize {
-        let mut candidates: Vec<(f64, DVec2)> = delaunay
-            .inner_faces()
-            .filter_map(|face| sampler.best_candidate(&vertices, face))
-            .collect();
-        // Highest score first; ties in the triangulation's own (deterministic) order.
-        candidates.sort_by(|a, b| b.0.total_cmp(&a.0));
-        let room = budget as usize - delaunay.num_vertices();
-        let batch = (delaunay.num_vertices() / 8).clamp(1, room);
-        let before = delaunay.num_vertices();
-        for &(_, p) in candidates.iter().take(batch) {
-            insert(&mut delaunay, &mut vertices, p, exact(p));
-        }
-        if delaunay.num_vertices() == before {
-            break;
+
+    // A face's entries are valid while their stamp is the face's current one.
+    let mut stamps: Vec<u32> = vec![0; delaunay.num_all_faces()];
+    let mut queue: BinaryHeap<Candidate> = BinaryHeap::with_capacity(2 * budget as usize);
+    for face in delaunay.inner_faces() {
+        if let Some((score, point)) = sampler.best_candidate(&vertices, face) {
+            queue.push(Candidate {
+                score,
+                face: face.fix(),
+                stamp: 0,
+                point,
+            });
         }
     }
-    delaunay
-        .vertices()
-        .map(|v| DVec2::new(v.position().x, v.position().y))
-        .collect()
+    let mut touched: Vec<FixedFaceHandle<InnerTag>> = Vec::new();
+    while delaunay.num_vertices() < budget as usize {
+        let Some(best) = queue.pop() else { break };
+        let face = best.face.index();
+        if stamps[face] != best.stamp {
+            continue;
+        }
+        // The face is about to change (or, if the point is refused, not to be tried again).
+        stamps[face] = stamps[face].wrapping_add(1);
+        let corners = delaunay.face(best.face).vertices();
+        let corner = corners[0].fix();
+        let near = corners
+            .iter()
+            .any(|v| map_point(*v).distance(best.point) < MERGE_DISTANCE);
+        if near {
+            continue;
+        }
+        let before = delaunay.num_vertices();
+        let Ok(new) = delaunay.insert_with_hint(Point2::new(best.point.x, best.point.y), corner)
+        else {
+            continue;
+        };
+        if delaunay.num_vertices() == before {
+            continue;
+        }
+        vertices.push(exact(best.point));
+        stamps.resize(delaunay.num_all_faces(), 0);
+        // The faces around the new vertex and the faces next to them.
+        touched.clear();
+        // (Their neighbours only when the new vertex is on the outline: only then can an edge of
+        // theirs have stopped being an outline edge, which changes their candidates.)
+        let on_outline = delaunay
+            .vertex(new)
+            .out_edges()
+            .any(|e| e.is_part_of_convex_hull());
+        for edge in delaunay.vertex(new).out_edges() {
+            if let Some(f) = edge.face().as_inner() {
+                touched.push(f.fix());
+            }
+            if !on_outline {
+                continue;
+            }
+            if let Some(f) = edge.next().rev().face().as_inner() {
+                touched.push(f.fix());
+            }
+        }
+        touched.sort_unstable_by_key(|f| f.index());
+        touched.dedup();
+        for &f in &touched {
+            let index = f.index();
+            stamps[index] = stamps[index].wrapping_add(1);
+            if let Some((score, point)) = sampler.best_candidate(&vertices, delaunay.face(f)) {
+                queue.push(Candidate {
+                    score,
+                    face: f,
+                    stamp: stamps[index],
+                    point,
+                });
+            }
+        }
+    }
+    (delaunay, vertices)
+}
+
+/// A triangle's best candidate point, queued by its score; ties go to the lower face index, so
+/// the order is deterministic.
+struct Candidate {
+    score: f64,
+    face: FixedFaceHandle<InnerTag>,
+    stamp: u32,
+    point: DVec2,
+}
+
+impl PartialEq for Candidate {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == std::cmp::Ordering::Equal
+    }
+}
+
+impl Eq for Candidate {}
+
+impl PartialOrd for Candidate {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Candidate {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.score
+            .total_cmp(&other.score)
+            .then_with(|| other.face.index().cmp(&self.face.index()))
+            .then_with(|| other.stamp.cmp(&self.stamp))
+    }
+}
+
+type Delaunay = DelaunayTriangulation<Point2<f64>>;
+
+/// The triangulation of `points` in their order (spade's stable bulk load; exact duplicates
+/// dropped).
+fn bulk_load(points: Vec<DVec2>) -> Delaunay {
+    let points = points.into_iter().map(|p| Point2::new(p.x, p.y)).collect();
+    Delaunay::bulk_load_stable(points).unwrap_or_default()
+}
+
+fn map_point(v: spade::handles::VertexHandle<'_, Point2<f64>>) -> DVec2 {
+    DVec2::new(v.position().x, v.position().y)
 }
 
 /// [`adaptive_samples`], triangulated and lifted: the adaptive counterpart of a uniform mesh —
-/// unless the uniform mesh of the same budget is predicted to be closer to the exact surface, in
-/// which case that is returned.
+/// unless it is not predicted clearly closer to the exact surface than the uniform mesh of the
+/// same budget ([`KEEP_ADAPTIVE_BELOW`]), in which case that is returned.
 ///
 /// The prediction ([`predicted_error`]) shades both meshes as the renderer will, with the
 /// lecture's averaged vertex normals, which are less accurate on an irregular mesh than on a
@@ -215,16 +350,28 @@ pub fn adaptive_mesh(
     interpolation: Interpolation,
     colour: impl Fn(Vec3, Vec3) -> Vec3,
 ) -> Result<Mesh, Error> {
-    let points = adaptive_samples(surface, budget, outline_tolerance, interpolation, &colour);
-    let adaptive = triangulate::triangulate(&points, |p| surface.lift(p))?;
-    let uniform = triangulate::triangulate(&surface.uniform_samples(budget), |p| surface.lift(p))?;
+    let (delaunay, vertices) = refine(surface, budget, outline_tolerance, interpolation, &colour);
+    let positions = vertices.iter().map(|v| v.position).collect();
+    let adaptive = triangulate::mesh_of(&delaunay, positions, budget as usize)?;
+    let uniform =
+        triangulate::triangulate_distinct(&surface.uniform_samples(budget), |p| surface.lift(p))?;
     let error = |mesh: &Mesh| predicted_error(surface, mesh, interpolation, &colour);
-    Ok(if error(&uniform) < error(&adaptive) {
-        uniform
-    } else {
-        adaptive
-    })
+    Ok(
+        if error(&adaptive) < KEEP_ADAPTIVE_BELOW * error(&uniform) {
+            adaptive
+        } else {
+            uniform
+        },
+    )
 }
+
+/// The adaptive mesh is kept only if its [`predicted_error`] is below this fraction of the
+/// uniform mesh's. The prediction (three probes per triangle) is not the image's error: where it
+/// put the adaptive mesh 0.5 % and 3 % ahead (terrain hills and the sphere, Gouraud, 25,600 and
+/// 6,400 vertices, 512 px), the rendered float RMSE was 40 % and 4 % worse than the uniform
+/// mesh's; wherever it predicted at least 45 % less squared error, the render was closer too
+/// (docs/speed-accuracy.md, "Issue 12, third pass").
+const KEEP_ADAPTIVE_BELOW: f64 = 0.8;
 
 /// The mesh's predicted squared colour error, summed over its triangles as the camera sees them:
 /// at each triangle's centroid and edge midpoints, the colour the renderer would draw there
@@ -253,11 +400,13 @@ pub fn predicted_error(
         interpolation,
         outline_tolerance: 0.0,
     };
-    const PROBES: [[f32; 3]; 4] = [
-        [1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0],
-        [0.5, 0.5, 0.0],
-        [0.0, 0.5, 0.5],
-        [0.5, 0.0, 0.5],
+    // Not the sampler's candidate points (centroid, edge midpoints), where it has driven the
+    // error down on purpose: probing there favoured the adaptive mesh (hills, Gouraud, 25,600
+    // vertices: predicted closer, measured 0.21 against the uniform mesh's 0.15 levels).
+    const PROBES: [[f32; 3]; 3] = [
+        [2.0 / 3.0, 1.0 / 6.0, 1.0 / 6.0],
+        [1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0],
+        [1.0 / 6.0, 1.0 / 6.0, 2.0 / 3.0],
     ];
     mesh.triangles
         .iter()
@@ -269,26 +418,6 @@ pub fn predicted_error(
             area * squared / PROBES.len() as f64
         })
         .sum()
-}
-
-/// Inserts `p` unless a vertex already lies within [`MERGE_DISTANCE`], keeping `vertices` indexed
-/// like the triangulation's vertices.
-fn insert(
-    delaunay: &mut DelaunayTriangulation<Point2<f64>>,
-    vertices: &mut Vec<Vertex>,
-    p: DVec2,
-    vertex: Vertex,
-) {
-    let point = Point2::new(p.x, p.y);
-    if let Some(near) = delaunay.nearest_neighbor(point) {
-        let q = near.position();
-        if DVec2::new(q.x, q.y).distance(p) < MERGE_DISTANCE {
-            return;
-        }
-    }
-    if delaunay.insert(point).is_ok() && delaunay.num_vertices() > vertices.len() {
-        vertices.push(vertex);
-    }
 }
 
 type Face<'a> = spade::handles::FaceHandle<'a, spade::handles::InnerTag, Point2<f64>, (), (), ()>;
@@ -313,6 +442,11 @@ impl<S: MapSurface, C: Fn(Vec3, Vec3) -> Vec3> Sampler<'_, S, C> {
                 let n = w[0] * v[0].normal + w[1] * v[1].normal + w[2] * v[2].normal;
                 (self.colour)(flat, n.normalize_or(Vec3::Z))
             }
+            Interpolation::Face => {
+                let [a, b, c] = v.map(|v| v.position);
+                let n = (b - a).cross(c - a).normalize_or(Vec3::Z);
+                (self.colour)((a + b + c) / 3.0, n)
+            }
         };
         let map = self.surface.map_at_image(flat.truncate().as_dvec2());
         let (position, normal) = self.surface.surface(map);
@@ -326,52 +460,50 @@ impl<S: MapSurface, C: Fn(Vec3, Vec3) -> Vec3> Sampler<'_, S, C> {
         }
     }
 
-    /// Drops, in rounds, vertices off the outline all of whose triangles interpolate without
-    /// error (no two neighbours in one round), until none is left.
-    fn decimate(
-        &self,
-        delaunay: &mut DelaunayTriangulation<Point2<f64>>,
-        vertices: &mut Vec<Vertex>,
-    ) {
+    /// Drops, in at most [`DECIMATION_ROUNDS`] rounds, vertices off the outline all of whose
+    /// triangles interpolate without error, neighbours together.
+    ///
+    /// Each round scores every triangle and rebuilds the triangulation, so the rounds are
+    /// bounded. An earlier version dropped no two neighbours in one round and ran until nothing
+    /// was left to drop: the rounds numbered about the width of the unlit region in vertices, √n,
+    /// and made the sampler n^1.5; bounded to two rounds, that version kept most of the unlit
+    /// side. The triangles that replace a quiet region are quiet themselves wherever the colour
+    /// there is constant (the ambient-only side), and any that are not are refined again.
+    fn decimate(&self, delaunay: &mut Delaunay, vertices: &mut Vec<Vertex>) {
+        let mut rounds = 0;
         loop {
             // Each triangle scored once per round: quiet if it has nothing to refine.
             let mut quiet_face = vec![false; delaunay.num_all_faces()];
             for f in delaunay.inner_faces() {
                 quiet_face[f.fix().index()] = self.best_candidate(vertices, f).is_none();
             }
-            let mut blocked = vec![false; delaunay.num_vertices()];
+            let mut on_outline = vec![false; delaunay.num_vertices()];
             for e in delaunay.convex_hull() {
-                blocked[e.from().fix().index()] = true;
+                on_outline[e.from().fix().index()] = true;
             }
             let mut dropped = vec![false; delaunay.num_vertices()];
             for v in delaunay.vertices() {
                 let i = v.fix().index();
                 // The outer face is never quiet, so outline vertices stay.
-                if blocked[i] || !v.out_edges().all(|e| quiet_face[e.face().fix().index()]) {
+                if on_outline[i] || !v.out_edges().all(|e| quiet_face[e.face().fix().index()]) {
                     continue;
                 }
                 dropped[i] = true;
-                for e in v.out_edges() {
-                    blocked[e.to().fix().index()] = true;
-                }
             }
             if !dropped.contains(&true) {
                 return;
             }
-            let old: Vec<(DVec2, Vertex)> = delaunay
+            let (points, kept): (Vec<DVec2>, Vec<Vertex>) = delaunay
                 .vertices()
                 .filter(|v| !dropped[v.fix().index()])
-                .map(|v| {
-                    (
-                        DVec2::new(v.position().x, v.position().y),
-                        vertices[v.fix().index()],
-                    )
-                })
-                .collect();
-            *delaunay = DelaunayTriangulation::new();
-            vertices.clear();
-            for (p, v) in old {
-                insert(delaunay, vertices, p, v);
+                .map(|v| (map_point(v), vertices[v.fix().index()]))
+                .unzip();
+            // The stable bulk load keeps the order (the points are distinct: they were vertices).
+            *delaunay = bulk_load(points);
+            *vertices = kept;
+            rounds += 1;
+            if rounds == DECIMATION_ROUNDS {
+                return;
             }
         }
     }
@@ -392,16 +524,20 @@ impl<S: MapSurface, C: Fn(Vec3, Vec3) -> Vec3> Sampler<'_, S, C> {
         let third = 1.0 / 3.0;
         let centroid = (a + b + c) / 3.0;
         let mut best = (self.deviation(corners, [third; 3]) * area, centroid);
-        for edge in face.adjacent_edges() {
+        for (k, edge) in face.adjacent_edges().into_iter().enumerate() {
             let [p, q] = [edge.from(), edge.to()].map(map);
             let ends = [edge.from(), edge.to()].map(|v| &vertices[v.fix().index()]);
+            // Edge k runs from corner k to corner k + 1.
+            let mut midpoint = [0.0; 3];
+            midpoint[k] = 0.5;
+            midpoint[(k + 1) % 3] = 0.5;
             let on_outline = edge.rev().is_outer_edge();
             let m = if on_outline {
                 surface.outline_midpoint(p, q)
             } else {
                 0.5 * (p + q)
             };
-            let mut score = self.deviation([ends[0], ends[1], ends[0]], [0.5, 0.5, 0.0]) * area;
+            let mut score = self.deviation(corners, midpoint) * area;
             if on_outline {
                 // How far the chord strays from the true outline, as the camera sees it.
                 let [lp, lq] = ends.map(|v| v.position.truncate().as_dvec2());

@@ -6,12 +6,14 @@
 use glam::{DVec2, Vec2, Vec3};
 
 use crate::Error;
-use crate::triangulate::{Mesh, triangulate};
+use crate::triangulate::{Mesh, triangulate_distinct};
 
 /// Meshes the visible hemisphere of the unit sphere with about `vertices` vertices: the
 /// [`hemisphere_samples`] triangulated in the map and [lifted](lift_from_map) onto the sphere.
 pub fn sphere_mesh(vertices: u32) -> Result<Mesh, Error> {
-    triangulate(&hemisphere_samples(vertices), lift_from_map)
+    // The rings are at least (π/2)/K ≈ 1.8·10⁻³ apart at the largest --vertices, their points
+    // as far: distinct, so the merge of near-duplicates is skipped.
+    triangulate_distinct(&hemisphere_samples(vertices), lift_from_map)
 }
 
 /// Lifts a point of the unit disc (the sphere's projection) onto the visible hemisphere:

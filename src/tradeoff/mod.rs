@@ -71,8 +71,10 @@ pub struct Timings {
 
 /// One timed frame, exactly as the trade-off times it: [`render_frame`], then PNG encoding.
 /// The `tradeoff` benchmark runs this too, so the chart's times and the benchmark's agree.
+/// The mesh is made for every frame (the mesh cache is bypassed: its copy is not what meshing
+/// costs).
 pub fn timed_frame(scene: &Scene, png: PngCompression) -> Result<(Frame, Duration), Error> {
-    let frame = render_frame(scene)?;
+    let frame = object::without_mesh_cache(|| render_frame(scene))?;
     let start = Instant::now();
     let bytes = encode_png(&frame.pixmap, scene.dpi, png)?;
     std::hint::black_box(bytes);
