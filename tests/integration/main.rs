@@ -18,6 +18,7 @@ mod oblique;
 mod panels;
 mod properties;
 mod raster;
+mod readme;
 mod reference;
 mod safety;
 mod serve;
