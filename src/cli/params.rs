@@ -112,10 +112,11 @@ parameters! {
         /// The direction the light travels, x,y,z (x right, y up, z towards the viewer).
         #[arg(long, value_name = "X,Y,Z", default_value = "1,-1,-1", value_parser = parse_triple, allow_hyphen_values = true)]
         light_dir: Vec3, file Option<[f64; 3]>, serde(default, deserialize_with = "exactly_three");
-        /// The light's colour r,g,b.
+        /// The light's colour r,g,b, each ≥ 0 (above 1 is a light brighter than white: the sum is
+        /// clipped, or tone-mapped with --tone).
         #[arg(long, visible_alias = "light-color", value_name = "R,G,B", default_value = "1,1,1", value_parser = parse_triple, allow_hyphen_values = true)]
         light_colour: Vec3, file Option<[f64; 3]>, serde(default, deserialize_with = "exactly_three");
-        /// The object's colour r,g,b.
+        /// The object's colour r,g,b, each ≥ 0 (a reflectance; above 1 reflects more than arrives).
         #[arg(long, visible_alias = "color", value_name = "R,G,B", default_value = "1,0.5,0.31", value_parser = parse_triple, allow_hyphen_values = true)]
         colour: Vec3, file Option<[f64; 3]>, serde(default, deserialize_with = "exactly_three");
         /// ambientStrength.

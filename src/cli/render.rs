@@ -107,6 +107,16 @@ pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
     output::write_atomic(&args.output, &figure_run::render_bytes(&config, format)?)
 }
 
+/// A number as a person would write it: `1e30`, not thirty-one digits.
+fn compact(x: f32) -> String {
+    let plain = x.to_string();
+    if plain.len() > 12 {
+        format!("{x:e}")
+    } else {
+        plain
+    }
+}
+
 /// `--width-cm` at `dpi` in whole pixels, refused by name when it is not a positive number or
 /// gives an image too small or too large to draw.
 pub fn width_cm_to_px(cm: f32, dpi: f32) -> Result<u32, Error> {
@@ -116,9 +126,15 @@ pub fn width_cm_to_px(cm: f32, dpi: f32) -> Result<u32, Error> {
     let px = (cm / 2.54 * dpi).round();
     let max = phong_figures::scene::max_size();
     if !(16.0..=max as f32).contains(&px) {
-        let rule =
-            format!("the image would be {px} px wide at --dpi {dpi}; 16 to {max} px are allowed");
-        return Err(Error::invalid("width-cm", cm, rule));
+        let cm_of = |px: f32| px / dpi * 2.54;
+        let rule = format!(
+            "the image would be {} px wide at --dpi {dpi}; 16 to {max} px are allowed \
+             ({:.2} to {:.1} cm at this dpi)",
+            compact(px),
+            cm_of(16.0),
+            cm_of(max as f32)
+        );
+        return Err(Error::invalid("width-cm", compact(cm), rule));
     }
     Ok(px as u32)
 }

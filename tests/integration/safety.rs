@@ -625,3 +625,29 @@ fn a_symlinked_target_is_written_through() {
     );
     image::open(dir.path().join("new.png")).unwrap();
 }
+
+/// A huge `--width-cm` is echoed as the user wrote it (`1e30`, not thirty-one digits), with the
+/// widths that are allowed in centimetres at that dpi.
+#[test]
+fn a_huge_width_is_shown_as_written_with_the_allowed_centimetres() {
+    let assert = bin()
+        .args([
+            "render",
+            "--width-cm",
+            "1e30",
+            "--dpi",
+            "300",
+            "-o",
+            "never.png",
+        ])
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
+    assert!(stderr.contains("'1e30' for --width-cm"), "{stderr}");
+    assert!(
+        stderr.contains("(0.14 to 277.4 cm at this dpi)"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("000000000000"), "{stderr}");
+}
