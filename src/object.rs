@@ -42,10 +42,7 @@ impl Object {
     }
 }
 
-/// The ellipsoid's semi-axes as drawn: `scale` / max(sx, sy).
-pub fn fitted(scale: Vec3) -> Vec3 {
-    scale / scale.x.max(scale.y)
-}
+pub use crate::scene::object::fitted;
 
 /// The mesh in model space (for the ellipsoid: the unit sphere's), with about `scene.vertices`
 /// vertices, uniform or adaptive.

@@ -457,6 +457,25 @@ impl Scene {
             ));
         }
         self.object.validate()?;
+        for light in &self.lights {
+            let position = match light.kind {
+                LightKind::Point { position, .. }
+                | LightKind::Spot { position, .. }
+                | LightKind::Area { position, .. } => position,
+                LightKind::Directional { .. } => continue,
+            };
+            if self.object.contains(position) {
+                return Err(Error::invalid(
+                    "light",
+                    light,
+                    format!(
+                        "the light is inside the {}, where it lights nothing that is seen; \
+                         place it outside",
+                        self.object.name()
+                    ),
+                ));
+            }
+        }
         if self.mesh == MeshKind::Adaptive && matches!(self.object, Object::Ellipsoid { .. }) {
             return Err(Error::invalid(
                 "mesh",

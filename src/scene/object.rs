@@ -156,6 +156,21 @@ impl Object {
         matches!(self, Object::Cube { .. } | Object::Cylinder { .. })
     }
 
+    /// Whether `p` lies strictly inside the object, where a light would light nothing that is
+    /// seen (the terrain is a surface with no inside: never).
+    pub fn contains(&self, p: Vec3) -> bool {
+        match *self {
+            Object::Sphere => p.length_squared() < 1.0,
+            Object::Ellipsoid { scale, .. } => (p / fitted(scale)).length_squared() < 1.0,
+            Object::Cube { scale } => (p / scale).abs().max_element() < 1.0,
+            Object::Cylinder { scale } => {
+                let q = p / scale;
+                q.truncate().length_squared() < 1.0 && q.z.abs() < 1.0
+            }
+            Object::Terrain { .. } => false,
+        }
+    }
+
     /// Checks the object's parameters (the scale: see [`validate_scale`]).
     pub fn validate(&self) -> Result<(), Error> {
         match self {
@@ -165,6 +180,12 @@ impl Object {
             _ => Ok(()),
         }
     }
+}
+
+/// The ellipsoid's semi-axes as drawn: `scale` / max(sx, sy) (the figure fits its longest
+/// on-screen semi-axis to the sphere's radius; the lights are given in this fitted space).
+pub fn fitted(scale: Vec3) -> Vec3 {
+    scale / scale.x.max(scale.y)
 }
 
 /// The terrain's default sun, (azimuth, altitude) in degrees: north-west, 45° up, light from the

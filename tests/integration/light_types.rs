@@ -253,3 +253,53 @@ fn the_shorthand_light_and_one_directional_light_give_the_same_bytes() {
         }
     }
 }
+
+/// A positioned light inside the object lights nothing that is seen (the picture would be
+/// ambient only, with no hint why): refused, naming --light, for each object with an inside;
+/// just outside is drawn.
+#[test]
+fn a_light_inside_the_object_is_refused_and_one_just_outside_is_drawn() {
+    use super::support::{phong_figures, refused};
+    let inside: [&[&str]; 6] = [
+        &["--light", "point:pos=0,0,0.5"],
+        &["--light", "spot:pos=0.6,0,0.6:dir=0,0,-1"],
+        &["--light", "area:pos=0,0,0:normal=0,0,1:size=1,1"],
+        // The ellipsoid is drawn with semi-axes scale / max(sx, sy) = (1, 0.5, 0.25).
+        &[
+            "--object",
+            "ellipsoid",
+            "--scale",
+            "2,1,0.5",
+            "--light",
+            "point:pos=0,0,0.2",
+        ],
+        &["--object", "cube", "--light", "point:pos=0.9,-0.9,0.9"],
+        &["--object", "cylinder", "--light", "point:pos=0.7,0.7,0.5"],
+    ];
+    for args in inside {
+        refused(args, "--light");
+    }
+    let outside: [&[&str]; 4] = [
+        &["--light", "point:pos=0,0,1.01"],
+        &[
+            "--object",
+            "ellipsoid",
+            "--scale",
+            "2,1,0.5",
+            "--light",
+            "point:pos=0,0,0.3",
+        ],
+        &["--object", "cube", "--light", "point:pos=0.9,-0.9,1.1"],
+        &["--object", "cylinder", "--light", "point:pos=0.75,0.75,0.5"],
+    ];
+    let dir = tempfile::tempdir().unwrap();
+    for args in outside {
+        phong_figures()
+            .arg("render")
+            .args(args)
+            .args(["--size", "32", "-o"])
+            .arg(dir.path().join("f.png"))
+            .assert()
+            .success();
+    }
+}
