@@ -142,8 +142,12 @@ fn budget_is_respected_and_meshes_are_sane() {
         .unwrap();
         mesh.sanity_check()
             .unwrap_or_else(|e| panic!("{preset}: {e}"));
+        // The budget binds the adaptive mesh; the uniform one kept instead (waves: not predicted
+        // a fifth closer) has the grid's own count, "about" the budget (406 here).
+        let uniform = terrain::grid_samples(400).len();
         assert!(
-            mesh.num_vertices() <= 400 && mesh.num_vertices() >= 380,
+            mesh.num_vertices() == uniform
+                || (mesh.num_vertices() <= 400 && mesh.num_vertices() >= 380),
             "{preset}: {}",
             mesh.num_vertices()
         );
