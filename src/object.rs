@@ -8,7 +8,7 @@
 //! uniform scale changes no normal, so shading is the same as without it (lights are given in
 //! this fitted space). The terrain's square [−1, 1]² already fits (corners at 5 % from the edges).
 
-use glam::{Vec2, Vec3};
+use glam::{DMat3, DVec3, Vec2, Vec3};
 
 use crate::geometry::adaptive::{self, SphereMap};
 use crate::geometry::solid::Solid;
@@ -17,6 +17,7 @@ use crate::transform::{ModelTransform, NormalTransform, ellipsoid_normal};
 use crate::triangulate::{self, Mesh};
 use crate::{Error, Scene, Shader, normals};
 
+use crate::scene::View;
 pub use crate::scene::{MeshKind, Object};
 
 impl Object {
@@ -29,11 +30,13 @@ impl Object {
         }
     }
 
-    /// The ellipsoid's model matrix followed by the fit scale, the solids' model matrix (the
-    /// oblique camera frames them), identity for the other objects.
-    fn model(&self) -> Option<ModelTransform> {
+    /// The ellipsoid's model matrix followed by the fit scale for `view` ([`fitted_in`]), the
+    /// solids' model matrix (the oblique camera frames them), identity for the other objects.
+    fn model(&self, view: View) -> Option<ModelTransform> {
         match self {
-            Object::Ellipsoid { scale, .. } => ModelTransform::from_scale(fitted(*scale)).ok(),
+            Object::Ellipsoid { scale, .. } => {
+                ModelTransform::from_scale(fitted_in(*scale, view)).ok()
+            }
             Object::Cube { scale } | Object::Cylinder { scale } => {
                 ModelTransform::from_scale(*scale).ok()
             }
@@ -42,9 +45,76 @@ impl Object {
     }
 }
 
-/// The ellipsoid's semi-axes as drawn: `scale` / max(sx, sy).
+/// The ellipsoid's semi-axes as drawn from straight above: `scale` / max(sx, sy).
 pub fn fitted(scale: Vec3) -> Vec3 {
     scale / scale.x.max(scale.y)
+}
+
+/// The ellipsoid's semi-axes as drawn from `view`: `scale` divided by the largest half-extent its
+/// outline has on screen over a full turn of azimuth at that elevation,
+/// max(m, √(m²·sin²el + c²·cos²el)) with m = max(a, b). So an orbit keeps its size, the outline
+/// fits the frame from every view, and straight down (or whenever c ≤ m) it is [`fitted`].
+pub fn fitted_in(scale: Vec3, view: View) -> Vec3 {
+    let m = scale.x.max(scale.y);
+    if scale.z <= m || view.elevation >= 90.0 {
+        return fitted(scale);
+    }
+    let el = (view.elevation as f64).to_radians();
+    let (m, c) = (m as f64, scale.z as f64);
+    let r = (m * m * el.sin().powi(2) + c * c * el.cos().powi(2))
+        .sqrt()
+        .max(m);
+    (scale.as_dvec3() / r).as_vec3()
+}
+
+/// Whether the ellipsoid of `scene` is seen from anywhere but straight above (then the solids'
+/// camera draws it, [`crate::solid`]).
+pub fn is_ellipsoid_seen_obliquely(scene: &Scene) -> bool {
+    matches!(scene.object, Object::Ellipsoid { .. }) && !scene.view().is_top_down()
+}
+
+/// The ellipsoid's semi-axes as the scene draws them ([`fitted_in`] its view).
+pub fn ellipsoid_axes(scene: &Scene) -> Option<Vec3> {
+    match scene.object {
+        Object::Ellipsoid { scale, .. } => Some(fitted_in(scale, scene.view())),
+        _ => None,
+    }
+}
+
+/// The unit-sphere points an ellipsoid with semi-axes `axes` shows a camera at `view`: the
+/// surface x = S·u (S = diag(axes), |u| = 1) has the normal S⁻¹u, which faces the camera
+/// (direction d) where S⁻¹u·d = u·S⁻¹d > 0. So the visible half is the unit hemisphere around
+/// w = S⁻¹d, and its rim (u ⟂ w) is the outline. Returns the rotation taking +z (the pole of
+/// [`crate::geometry::sphere_mesh`]'s hemisphere) to ŵ: the shortest turn from d to ŵ after the
+/// camera's own frame (so a sphere's mesh is seen exactly as from straight above, turned with
+/// its camera).
+pub fn visible_hemisphere(axes: Vec3, view: View) -> DMat3 {
+    let [right, up, toward] = view.basis();
+    let w = (toward / axes.as_dvec3()).normalize();
+    let turn = glam::DQuat::from_rotation_arc(toward, w);
+    DMat3::from_quat(turn) * DMat3::from_cols(right, up, toward)
+}
+
+/// Where the ray `origin + t·direction` (world space) first enters the ellipsoid with semi-axes
+/// `axes` about the origin, with the exact outward unit normal there (the normal matrix's:
+/// S⁻¹u normalised, u the unit-sphere point), in f64; `None` if it misses.
+pub fn hit_ellipsoid(axes: Vec3, origin: DVec3, direction: DVec3) -> Option<(DVec3, DVec3)> {
+    let s = axes.as_dvec3();
+    let (o, d) = (origin / s, direction / s);
+    // |o + t·d|² = 1: a·t² + 2b·t + c = 0, the smaller root (where the ray enters), without
+    // cancellation.
+    let (a, b, c) = (d.dot(d), o.dot(d), o.dot(o) - 1.0);
+    let disc = b * b - a * c;
+    if !(disc >= 0.0) || a == 0.0 {
+        return None;
+    }
+    let t = if b >= 0.0 {
+        -(b + disc.sqrt()) / a
+    } else {
+        c / (disc.sqrt() - b)
+    };
+    let u = o + t * d;
+    Some((u * s, (u / s).normalize()))
 }
 
 /// The mesh in model space (for the ellipsoid: the unit sphere's), with about `scene.vertices`
@@ -63,7 +133,16 @@ pub fn model_mesh(scene: &Scene, shader: &Shader) -> Result<Mesh, Error> {
             adaptive::adaptive_mesh(&SphereMap, scene.vertices, tolerance, interpolation, colour)
         }
         Object::Sphere => crate::geometry::sphere_mesh(scene.vertices),
-        // (Scene::validate refuses an adaptive ellipsoid.)
+        // (Scene::validate refuses an adaptive ellipsoid.) Seen from the side, the hemisphere
+        // that faces the camera.
+        Object::Ellipsoid { scale, .. } if is_ellipsoid_seen_obliquely(scene) => {
+            let mut mesh = crate::geometry::sphere_mesh(scene.vertices)?;
+            let turn = visible_hemisphere(fitted_in(scale, scene.view()), scene.view());
+            for p in &mut mesh.positions {
+                *p = (turn * p.as_dvec3()).as_vec3();
+            }
+            Ok(mesh)
+        }
         Object::Ellipsoid { .. } => crate::geometry::sphere_mesh(scene.vertices),
         Object::Cube { .. } => Solid::Cube.mesh(scene.vertices),
         Object::Cylinder { .. } => Solid::Cylinder.mesh(scene.vertices),
@@ -99,7 +178,7 @@ pub fn world_mesh(scene: &Scene, model: Mesh, flat: bool) -> (Mesh, Vec<Vec3>, V
         Object::Cube { .. } | Object::Cylinder { .. } => Some(NormalTransform::NormalMatrix),
         _ => None,
     };
-    match (method, scene.object.model()) {
+    match (method, scene.object.model(scene.view())) {
         (Some(method), Some(transform)) => {
             let (world, face) = transform.apply(&model, &face, method);
             let vertex = vertex
@@ -135,7 +214,7 @@ pub fn timed_world_mesh(
 /// (SVG polygons, overlays on an analytic panel).
 ///
 /// For the cube and the cylinder it is the triangles their camera sees, in view space (see
-/// [`crate::solid`]).
+/// [`crate::solid`]); for the ellipsoid seen from the side, its visible hemisphere in view space.
 pub fn shaded_mesh(scene: &Scene, flat: bool) -> Result<crate::frame::ShadedMesh, Error> {
     let model = model_mesh(scene, &Shader::new(scene))?;
     // A solid's vertex normals are the closed mesh's, so they are computed before culling.
@@ -146,6 +225,11 @@ pub fn shaded_mesh(scene: &Scene, flat: bool) -> Result<crate::frame::ShadedMesh
             let seen = crate::geometry::solid::facing(world, view.to_camera());
             let transform = crate::geometry::solid::view_transform(solid, scale, view);
             crate::geometry::solid::in_view(&transform, seen)
+        }
+        // The ellipsoid from the side: its mesh is the visible hemisphere already.
+        None if is_ellipsoid_seen_obliquely(scene) => {
+            let transform = crate::geometry::view::ViewTransform::unframed(scene.view());
+            crate::geometry::solid::in_view(&transform, world)
         }
         None => world,
     };

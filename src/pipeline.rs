@@ -40,15 +40,16 @@ pub(crate) enum ViewKind {
     Map,
     /// The terrain from `--elevation`/`--azimuth`: hidden surfaces removed.
     Oblique,
-    /// The cube or the cylinder from their camera: back faces culled, lit in world space,
-    /// rasterised in view space ([`solid`]).
+    /// The cube or the cylinder from their camera, or the ellipsoid from anywhere but straight
+    /// above: the triangles facing the camera, lit in world space, rasterised in view space
+    /// ([`solid`]).
     Solid,
 }
 
 impl ViewKind {
     /// The view a scene is drawn in.
     pub(crate) fn of(scene: &Scene) -> ViewKind {
-        if scene.object.solid().is_some() {
+        if solid::draws(scene) {
             ViewKind::Solid
         } else if oblique::is_oblique(scene) {
             ViewKind::Oblique

@@ -492,21 +492,6 @@ impl Scene {
             ));
         }
         if !view.is_top_down() && !self.object.is_solid() {
-            if matches!(self.object, Object::Ellipsoid { .. }) {
-                // Named as the user gave it: the azimuth alone leaves the elevation at 90.
-                let (name, value, what) = if view.elevation == View::default().elevation {
-                    ("azimuth", view.azimuth, "an azimuth other than 180")
-                } else {
-                    ("elevation", view.elevation, "an elevation below 90")
-                };
-                return Err(Error::invalid(
-                    name,
-                    value,
-                    format!(
-                        "{what} is a view from the side, which is for --object sphere, terrain, cube or cylinder (the ellipsoid is drawn from straight above)"
-                    ),
-                ));
-            }
             if let Some(v) = self
                 .viewer
                 .filter(|_| matches!(self.object, Object::Terrain { .. }))
@@ -515,6 +500,16 @@ impl Scene {
                     "viewer",
                     triple(v),
                     "the oblique terrain view is orthographic (V is the camera direction); drop --viewer",
+                ));
+            }
+            if let Some(v) = self
+                .viewer
+                .filter(|_| matches!(self.object, Object::Ellipsoid { .. }))
+            {
+                return Err(Error::invalid(
+                    "viewer",
+                    triple(v),
+                    "the ellipsoid seen from the side is drawn by the orthographic oblique camera (V is the camera direction); drop --viewer, or view it from straight above",
                 ));
             }
         }

@@ -54,13 +54,93 @@ fn solid_of(scene: &Scene) -> Result<(Solid, Vec3), Error> {
     })
 }
 
+/// What the solids' camera draws: the cube or the cylinder (model space, and its scale), or the
+/// ellipsoid seen from anywhere but straight above (the unit sphere scaled by its semi-axes as
+/// drawn, [`object::fitted_in`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Shape {
+    Solid(Solid, Vec3),
+    Ellipsoid(Vec3),
+}
+
+impl Shape {
+    fn of(scene: &Scene) -> Result<Shape, Error> {
+        match object::ellipsoid_axes(scene) {
+            Some(axes) if object::is_ellipsoid_seen_obliquely(scene) => Ok(Shape::Ellipsoid(axes)),
+            _ => solid_of(scene).map(|(solid, scale)| Shape::Solid(solid, scale)),
+        }
+    }
+
+    /// World → view space: a solid framed by its outline, the ellipsoid (already fitted) as is.
+    fn transform(self, view: crate::scene::View) -> ViewTransform {
+        match self {
+            Shape::Solid(solid, scale) => solid::view_transform(solid, scale, view),
+            Shape::Ellipsoid(_) => ViewTransform::unframed(view),
+        }
+    }
+
+    /// World points whose projected convex hull is the exact outline: a solid's rims, or the
+    /// ellipsoid's contour generator (the rim of its visible hemisphere, 720 points: a polygon
+    /// within 10⁻⁵ of the ellipse).
+    fn outline_points(self, view: crate::scene::View) -> Vec<Vec3> {
+        match self {
+            Shape::Solid(solid, scale) => {
+                solid.outline_points().iter().map(|&p| p * scale).collect()
+            }
+            Shape::Ellipsoid(axes) => {
+                let turn = object::visible_hemisphere(axes, view);
+                (0..720)
+                    .map(|k| {
+                        let theta = std::f64::consts::TAU * k as f64 / 720.0;
+                        let u = turn * DVec3::new(theta.cos(), theta.sin(), 0.0);
+                        (u * axes.as_dvec3()).as_vec3()
+                    })
+                    .collect()
+            }
+        }
+    }
+
+    /// The exact surface point and world normal the pixel centre at view (x, y) sees, if any.
+    fn hit(self, transform: &ViewTransform, to_camera: Vec3, xy: Vec2) -> Option<(Vec3, Vec3)> {
+        match self {
+            Shape::Solid(solid, scale) => exact_seen(solid, scale, transform, to_camera, xy),
+            Shape::Ellipsoid(axes) => {
+                let origin = transform.unapply(xy.extend(0.0)).as_dvec3();
+                let (p, n) = object::hit_ellipsoid(axes, origin, -to_camera.as_dvec3())?;
+                Some((p.as_vec3(), n.as_vec3()))
+            }
+        }
+    }
+}
+
+/// Whether the solids' camera draws `scene`: the cube and the cylinder always, the ellipsoid
+/// from anywhere but straight above (its visible hemisphere, lit in world space, rasterised in
+/// view space).
+pub fn draws(scene: &Scene) -> bool {
+    scene.object.solid().is_some() || object::is_ellipsoid_seen_obliquely(scene)
+}
+
+/// The view transform the solids' camera draws `scene` through, if it draws it ([`draws`]).
+pub fn view_transform_of(scene: &Scene) -> Option<ViewTransform> {
+    draws(scene)
+        .then(|| Shape::of(scene).ok())
+        .flatten()
+        .map(|shape| shape.transform(scene.view()))
+}
+
 /// The triangles a camera sees, in world space with their normals, and the view transform.
 pub fn seen_mesh(
     scene: &Scene,
     shader: &Shader,
     times: &mut StageTimes,
 ) -> Result<(NormalMesh, ViewTransform), Error> {
-    let (solid, scale) = solid_of(scene)?;
+    let shape = Shape::of(scene)?;
+    let transform = shape.transform(scene.view());
+    if let Shape::Ellipsoid(_) = shape {
+        // The mesh is the visible hemisphere already: nothing to cull (and naive normals, which
+        // may face away, must not decide what is seen).
+        return Ok((object::timed_world_mesh(scene, shader, times)?, transform));
+    }
     // Vertex normals even for flat shading (cheap here): they are the closed mesh's, which the
     // `--normals vertex` overlay shows, not an average over the faces left after culling.
     let smooth = Scene {
@@ -69,7 +149,7 @@ pub fn seen_mesh(
     };
     let world = object::timed_world_mesh(&smooth, shader, times)?;
     let seen = solid::facing(world, scene.view().to_camera());
-    Ok((seen, solid::view_transform(solid, scale, scene.view())))
+    Ok((seen, transform))
 }
 
 /// The exact surface point and world normal the pixel centre at view (x, y) sees, if any.
@@ -93,8 +173,7 @@ pub fn exact_seen(
 /// space with their depths (flat fills far to near, Gouraud and Phong through the depth buffer),
 /// or for the analytic mode the exact solid ray-cast inside its convex outline.
 pub(crate) struct SolidRaster {
-    solid: Solid,
-    scale: Vec3,
+    shape: Shape,
     transform: ViewTransform,
     depth: ObliqueRaster,
     /// The analytic mode's outline: the convex hull of the projected rims.
@@ -105,22 +184,21 @@ impl SolidRaster {
     /// The rasteriser for the seen scene ([`seen_scene`]) and the world mesh its camera sees
     /// ([`seen_mesh`]; empty for the analytic mode).
     pub(crate) fn new(scene: &Scene, mesh: &Mesh) -> Result<SolidRaster, Error> {
-        let (solid, scale) = solid_of(scene)?;
+        let shape = Shape::of(scene)?;
         let camera = scene.camera();
-        let transform = solid::view_transform(solid, scale, scene.view());
+        let transform = shape.transform(scene.view());
         let exact_outline = if scene.shading == ShadingMode::Analytic {
-            let outline: Vec<Vec2> = solid
-                .outline_points()
+            let outline: Vec<Vec2> = shape
+                .outline_points(scene.view())
                 .iter()
-                .map(|&p| camera.project(transform.apply(p * scale)))
+                .map(|&p| camera.project(transform.apply(p)))
                 .collect();
             Some(surface::convex_mask(camera, &outline)?)
         } else {
             None
         };
         Ok(SolidRaster {
-            solid,
-            scale,
+            shape,
             transform,
             depth: ObliqueRaster::through(camera, mesh, &transform),
             exact_outline,
@@ -157,9 +235,9 @@ impl SolidRaster {
             .as_ref()
             .expect("invariant broken: the analytic mode's raster has its outline");
         let d = scene.view().to_camera();
-        let (solid, scale, transform) = (self.solid, self.scale, &self.transform);
+        let (shape, transform) = (self.shape, &self.transform);
         surface::draw_seen(pixmap, scene.camera(), mask, shader, |xy| {
-            exact_seen(solid, scale, transform, d, xy)
+            shape.hit(transform, d, xy)
         });
     }
 
@@ -297,19 +375,11 @@ pub fn mesh_report(scene: &Scene) -> Result<String, Error> {
 /// ray misses the solid: the analytic reference, for measurements.
 pub fn exact_surfaces(scene: &Scene) -> Result<Vec<Option<(Vec3, Vec3)>>, Error> {
     let scene = &seen_scene(scene);
-    let (solid, scale) = solid_of(scene)?;
-    let transform = solid::view_transform(solid, scale, scene.view());
+    let shape = Shape::of(scene)?;
+    let transform = shape.transform(scene.view());
     let (camera, d, n) = (scene.camera(), scene.view().to_camera(), scene.size);
     Ok((0..n * n)
-        .map(|k| {
-            exact_seen(
-                solid,
-                scale,
-                &transform,
-                d,
-                camera.pixel_centre(k % n, k / n),
-            )
-        })
+        .map(|k| shape.hit(&transform, d, camera.pixel_centre(k % n, k / n)))
         .collect())
 }
 

@@ -23,8 +23,15 @@ const MARGIN: f32 = 0.05;
 /// oblique terrain (whose samples between grid points lie within the margin).
 pub fn shape_rows(scene: &Scene) -> (f32, f32) {
     match &scene.object {
-        Object::Ellipsoid { scale, .. } => {
+        Object::Ellipsoid { scale, .. } if scene.view().is_top_down() => {
             let b = object::fitted(*scale).y;
+            (-b, b)
+        }
+        // From the side: the outline's half-height, |S·up| (S the semi-axes as drawn).
+        Object::Ellipsoid { scale, .. } => {
+            let axes = object::fitted_in(*scale, scene.view()).as_dvec3();
+            let up = scene.view().basis()[1];
+            let b = (up * axes).length() as f32;
             (-b, b)
         }
         Object::Terrain { .. } if crate::oblique::is_oblique(scene) => {

@@ -33,10 +33,10 @@ pub fn draw(pixmap: &mut impl super::overlay::Canvas, camera: Camera, scene: &Sc
     // The lights as the frame was lit (a sphere's turned into its camera's frame).
     let scene = &crate::viewpoint::seen(scene);
     let mut lights = effective_lights(scene);
-    // A solid's frame is drawn in view space: its lights are turned into the view's basis
-    // there (a tip is then the N = L point of the unit sphere about the solid's centre).
-    if let Some((solid, scale)) = scene.object.solid() {
-        let view = crate::geometry::solid::view_transform(solid, scale, scene.view());
+    // A solid's frame (and the ellipsoid's seen from the side) is drawn in view space: its
+    // lights are turned into the view's basis there (a tip is then the N = L point of the unit
+    // sphere about the solid's centre).
+    if let Some(view) = crate::solid::view_transform_of(scene) {
         for light in &mut lights {
             match &mut light.kind {
                 LightKind::Directional { direction } => *direction = view.direction(*direction),

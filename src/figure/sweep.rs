@@ -6,7 +6,6 @@
 
 use glam::Vec3;
 
-use crate::object::Object;
 use crate::shading::sun;
 use crate::{Error, Scene};
 
@@ -68,9 +67,8 @@ impl SweepParam {
     }
 
     /// Checks that `scene` can be swept in this parameter: the sun's angles move the one
-    /// shorthand light (not a `--light` list); the camera orbits a terrain or a solid (seen
-    /// obliquely) or the sphere (whose lights turn into the camera's frame instead), not an
-    /// ellipsoid.
+    /// shorthand light (not a `--light` list); the camera orbits every object (a terrain, a solid
+    /// or the ellipsoid seen obliquely, the sphere by turning its lights into the camera's frame).
     pub fn check(self, scene: &Scene) -> Result<(), Error> {
         let name = self.name();
         match self {
@@ -79,15 +77,6 @@ impl SweepParam {
                     "sweep",
                     name,
                     "the sun's angles move the single light of --light-dir/--sun-*, not a --light list",
-                ))
-            }
-            SweepParam::Azimuth | SweepParam::Elevation
-                if matches!(scene.object, Object::Ellipsoid { .. }) =>
-            {
-                Err(Error::invalid(
-                    "sweep",
-                    name,
-                    "the camera orbits the sphere, a terrain, the cube or the cylinder; the ellipsoid is drawn from straight above",
                 ))
             }
             _ => Ok(()),

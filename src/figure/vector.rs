@@ -105,7 +105,7 @@ fn rect_path(x: f32, y: f32, w: f32, h: f32) -> Option<Path> {
 /// Whether a panel of `scene` is written as polygons (else as its raster).
 pub fn is_polygons(scene: &Scene) -> bool {
     scene.shading == ShadingMode::Flat
-        && (!crate::oblique::is_oblique(scene) || scene.object.solid().is_some())
+        && (!crate::oblique::is_oblique(scene) || crate::solid::draws(scene))
 }
 
 /// One panel of `scene` (validated, at its panel size): polygons or raster, then the overlays,
@@ -137,7 +137,7 @@ pub fn panel(
                 stroke: None,
             });
         }
-        let shaded = if scene.object.solid().is_some() {
+        let shaded = if crate::solid::draws(scene) {
             let flat = crate::solid::flat_polygons(scene)?;
             let mesh = &flat.shaded.mesh;
             items.extend(polygons(scene, mesh, &flat.colours, &flat.order, origin));

@@ -92,6 +92,16 @@ impl ViewTransform {
         }
     }
 
+    /// The view of an object already framed in world space (the ellipsoid, scaled to fit by
+    /// [`crate::object::fitted_in`]): centred on the origin, one world unit one view unit.
+    pub fn unframed(view: View) -> Self {
+        ViewTransform {
+            basis: view.basis(),
+            centre: [0.0, 0.0],
+            fit: 1.0,
+        }
+    }
+
     /// The view of a terrain: [`ViewTransform::new`] with its height range (a 129 × 129 sample,
     /// widened by 2 % of the range and 1e-3 for what lies between samples).
     pub fn of_terrain(view: View, terrain: &Terrain) -> Self {

@@ -145,9 +145,9 @@ fn reference(scene: &Scene) -> Result<Reference, Error> {
             light.prepare(scene.area_samples)
         })
         .collect();
-    let solid = match scene.object.solid() {
-        Some(_) => Some(crate::solid::exact_surfaces(&scene)?),
-        None => None,
+    let solid = match crate::solid::draws(&scene) {
+        true => Some(crate::solid::exact_surfaces(&scene)?),
+        false => None,
     };
     let term_colours: Vec<_> = lights
         .iter()
@@ -240,7 +240,7 @@ pub fn measure(
     scene.validate()?;
     // A solid is seen by its own oblique camera (crate::solid): its view and light filled in, its
     // exact surface ray-cast, its interior the pixels away from its outline.
-    let solid = scene.object.solid().is_some();
+    let solid = crate::solid::draws(scene);
     let scene = &crate::viewpoint::seen(scene);
     let camera = scene.camera();
     let reference = reference(scene)?;

@@ -826,19 +826,6 @@ fn a_sphere_seen_from_the_other_side_is_lit_from_the_other_side() {
             "azimuth {azimuth}: {worst} levels from --light-dir {light}"
         );
     }
-    // An ellipsoid is not symmetric: turning its lights would not be turning the camera.
-    phong_figures()
-        .args([
-            "sweep",
-            "--object",
-            "ellipsoid",
-            "--sweep",
-            "azimuth=0,90",
-            "-o",
-        ])
-        .arg(dir.path().join("e.png"))
-        .assert()
-        .code(2);
 }
 
 #[test]

@@ -5,6 +5,7 @@ mod cli;
 mod cli_objects;
 mod diagrams;
 mod edges;
+mod ellipsoid_views;
 mod figures;
 mod formats;
 mod golden;

@@ -315,24 +315,7 @@ fn oblique_output_is_the_same_on_any_number_of_threads() {
 }
 
 #[test]
-fn an_oblique_view_is_refused_for_the_ellipsoid() {
-    let scene = Scene {
-        view: Some(View {
-            elevation: 30.0,
-            azimuth: 0.0,
-        }),
-        object: phong_figures::object::Object::Ellipsoid {
-            scale: Vec3::new(2.0, 1.0, 0.5),
-            normals: Default::default(),
-        },
-        ..Scene::default()
-    };
-    assert!(
-        render(&scene)
-            .unwrap_err()
-            .to_string()
-            .contains("elevation")
-    );
+fn a_view_below_the_horizon_is_refused() {
     let low = Scene {
         view: Some(View {
             elevation: 0.0,

@@ -341,8 +341,18 @@ fn messages_name_what_the_user_gave() {
             "--size",
         ),
         (
-            &["render", "--object", "ellipsoid", "--azimuth", "0", "-o", o],
-            "--azimuth",
+            &[
+                "render",
+                "--object",
+                "ellipsoid",
+                "--azimuth",
+                "0",
+                "--viewer",
+                "0,0,5",
+                "-o",
+                o,
+            ],
+            "--viewer",
             "--elevation",
         ),
         (

@@ -9,7 +9,7 @@ use phong_figures::geometry::view::View;
 use phong_figures::object::Object;
 use phong_figures::{Background, DirectionalLight, Scene, ShadingMode, render};
 
-use crate::support::{max_difference, phong_figures, refused};
+use crate::support::{max_difference, phong_figures};
 
 fn cli_png(dir: &Path, name: &str, args: &[&str]) -> Vec<u8> {
     let out = dir.join(name);
@@ -92,18 +92,21 @@ fn a_given_view_is_honoured_and_the_default_is_the_librarys() {
     let sphere = cli_png(d, "sphere.png", &[]);
     let down = cli_png(d, "down.png", &["--elevation", "90", "--azimuth", "180"]);
     assert_eq!(sphere, down);
-    // The ellipsoid has no side view: refused, naming the flag.
-    refused(
-        &[
-            "--object",
-            "ellipsoid",
-            "--scale",
-            "2,1,1",
-            "--azimuth",
-            "0",
-        ],
-        "--azimuth",
+    // The ellipsoid's default is straight down too; a view from the side is drawn.
+    let ellipsoid = ["--object", "ellipsoid", "--scale", "2,1,1"];
+    let flat_top = cli_png(d, "e.png", &ellipsoid);
+    let e_down = cli_png(
+        d,
+        "e-down.png",
+        &[&ellipsoid[..], &["--elevation", "90", "--azimuth", "180"]].concat(),
     );
+    assert_eq!(flat_top, e_down);
+    let e_side = cli_png(
+        d,
+        "e-side.png",
+        &[&ellipsoid[..], &["--azimuth", "0"]].concat(),
+    );
+    assert_ne!(flat_top, e_side);
 }
 
 #[test]
@@ -208,27 +211,6 @@ fn the_camera_orbits_the_cube_as_render_draws_it() {
     );
     assert_eq!(turned.data(), at_125.data());
     assert_ne!(first.data(), turned.data());
-    refused_sweep_of_the_ellipsoid(dir.path());
-}
-
-fn refused_sweep_of_the_ellipsoid(dir: &Path) {
-    let assert = phong_figures()
-        .args([
-            "sweep",
-            "--object",
-            "ellipsoid",
-            "--scale",
-            "2,1,1",
-            "--sweep",
-            "azimuth=0,90",
-            "-o",
-        ])
-        .arg(dir.join("e.png"))
-        .assert()
-        .code(2);
-    let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
-    assert!(stderr.contains("--sweep"), "{stderr}");
-    assert!(!dir.join("e.png").exists());
 }
 
 /// The sphere turned into the camera's frame is seen from where the cube's oblique camera
