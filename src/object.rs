@@ -45,27 +45,7 @@ impl Object {
     }
 }
 
-/// The ellipsoid's semi-axes as drawn from straight above: `scale` / max(sx, sy).
-pub fn fitted(scale: Vec3) -> Vec3 {
-    scale / scale.x.max(scale.y)
-}
-
-/// The ellipsoid's semi-axes as drawn from `view`: `scale` divided by the largest half-extent its
-/// outline has on screen over a full turn of azimuth at that elevation,
-/// max(m, √(m²·sin²el + c²·cos²el)) with m = max(a, b). So an orbit keeps its size, the outline
-/// fits the frame from every view, and straight down (or whenever c ≤ m) it is [`fitted`].
-pub fn fitted_in(scale: Vec3, view: View) -> Vec3 {
-    let m = scale.x.max(scale.y);
-    if scale.z <= m || view.elevation >= 90.0 {
-        return fitted(scale);
-    }
-    let el = (view.elevation as f64).to_radians();
-    let (m, c) = (m as f64, scale.z as f64);
-    let r = (m * m * el.sin().powi(2) + c * c * el.cos().powi(2))
-        .sqrt()
-        .max(m);
-    (scale.as_dvec3() / r).as_vec3()
-}
+pub use crate::scene::object::{fitted, fitted_in};
 
 /// Whether the ellipsoid of `scene` is seen from anywhere but straight above (then the solids'
 /// camera draws it, [`crate::solid`]).

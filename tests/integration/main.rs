@@ -19,6 +19,7 @@ mod oblique;
 mod panels;
 mod properties;
 mod raster;
+mod readme;
 mod reference;
 mod safety;
 mod serve;
