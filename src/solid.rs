@@ -14,6 +14,11 @@
 //! ([`Solid::hit`](crate::geometry::solid::Solid::hit)), and the outline is the convex hull of the
 //! projected rims ([`surface::convex_mask`]).
 //!
+//! The ellipsoid seen from anywhere but straight above is drawn here too: its mesh is the visible
+//! half (the unit hemisphere around S⁻¹d, [`object::visible_hemisphere`]), so nothing is culled,
+//! and its analytic mode intersects each pixel's ray with the exact ellipsoid
+//! ([`object::hit_ellipsoid`]) inside the convex hull of its rim.
+//!
 //! None of this is a pipeline of its own: [`crate::render_frame`] meshes the solid
 //! ([`seen_mesh`]), dispatches on the shading mode once (`pipeline::shade`, as for every view) and
 //! draws through its `SolidRaster`, so overlays, vector output, stage times and the float pass work

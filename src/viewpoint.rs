@@ -5,7 +5,8 @@
 //! lights stay fixed in the world, so as the viewer moves the highlight moves with it (the
 //! lecture: "moving around will affect the apparent position of the specular reflection"):
 //!
-//! - the terrain and the solids are drawn by their oblique cameras, V the camera direction;
+//! - the terrain and the solids are drawn by their oblique cameras, V the camera direction, and
+//!   so is the ellipsoid seen from the side (its visible hemisphere, [`crate::solid`]);
 //! - the sphere is round, so seeing it from (elevation, azimuth) is the same picture as turning
 //!   the world (its lights and a positioned viewer) into that camera's frame and drawing it from
 //!   straight above ([`seen`]). The top-down view itself turns nothing, so its bytes are the
