@@ -85,7 +85,7 @@ pub fn hit_ellipsoid(axes: Vec3, origin: DVec3, direction: DVec3) -> Option<(DVe
     // cancellation.
     let (a, b, c) = (d.dot(d), o.dot(d), o.dot(o) - 1.0);
     let disc = b * b - a * c;
-    if !(disc >= 0.0) || a == 0.0 {
+    if disc.is_nan() || disc < 0.0 || a == 0.0 {
         return None;
     }
     let t = if b >= 0.0 {
