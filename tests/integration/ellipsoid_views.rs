@@ -538,3 +538,27 @@ fn the_camera_orbits_the_ellipsoid_as_render_draws_it() {
     }
     assert_ne!(frames[0].data(), frames[1].data());
 }
+
+/// The same bytes on one thread and on three, in every mode, from the side.
+#[test]
+fn the_ellipsoid_from_the_side_is_the_same_on_any_number_of_threads() {
+    for shading in ShadingMode::ALL {
+        let scene = Scene {
+            size: 160,
+            ..seen(
+                ellipsoid(Vec3::new(2.0, 1.0, 0.5), NormalTransform::NormalMatrix),
+                shading,
+                25.0,
+                150.0,
+            )
+        };
+        let run = |threads| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| render(&scene).unwrap().data().to_vec())
+        };
+        assert_eq!(run(1), run(3), "{shading:?}");
+    }
+}
