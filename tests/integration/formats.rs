@@ -62,6 +62,46 @@ fn figure_commands() -> Vec<(&'static str, Vec<&'static str>)> {
                 "200",
             ],
         ),
+        // The ellipsoid from the side (the solids' camera): flat as polygons, and the mesh and
+        // the light arrow drawn over a Phong raster where the view puts them.
+        (
+            "render-ellipsoid-side-flat",
+            vec![
+                "render",
+                "--object",
+                "ellipsoid",
+                "--shading",
+                "flat",
+                "--size",
+                "192",
+                "--vertices",
+                "200",
+                "--elevation",
+                "25",
+                "--azimuth",
+                "150",
+            ],
+        ),
+        (
+            "render-ellipsoid-side-overlays",
+            vec![
+                "render",
+                "--object",
+                "ellipsoid",
+                "--size",
+                "448",
+                "--vertices",
+                "60",
+                "--elevation",
+                "25",
+                "--azimuth",
+                "150",
+                "--wireframe",
+                "--normals",
+                "vertex",
+                "--light-arrow",
+            ],
+        ),
         (
             "compare",
             vec!["compare", "--size", "96", "--vertices", "60"],
@@ -826,19 +866,6 @@ fn a_sphere_seen_from_the_other_side_is_lit_from_the_other_side() {
             "azimuth {azimuth}: {worst} levels from --light-dir {light}"
         );
     }
-    // An ellipsoid is not symmetric: turning its lights would not be turning the camera.
-    phong_figures()
-        .args([
-            "sweep",
-            "--object",
-            "ellipsoid",
-            "--sweep",
-            "azimuth=0,90",
-            "-o",
-        ])
-        .arg(dir.path().join("e.png"))
-        .assert()
-        .code(2);
 }
 
 #[test]
