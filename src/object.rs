@@ -210,14 +210,16 @@ pub fn timed_world_mesh(
 type WorldMesh = (Mesh, Vec<Vec3>, Vec<Vec3>);
 
 /// Everything a uniform world mesh depends on: the object (its kind, terrain, solid, model
-/// matrix and normal transform), the vertex count, the crease angle and whether vertex normals
-/// are needed.
+/// matrix and normal transform), the vertex count, the crease angle, whether vertex normals
+/// are needed, and for the ellipsoid the view (its visible hemisphere and its fit turn with the
+/// camera; the other objects' meshes do not, so a camera sweep of them meshes once).
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct MeshKey {
     object: Object,
     vertices: u32,
     crease: Option<f32>,
     flat: bool,
+    view: Option<View>,
 }
 
 const MESH_CACHE_ENTRIES: usize = 4;
@@ -254,6 +256,7 @@ impl MeshKey {
                 vertices: scene.vertices,
                 crease: scene.crease,
                 flat,
+                view: matches!(scene.object, Object::Ellipsoid { .. }).then(|| scene.view()),
             })
     }
 
@@ -385,6 +388,29 @@ mod tests {
                     preset: crate::scene::TerrainPreset::Hills,
                     seed: 1,
                 },
+                ..base.clone()
+            },
+            Scene {
+                object: Object::Ellipsoid {
+                    scale: Vec3::new(1.0, 0.6, 0.8),
+                    normals: NormalTransform::NormalMatrix,
+                },
+                ..base.clone()
+            },
+            // The same ellipsoid from the side: another visible hemisphere.
+            Scene {
+                object: Object::Ellipsoid {
+                    scale: Vec3::new(1.0, 0.6, 0.8),
+                    normals: NormalTransform::NormalMatrix,
+                },
+                view: Some(crate::scene::View {
+                    elevation: 30.0,
+                    azimuth: 40.0,
+                }),
+                ..base.clone()
+            },
+            Scene {
+                object: Object::Cube { scale: Vec3::ONE },
                 ..base.clone()
             },
         ];
