@@ -1,13 +1,14 @@
 //! Each stage of a render, on one thread unless the name says otherwise.
 //!
-//! `cargo bench --bench stages` (add a filter, e.g. `-- phong`, to run some).
+//! `cargo bench --features bench --bench stages` (add a filter, e.g. `-- phong`, to run some; the
+//! `bench` feature makes the stage modules timed here public, docs/design.md "The public API").
 
 use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use phong_figures::object::Object;
+use phong_figures::Object;
 use phong_figures::output::{PngCompression, encode_png};
 use phong_figures::raster;
 use phong_figures::{
@@ -272,8 +273,8 @@ fn oblique_scene(shading: ShadingMode) -> Scene {
         size: 512,
         vertices: 6400,
         shading,
-        object: phong_figures::object::Object::Terrain {
-            preset: phong_figures::geometry::terrain::TerrainPreset::Hills,
+        object: phong_figures::Object::Terrain {
+            preset: phong_figures::TerrainPreset::Hills,
             seed: 1,
         },
         ..Scene::default()

@@ -8,11 +8,11 @@
 //!     --wireframe --mesh adaptive --ambient 0.25 --specular 0.2
 //! ```
 
+use phong_figures::TerrainPreset;
 use phong_figures::figure::{Figure, Layout, Overlays, Panel, PanelSize};
-use phong_figures::geometry::terrain::TerrainPreset;
-use phong_figures::object::{MeshKind, Object};
 use phong_figures::output::PngCompression;
-use phong_figures::shading::sun::sun_directional;
+use phong_figures::sun::sun_directional;
+use phong_figures::{MeshKind, Object};
 use phong_figures::{Scene, ShadingMode};
 
 fn main() -> Result<(), phong_figures::Error> {

@@ -6,10 +6,10 @@
 
 use std::time::{Duration, Instant};
 
-use phong_figures::geometry::terrain::TerrainPreset;
+use phong_figures::TerrainPreset;
 use phong_figures::measure::{error_stats, in_interior};
-use phong_figures::object::{MeshKind, Object};
-use phong_figures::shading::sun::sun_directional;
+use phong_figures::sun::sun_directional;
+use phong_figures::{MeshKind, Object};
 use phong_figures::{Scene, ShadingMode, render, render_frame};
 
 const REPEATS: usize = 7;

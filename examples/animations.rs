@@ -6,11 +6,11 @@
 //!   the sun fixed in the world; the same as `phong-figures sweep --object terrain --terrain crater
 //!   --elevation 35 --sweep azimuth=0..350:36 --size 256 --dpi 150 --fps 12 -o output/orbit.gif`.
 
+use phong_figures::Object;
+use phong_figures::TerrainPreset;
+use phong_figures::View;
 use phong_figures::figure::{self, Figure, Layout, PanelSize, SweepParam, animation, sweep};
-use phong_figures::geometry::terrain::TerrainPreset;
-use phong_figures::geometry::view::View;
-use phong_figures::object::Object;
-use phong_figures::shading::sun;
+use phong_figures::sun;
 use phong_figures::{Error, Scene, output};
 
 /// Renders the frames of `plan` and writes them as a GIF.

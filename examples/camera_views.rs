@@ -16,9 +16,9 @@
 //! ```
 
 use glam::Vec3;
+use phong_figures::Object;
+use phong_figures::View;
 use phong_figures::figure::{Figure, Layout, Overlays, Panel, PanelSize};
-use phong_figures::geometry::view::View;
-use phong_figures::object::Object;
 use phong_figures::output::{self, PngCompression};
 use phong_figures::{Scene, ShadingMode};
 
@@ -26,7 +26,7 @@ fn main() -> Result<(), phong_figures::Error> {
     std::fs::create_dir_all("output").expect("output/ can be created");
     let cube = Object::Cube { scale: Vec3::ONE };
     // The cube's own default light (the CLI's, when no light is given).
-    let light = phong_figures::solid::default_light();
+    let light = phong_figures::default_solid_light();
 
     let top = Scene {
         size: 200,

@@ -12,10 +12,10 @@
 //! ```
 
 use glam::Vec3;
+use phong_figures::NormalTransform;
+use phong_figures::Object;
 use phong_figures::figure::{Figure, Layout, Panel, PanelSize};
-use phong_figures::object::Object;
 use phong_figures::output::PngCompression;
-use phong_figures::transform::NormalTransform;
 use phong_figures::{Scene, ShadingMode};
 
 fn main() -> Result<(), phong_figures::Error> {

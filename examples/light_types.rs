@@ -11,10 +11,10 @@
 //!     -o output/light_types.png
 //! ```
 
+use phong_figures::Light;
 use phong_figures::Scene;
 use phong_figures::figure::{Figure, Layout, Panel, PanelSize};
 use phong_figures::output::PngCompression;
-use phong_figures::shading::lights::Light;
 
 const LIGHTS: [(&str, &str); 4] = [
     ("Directional", "directional:dir=1,-1,-1"),

@@ -14,10 +14,10 @@
 //!     -o output/light_types_slide.png
 //! ```
 
+use phong_figures::Light;
 use phong_figures::Scene;
 use phong_figures::figure::{Figure, Layout, Overlays, Panel, PanelSize};
 use phong_figures::output::PngCompression;
-use phong_figures::shading::lights::Light;
 
 const LIGHTS: [(&str, &str); 4] = [
     ("Directional", "directional:dir=1,-1,-1"),

@@ -14,9 +14,9 @@
 //! ```
 
 use glam::Vec3;
+use phong_figures::SpecularModel;
 use phong_figures::figure::{Figure, Layout, Panel, PanelSize};
 use phong_figures::output::PngCompression;
-use phong_figures::shading::blinn::SpecularModel;
 use phong_figures::{DirectionalLight, Scene};
 
 fn main() -> Result<(), phong_figures::Error> {

@@ -16,11 +16,11 @@
 //! ```
 
 use glam::Vec3;
+use phong_figures::Object;
 use phong_figures::diagram::{self, Options};
 use phong_figures::figure::{Figure, Layout, Panel, PanelSize};
-use phong_figures::object::Object;
 use phong_figures::output::{self, PngCompression};
-use phong_figures::solid::vertex_counts;
+use phong_figures::vertex_counts;
 use phong_figures::{Scene, ShadingMode};
 
 /// The four panels of a solid's sharp-edge figure, with vertex counts in the captions.
@@ -31,7 +31,7 @@ fn panels(object: Object, vertices: u32, exact: &str) -> Result<Vec<Panel>, phon
         object,
         vertices,
         // The sun the CLI gives the solids.
-        light: phong_figures::solid::default_light(),
+        light: phong_figures::default_solid_light(),
         ..Scene::default()
     };
     let (per_face, averaged) = vertex_counts(&scene(ShadingMode::Phong, None))?;

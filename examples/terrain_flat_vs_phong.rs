@@ -6,11 +6,11 @@
 //!     --shading flat,phong,analytic --ambient 0.25 --specular 0.2 --vertices 900
 //! ```
 
+use phong_figures::Object;
+use phong_figures::TerrainPreset;
 use phong_figures::figure::{self, Layout, PanelSize};
-use phong_figures::geometry::terrain::TerrainPreset;
-use phong_figures::object::Object;
 use phong_figures::output::PngCompression;
-use phong_figures::shading::sun::sun_directional;
+use phong_figures::sun::sun_directional;
 use phong_figures::{Scene, ShadingMode};
 
 fn main() -> Result<(), phong_figures::Error> {

@@ -31,37 +31,65 @@
 #![forbid(unsafe_code)]
 #![deny(rustdoc::broken_intra_doc_links)]
 
+// The public API: the modules a figure is built and written with, and the names below.
+// `tests/integration/api.rs` checks this list against docs/design.md ("The public API").
 pub mod budget;
 pub mod diagram;
-pub mod error;
 pub mod figure;
-pub mod geometry;
 pub mod measure;
-pub mod normals;
-pub mod object;
-pub mod oblique;
 pub mod output;
 pub mod pdf;
-mod pipeline;
-pub mod raster;
 pub mod scene;
-pub mod shading;
-pub mod solid;
 pub mod svg;
-pub mod text;
 pub mod tradeoff;
-pub mod transform;
-pub mod triangulate;
-pub mod viewpoint;
 
+// The stages, private: their paths may change without a user noticing. The `bench` feature
+// (for `benches/stages.rs`, which times each stage alone) makes the three it needs public.
+mod error;
 mod frame;
+#[cfg(feature = "bench")]
+pub mod geometry;
+#[cfg(not(feature = "bench"))]
+mod geometry;
+#[cfg(feature = "bench")]
+pub mod normals;
+#[cfg(not(feature = "bench"))]
+mod normals;
+mod object;
+mod oblique;
+mod pipeline;
+#[cfg(feature = "bench")]
+pub mod raster;
+#[cfg(not(feature = "bench"))]
+mod raster;
+mod shading;
+mod solid;
+mod text;
+mod transform;
+mod triangulate;
+mod viewpoint;
+
+// The stages' own tests (they need the private modules); `tests/` holds those of the public API.
+#[cfg(test)]
+mod tests;
+// So `tests/integration/reference.rs`, shared with the unit tests, names `phong_figures::Scene`
+// in both.
+#[cfg(test)]
+extern crate self as phong_figures;
 
 pub use error::Error;
 pub use frame::{Frame, ShadedMesh, StageTimes};
 pub use pipeline::{
-    draw_mesh, float_colours, frame_float_colours, render, render_frame, render_oblique_frame,
+    float_colours, frame_float_colours, render, render_frame, render_oblique_frame,
 };
-pub use scene::{Background, Camera, DirectionalLight, Material, Scene, ShadingMode};
+pub use scene::{
+    Attenuation, Background, Camera, DirectionalLight, Light, LightKind, Material, MeshKind,
+    NormalTransform, Object, ObjectKind, Scene, ShadingMode, SpecularModel, TerrainPreset, ToneMap,
+    View,
+};
+#[cfg(feature = "bench")]
 pub use shading::Shader;
+pub use shading::sun;
+pub use solid::{default_light as default_solid_light, mesh_report, vertex_counts};
 pub use tiny_skia;
 pub use triangulate::Mesh;

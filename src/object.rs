@@ -13,9 +13,10 @@ use glam::{Vec2, Vec3};
 use crate::geometry::adaptive::{self, SphereMap};
 use crate::geometry::solid::Solid;
 use crate::geometry::terrain::{self, Terrain};
+use crate::shading::Shader;
 use crate::transform::{ModelTransform, NormalTransform, ellipsoid_normal};
 use crate::triangulate::{self, Mesh};
-use crate::{Error, Scene, Shader, normals};
+use crate::{Error, Scene, normals};
 
 pub use crate::scene::{MeshKind, Object};
 

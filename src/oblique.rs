@@ -27,14 +27,16 @@ use crate::geometry::terrain::{self, Terrain};
 use crate::geometry::view::ViewTransform;
 use crate::raster::per_pixel::Planes;
 use crate::raster::{self, PixelProgram, Region, depth};
+use crate::shading::Shader;
 use crate::triangulate::{self, Mesh};
-use crate::{Error, Scene, Shader, ShadingMode, object};
+use crate::{Error, Scene, ShadingMode, object};
 
 /// The fewest vertices of the analytic mode's dense depth mesh.
 pub const MIN_ANALYTIC_VERTICES: u32 = 4096;
 
 /// The mesh a scene's oblique view draws, in world space, with face and (unless flat) vertex
 /// normals: the scene's own mesh, or for the analytic mode the dense depth mesh.
+#[cfg(test)]
 pub fn oblique_mesh(scene: &Scene, shader: &Shader) -> Result<(Mesh, Vec<Vec3>, Vec<Vec3>), Error> {
     timed_oblique_mesh(scene, shader, &mut StageTimes::default())
 }
@@ -171,6 +173,7 @@ impl PixelProgram for ExactTerrain<'_> {
 
 /// The world surface point seen at each pixel (row-major, `None` outside the terrain), by the
 /// depth test on the mesh the scene's mode draws: for checking hidden surfaces.
+#[cfg(test)]
 pub fn seen_points(scene: &Scene) -> Result<Vec<Option<Vec3>>, Error> {
     let shader = Shader::new(scene);
     let (mesh, _, _) = oblique_mesh(scene, &shader)?;

@@ -300,6 +300,7 @@ pub(crate) fn shade(
 
 /// Shades a mesh in the scene's mode into `pixmap` as the top-down map draws it, without
 /// compositing (the analytic mode draws the exact surface).
+#[cfg(test)]
 pub fn draw_mesh(
     pixmap: &mut tiny_skia::Pixmap,
     scene: &Scene,

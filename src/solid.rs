@@ -1,5 +1,5 @@
 //! The cube and the cylinder seen by the oblique camera (`--elevation`, `--azimuth`; by default
-//! [`DEFAULT_VIEW`]): the objects whose sharp edges averaged normals get wrong.
+//! [`crate::scene::view::SOLID_VIEW`]): the objects whose sharp edges averaged normals get wrong.
 //!
 //! As in the oblique terrain view, lighting stays in world space (V is the camera direction) and
 //! only rasterising happens in view space. The closed mesh
@@ -21,13 +21,13 @@
 
 use glam::{DVec3, Vec2, Vec3};
 
-pub use crate::geometry::solid::DEFAULT_VIEW;
 use crate::geometry::solid::{self, NormalMesh, Solid};
 use crate::geometry::view::ViewTransform;
 use crate::oblique::ObliqueRaster;
 use crate::raster::{depth, surface};
+use crate::shading::Shader;
 use crate::triangulate::Mesh;
-use crate::{Error, Scene, Shader, ShadingMode, StageTimes, object};
+use crate::{Error, Scene, ShadingMode, StageTimes, object};
 
 /// The solids' default sun, (azimuth, altitude) in degrees ([`crate::scene::SOLID_SUN_DEG`],
 /// [`Object::default_sun`](crate::scene::Object::default_sun); [`Scene::of`] lights a solid so).

@@ -29,7 +29,7 @@ use glam::{Mat3, Mat4, Quat, Vec3};
 use crate::Error;
 use crate::triangulate::Mesh;
 
-pub use crate::scene::{MIN_SCALE_RATIO, NormalTransform, validate_scale};
+pub use crate::scene::{NormalTransform, validate_scale};
 
 /// A validated model matrix together with its normal matrix.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -69,12 +69,8 @@ impl ModelTransform {
         })
     }
 
-    /// The model matrix.
-    pub fn model(&self) -> Mat4 {
-        self.model
-    }
-
     /// The normal matrix, `mat3(transpose(inverse(model)))`.
+    #[cfg(test)]
     pub fn normal_matrix(&self) -> Mat3 {
         self.normal_matrix
     }
@@ -124,6 +120,7 @@ mod tests {
     use super::*;
     use crate::geometry::sphere_mesh;
     use crate::normals::{face_normals, vertex_normals};
+    use crate::scene::MIN_SCALE_RATIO;
     use glam::{DMat3, DQuat, DVec3};
 
     const LECTURE_SCALE: Vec3 = Vec3::new(2.0, 1.0, 0.5);

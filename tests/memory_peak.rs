@@ -9,9 +9,9 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+use phong_figures::Object;
 use phong_figures::budget;
 use phong_figures::figure::{self, Layout as FigureLayout, Overlays, PanelSize, SweepParam};
-use phong_figures::object::Object;
 use phong_figures::output::{PngCompression, encode_png};
 use phong_figures::{Scene, ShadingMode};
 use proptest::prelude::*;

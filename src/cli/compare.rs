@@ -273,7 +273,7 @@ fn paneled(
 /// `--specular-model phong,blinn` or `--normal-transform naive,correct`: one panel per value, in
 /// the one shading mode given.
 fn variants(config: &Config) -> Result<figure::Figure, Error> {
-    use phong_figures::object::Object;
+    use phong_figures::Object;
     if config.specular_models.len() > 1 && config.normal_transforms.len() > 1 {
         return Err(Error::invalid(
             "specular-model",

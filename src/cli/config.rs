@@ -6,12 +6,12 @@ use clap::parser::ValueSource;
 use phong_figures::figure::sweep::MAX_VALUES;
 use phong_figures::figure::{Layout, NormalKind, Overlays, PanelSize, SweepParam, sweep};
 
+use phong_figures::Light;
+use phong_figures::NormalTransform;
+use phong_figures::SpecularModel;
+use phong_figures::ToneMap;
 use phong_figures::output::PngCompression;
-use phong_figures::shading::ToneMap;
-use phong_figures::shading::blinn::SpecularModel;
-use phong_figures::shading::lights::Light;
-use phong_figures::shading::sun;
-use phong_figures::transform::NormalTransform;
+use phong_figures::sun;
 use phong_figures::{Background, Error, Scene, ShadingMode};
 
 use super::figure_args::{FigureArgs, LayoutArgs, OverlayArgs, RunArgs};
@@ -223,7 +223,7 @@ impl Config {
         take!("terrain_seed", terrain_seed, v => seed = v);
         // The scale is checked when given, whatever the object (a typo is never ignored).
         if let Some(given) = scale.filter(|_| on_cli("scale") || keys.scale.is_some()) {
-            let checked = phong_figures::transform::validate_scale(given);
+            let checked = phong_figures::scene::validate_scale(given);
             if keys.scale.is_some() && !on_cli("scale") {
                 checked.map_err(|e| bad("scale", allowed_of(&e)))?;
             } else {
@@ -560,7 +560,7 @@ fn words<E: ValueEnum>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use phong_figures::object::MeshKind;
+    use phong_figures::MeshKind;
     use phong_figures::scene::{ObjectKind, TerrainPreset};
 
     /// The scene-file errors list each flag's words in this order; a reordered or renamed

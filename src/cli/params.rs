@@ -9,14 +9,14 @@
 
 use clap::Args;
 use glam::Vec3;
+use phong_figures::Light;
+use phong_figures::MeshKind;
+use phong_figures::NormalTransform;
+use phong_figures::SpecularModel;
+use phong_figures::ToneMap;
 use phong_figures::figure::NormalKind;
-use phong_figures::object::MeshKind;
 use phong_figures::output::PngCompression;
 use phong_figures::scene::{ObjectKind, TerrainPreset};
-use phong_figures::shading::ToneMap;
-use phong_figures::shading::blinn::SpecularModel;
-use phong_figures::shading::lights::Light;
-use phong_figures::transform::NormalTransform;
 use phong_figures::{Background, ShadingMode};
 use serde::{Deserialize, Serialize};
 

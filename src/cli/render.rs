@@ -75,7 +75,7 @@ pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
         return Ok(());
     }
     if args.print_mesh {
-        print!("{}", phong_figures::solid::mesh_report(&config.scene)?);
+        print!("{}", phong_figures::mesh_report(&config.scene)?);
         return Ok(());
     }
     let (title, caption) = (config.title.clone(), config.caption.clone());

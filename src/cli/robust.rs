@@ -5,8 +5,8 @@
 
 use clap::{CommandFactory, FromArgMatches};
 use phong_figures::Error;
+use phong_figures::Light;
 use phong_figures::figure::sweep::{self, MAX_VALUES};
-use phong_figures::shading::lights::Light;
 
 use super::config::{Config, Flags, parse_sweep};
 use super::{Cli, Command};

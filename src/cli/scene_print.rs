@@ -2,8 +2,8 @@
 
 use clap::ValueEnum;
 use phong_figures::Background;
+use phong_figures::Object;
 use phong_figures::figure::NormalKind;
-use phong_figures::object::Object;
 
 use super::config::Config;
 use super::scene_file::{OneOrMany, SceneFile, TripleOr, widen, widen3};
@@ -116,8 +116,8 @@ fn flag_word<E: ValueEnum>(value: E) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use phong_figures::NormalTransform;
     use phong_figures::output::PngCompression;
-    use phong_figures::transform::NormalTransform;
 
     #[test]
     fn flag_words_are_the_flags_values() {

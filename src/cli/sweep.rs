@@ -84,7 +84,7 @@ pub fn run(args: &SweepArgs, matches: &ArgMatches) -> Result<(), Error> {
     // The scene itself keeps the first value, so a printed scene is self-consistent (but a
     // sphere's orbit turns its lights, which must happen once, on each panel's scene).
     let sphere_orbit =
-        param.is_camera() && matches!(config.scene.object, phong_figures::object::Object::Sphere);
+        param.is_camera() && matches!(config.scene.object, phong_figures::Object::Sphere);
     if !sphere_orbit {
         param.set(&mut config.scene, values[0]);
     }

@@ -7,7 +7,7 @@
 //! size on paper whatever the resolution.
 
 use crate::Error;
-use crate::figure::text;
+use crate::text;
 
 /// How big each panel is.
 #[derive(Clone, Copy, Debug, PartialEq)]

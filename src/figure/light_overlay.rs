@@ -13,10 +13,10 @@ use glam::{Vec2, Vec3};
 use tiny_skia::{Color, FillRule, LineJoin, Paint, PathBuilder, Stroke, Transform};
 
 use crate::figure::overlay::{arrow, outline, stroke_twice};
-use crate::figure::text::{self, Anchor};
 use crate::scene::{Camera, Scene};
 use crate::shading::lights::LightKind;
 use crate::shading::scene_lights::effective_lights;
+use crate::text::{self, Anchor};
 
 /// The light overlay's colour: a warm yellow, like the lecture's sun.
 fn light_ink() -> Color {

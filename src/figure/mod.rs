@@ -27,9 +27,6 @@ mod sheet;
 pub mod sweep;
 pub mod vector;
 
-/// The captions' text, which the diagrams set too ([`crate::text`]).
-pub use crate::text;
-
 pub use layout::{Grid, Layout, PanelSize};
 pub use overlay::{NormalKind, Overlays};
 pub use sheet::{RenderOptions, render_panel};

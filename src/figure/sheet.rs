@@ -4,8 +4,8 @@ use rayon::prelude::*;
 use tiny_skia::{Color, Pixmap, PixmapPaint, Transform};
 
 use crate::figure::layout::{CAPTION_LEADING, GAP, Grid, SIGN_GAP, TITLE_SCALE};
-use crate::figure::text::{self, Anchor};
 use crate::figure::{Figure, overlay};
+use crate::text::{self, Anchor};
 use crate::{Background, Error, Scene};
 
 /// How to run a render.

@@ -25,13 +25,14 @@ use glam::Vec2;
 use rayon::prelude::*;
 use tiny_skia::{FillRule, Paint, Path, PathBuilder, Rect, Shader, Transform};
 
+use crate::Error;
 use crate::diagram::{Drawing, Item, Rgba, Shape, Stroke};
 use crate::figure::overlay::{self, Canvas, Overlays};
 use crate::figure::sheet::text_colour;
-use crate::figure::text::{self, Anchor};
 use crate::figure::{Figure, Grid};
 use crate::scene::{Background, Scene, ShadingMode};
-use crate::{Error, Shader as PhongShader};
+use crate::shading::Shader as PhongShader;
+use crate::text::{self, Anchor};
 
 /// Records what overlays draw as [`Item`]s, moved by `offset` (the panel's origin on the sheet).
 struct Recorder {

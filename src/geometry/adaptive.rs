@@ -144,7 +144,7 @@ struct Vertex {
 }
 
 /// Map points for at most `budget` vertices, placed where `colour(position, normal)` — the
-/// shading of the exact surface, e.g. [`Shader::shade`](crate::Shader::shade) — is worst
+/// shading of the exact surface, e.g. [`Shader::shade`](crate::shading::Shader::shade) — is worst
 /// approximated by `interpolation`. First, each outline edge whose chord strays more than
 /// `outline_tolerance` (in world units, as the camera projects them; e.g. 0.25 px /
 /// [`Camera::scale`](crate::Camera::scale)) from the true outline is split. Stops early only if

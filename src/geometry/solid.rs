@@ -127,9 +127,6 @@ impl Solid {
     }
 }
 
-/// The solids' default view: three faces of the cube and the cylinder's top cap in sight.
-pub const DEFAULT_VIEW: View = crate::scene::view::SOLID_VIEW;
-
 /// The oblique camera framing the solid scaled by `scale`: its outline centred, filling the image
 /// as the terrain does.
 pub fn view_transform(solid: Solid, scale: Vec3, view: View) -> ViewTransform {

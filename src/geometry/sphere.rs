@@ -3,7 +3,7 @@
 //! The camera looks down −z, so only the hemisphere z ≥ 0 is visible and only it is meshed: a
 //! figure never pays for triangles nobody can see.
 
-use glam::{DVec2, Vec2, Vec3};
+use glam::{DVec2, Vec3};
 
 use crate::Error;
 use crate::triangulate::{Mesh, triangulate};
@@ -15,8 +15,10 @@ pub fn sphere_mesh(vertices: u32) -> Result<Mesh, Error> {
 }
 
 /// Lifts a point of the unit disc (the sphere's projection) onto the visible hemisphere:
-/// z = √(1 − x² − y²), with z = 0 on and outside the silhouette circle.
-pub fn point(xy: Vec2) -> Vec3 {
+/// z = √(1 − x² − y²), with z = 0 on and outside the silhouette circle (the tests' exact
+/// sphere).
+#[cfg(test)]
+pub fn point(xy: glam::Vec2) -> Vec3 {
     let z2 = 1.0 - xy.length_squared();
     xy.extend(z2.max(0.0).sqrt())
 }
@@ -98,6 +100,7 @@ pub fn hemisphere_samples(vertices: u32) -> Vec<DVec2> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glam::Vec2;
 
     #[test]
     fn sample_counts_track_the_request() {

@@ -13,7 +13,7 @@ use glam::{DVec3, Vec2, Vec3};
 
 use crate::geometry::terrain::Terrain;
 
-pub use crate::scene::view::{DEFAULT_AZIMUTH_DEG, DEFAULT_ELEVATION_DEG, View};
+pub use crate::scene::view::View;
 
 impl View {
     /// The camera's basis in world space: (right, up, towards the camera), orthonormal. The one
@@ -127,11 +127,6 @@ impl ViewTransform {
             n.dot(self.basis[2]),
         )
         .as_vec3()
-    }
-
-    /// How many view units one world unit spans across the image.
-    pub fn fit(&self) -> f32 {
-        self.fit as f32
     }
 }
 

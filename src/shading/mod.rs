@@ -11,12 +11,9 @@ pub mod tone;
 
 use glam::{Vec2, Vec3};
 
-pub use phong::{Lighting, PhongTerms, TermColours};
+pub use phong::{Lighting, TermColours};
 pub use scene_lights::SceneLights;
 pub use tone::ToneMap;
-
-/// The `--light` syntax, which is the scene data's ([`crate::scene::light_syntax`]).
-pub use crate::scene::light_syntax;
 
 use crate::scene::Scene;
 use lanes::{Lane, Vector, round_to_level};

@@ -189,7 +189,9 @@ impl Lighting {
         )
     }
 
-    /// The three terms at a point with unit normal `normal` seen from direction `to_viewer`.
+    /// The three terms at a point with unit normal `normal` seen from direction `to_viewer`
+    /// (for the tests: the passes light a pixel through `TermColours::terms_at`).
+    #[cfg(test)]
     pub fn terms(&self, normal: Vec3, to_viewer: Vec3) -> PhongTerms {
         let specular = if self.specular_strength > 0.0 {
             specular_factor(normal, self.to_light, to_viewer, self.shininess)
@@ -201,6 +203,7 @@ impl Lighting {
     }
 
     /// fragColour at a point, before clamping.
+    #[cfg(test)]
     pub fn frag_colour(&self, normal: Vec3, to_viewer: Vec3) -> Vec3 {
         self.terms(normal, to_viewer)
             .frag_colour(self.object_colour)

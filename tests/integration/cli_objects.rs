@@ -130,7 +130,7 @@ fn the_default_sun_is_the_librarys() {
         let mut scene = Scene::of(object);
         scene.size = 64;
         if object.is_solid() {
-            scene.view = phong_figures::solid::seen_scene(&scene).view;
+            scene.view = Some(scene.view());
         }
         let pixmap = render(&scene).unwrap();
         let png = output::encode_png(&pixmap, scene.dpi, Default::default()).unwrap();

@@ -543,9 +543,9 @@ fn print_scene_has_a_key_for_every_scene_flag() {
 
 #[test]
 fn overlays_on_an_analytic_terrain_show_the_terrains_mesh() {
+    use phong_figures::Object;
+    use phong_figures::TerrainPreset;
     use phong_figures::figure::{Overlays, render_panel};
-    use phong_figures::geometry::terrain::TerrainPreset;
-    use phong_figures::object::Object;
     let scene = Scene {
         size: 128,
         vertices: 100,

@@ -590,7 +590,9 @@ fn a_flat_renders_pdf_has_one_filled_path_per_triangle_and_no_image() {
         background: Background::Transparent,
         ..Scene::default()
     };
-    let triangles = phong_figures::object::shaded_mesh(&scene, true)
+    let triangles = phong_figures::render_frame(&scene)
+        .unwrap()
+        .mesh
         .unwrap()
         .mesh
         .num_triangles();
@@ -637,21 +639,20 @@ fn a_flat_cubes_pdf_has_one_filled_path_per_visible_triangle_and_no_image() {
         size: 128,
         vertices: 200,
         shading: ShadingMode::Flat,
-        object: phong_figures::object::Object::Cube {
+        object: phong_figures::Object::Cube {
             scale: glam::Vec3::ONE,
         },
         background: Background::Transparent,
         ..Scene::default()
     };
-    let whole = phong_figures::geometry::solid::Solid::Cube
-        .mesh(200)
-        .unwrap();
-    let visible = phong_figures::object::shaded_mesh(&scene, true)
+    // The triangles the frame was drawn from (the visible half of the closed mesh,
+    // `tests::solids::the_default_view_sees_half_the_closed_cube` in the crate).
+    let visible = phong_figures::render_frame(&scene)
+        .unwrap()
+        .mesh
         .unwrap()
         .mesh
         .num_triangles();
-    // Three faces of six in the default view: half the closed mesh, the back faces culled.
-    assert_eq!(2 * visible, whole.num_triangles());
     let ops: Vec<String> = content_streams(&pdf)
         .iter()
         .flat_map(|s| s.split_whitespace().map(String::from).collect::<Vec<_>>())

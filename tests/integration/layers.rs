@@ -25,8 +25,10 @@ fn import_graph() -> Graph {
             continue; // the binary
         };
         let rel = file.strip_prefix(&src).unwrap().display().to_string();
-        if rel.ends_with("tests.rs") {
-            continue; // a `#[cfg(test)] #[path = "…_tests.rs"] mod tests;`
+        if rel.ends_with("tests.rs") || rel.starts_with("tests/") {
+            // A `#[cfg(test)] #[path = "…_tests.rs"] mod tests;`, or `src/tests/` (the stages'
+            // tests, `#[cfg(test)] mod tests;` in lib.rs).
+            continue;
         }
         let text = without_tests(&strip_comments(&std::fs::read_to_string(file).unwrap()));
         for name in crate_paths(&text) {

@@ -268,18 +268,9 @@ fn item6_terms_in_two_rows_keep_the_sign_at_the_break() {
     );
 }
 
-/// Item 9: an image too big to allocate says so, not "invalid value for --size".
-#[test]
-fn item9_allocation_failure_says_not_enough_memory() {
-    let camera = phong_figures::Camera { size: 1 << 30 };
-    let err = phong_figures::raster::new_pixmap(camera)
-        .unwrap_err()
-        .to_string();
-    assert_eq!(
-        err, "not enough memory for a 1073741824×1073741824 panel image",
-        "{err}"
-    );
-}
+/// Item 9 (an image too big to allocate says so, not "invalid value for --size") is a test of
+/// the raster's allocation: `tests::edges::item9_allocation_failure_says_not_enough_memory` in
+/// the crate.
 
 /// Item 10: clap's whole message for usage errors, exit 2.
 #[test]
@@ -375,7 +366,9 @@ fn item11_horizontal_wireframe_edges_are_crisp() {
         ..Overlays::default()
     };
     let with = render_panel(&scene, wire).unwrap();
-    let mesh = phong_figures::object::shaded_mesh(&scene, false)
+    let mesh = phong_figures::render_frame(&scene)
+        .unwrap()
+        .mesh
         .unwrap()
         .mesh;
     let camera = scene.camera();
@@ -450,7 +443,7 @@ fn item8_tradeoff_takes_the_sun() {
 /// Item 8: the highlight mask is the scene's own lights' specular term, not the shorthand's.
 #[test]
 fn item8_tradeoff_highlight_follows_the_lights_shading() {
-    use phong_figures::shading::lights::Light;
+    use phong_figures::Light;
     use phong_figures::tradeoff::measure;
     use phong_figures::{Scene, ShadingMode};
     let base = Scene {
@@ -477,7 +470,7 @@ fn item8_tradeoff_highlight_follows_the_lights_shading() {
 /// Item 8: the error before rounding is taken after the tone map, like the 8-bit error.
 #[test]
 fn item8_tradeoff_float_error_follows_the_tone_map() {
-    use phong_figures::shading::ToneMap;
+    use phong_figures::ToneMap;
     use phong_figures::tradeoff::measure;
     use phong_figures::{Scene, ShadingMode};
     let scene = Scene {

@@ -2,8 +2,8 @@
 //! computed here by hand (f64, from the formulas, not from the library's shading code).
 
 use glam::{DVec3, Vec3};
-use phong_figures::shading::blinn::SpecularModel;
-use phong_figures::shading::lights::{Attenuation, Light, LightKind};
+use phong_figures::SpecularModel;
+use phong_figures::{Attenuation, Light, LightKind};
 use phong_figures::{Background, Scene, ShadingMode, render};
 
 const SIZE: u32 = 128;

@@ -183,8 +183,8 @@ fn a_terrains_measurement_is_against_the_terrains_own_analytic_render() {
     // The before-rounding error and the highlight mask come from the object's exact surface (they
     // used to come from the sphere's for every object: 55–62 levels "before rounding" against
     // 4–17 after). Rounding moves the error by well under a level.
-    use phong_figures::geometry::terrain::TerrainPreset;
-    use phong_figures::object::Object;
+    use phong_figures::Object;
+    use phong_figures::TerrainPreset;
     let scene = Scene {
         size: 128,
         object: Object::Terrain {

@@ -5,8 +5,8 @@
 use std::path::Path;
 
 use glam::Vec3;
-use phong_figures::geometry::view::View;
-use phong_figures::object::Object;
+use phong_figures::Object;
+use phong_figures::View;
 use phong_figures::{Background, DirectionalLight, Scene, ShadingMode, render};
 
 use crate::support::{max_difference, phong_figures, refused};
@@ -31,7 +31,7 @@ fn a_cube_seen_from_straight_above_shows_its_top_face_only() {
         shading: ShadingMode::Flat,
         object: Object::Cube { scale: Vec3::ONE },
         view: Some(View::default()),
-        light: phong_figures::solid::default_light(),
+        light: phong_figures::default_solid_light(),
         background: Background::Transparent,
         ..Scene::default()
     };

@@ -6,7 +6,7 @@ use clap::{CommandFactory, FromArgMatches};
 use phong_figures::Error;
 use phong_figures::figure::{self, Grid};
 use phong_figures::output::Format;
-use phong_figures::shading::lights::{Light, LightKind};
+use phong_figures::{Light, LightKind};
 
 use super::Limits;
 use super::query::Invocation;

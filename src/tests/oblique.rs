@@ -1,21 +1,22 @@
 //! The oblique terrain view: occlusion, hidden surfaces against ray sampling of the exact
 //! heightfield, no holes, elevation 90 = the map, determinism.
 
+use crate::geometry::terrain::{Terrain, TerrainPreset};
+use crate::geometry::view::{View, ViewTransform};
+use crate::oblique;
+use crate::raster::depth;
+use crate::raster::{FlatProgram, flat_colours};
+use crate::shading::Shader;
+use crate::sun::to_sun;
+use crate::{Background, DirectionalLight, Material, Scene, ShadingMode, render};
 use glam::{DVec2, Vec3};
-use phong_figures::geometry::terrain::{Terrain, TerrainPreset};
-use phong_figures::geometry::view::{View, ViewTransform};
-use phong_figures::oblique;
-use phong_figures::raster::depth;
-use phong_figures::raster::{FlatProgram, flat_colours};
-use phong_figures::shading::sun::to_sun;
-use phong_figures::{Background, DirectionalLight, Material, Scene, Shader, ShadingMode, render};
 
 fn terrain_scene(preset: TerrainPreset, view: View, shading: ShadingMode) -> Scene {
     Scene {
         size: 160,
         vertices: 4000,
         shading,
-        object: phong_figures::object::Object::Terrain { preset, seed: 1 },
+        object: crate::Object::Terrain { preset, seed: 1 },
         view: Some(view),
         background: Background::Colour(Vec3::ZERO),
         ..Scene::default()
@@ -248,7 +249,7 @@ fn the_painters_order_agrees_with_the_depth_buffer() {
         let mut painted = vec![Vec3::NAN; by_depth.len()];
         for &t in &order {
             let r = regions[t];
-            phong_figures::raster::covered_pixels(r.corners, 160, 0..160, |i, j| {
+            crate::raster::covered_pixels(r.corners, 160, 0..160, |i, j| {
                 painted[(j * 160 + i) as usize] = colours[t];
             });
         }
@@ -279,7 +280,7 @@ fn elevation_90_is_the_top_down_map() {
         };
         assert_eq!(render(&map).unwrap().data(), render(&spun).unwrap().data());
         // The oblique path itself, forced at elevation 90, draws the same interior pixels.
-        let forced = phong_figures::render_oblique_frame(&map).unwrap().pixmap;
+        let forced = crate::render_oblique_frame(&map).unwrap().pixmap;
         let top = render(&map).unwrap();
         let (mut same, mut total) = (0, 0);
         for j in 20..140 {
@@ -321,7 +322,7 @@ fn an_oblique_view_is_refused_for_the_ellipsoid() {
             elevation: 30.0,
             azimuth: 0.0,
         }),
-        object: phong_figures::object::Object::Ellipsoid {
+        object: crate::Object::Ellipsoid {
             scale: Vec3::new(2.0, 1.0, 0.5),
             normals: Default::default(),
         },

@@ -1,15 +1,17 @@
 //! Property tests over random lights, strengths, shininess in [0, 10⁷] and mesh sizes. Case
 //! counts are kept small so the suite stays fast.
 
+use crate::geometry::sphere;
+use crate::normals::{face_normals, vertex_normals};
+use crate::pipeline::draw_mesh;
+use crate::shading::Shader;
+use crate::shading::phong::Lighting;
+use crate::triangulate::triangulate;
+use crate::{Scene, ShadingMode, render};
 use glam::{DVec2, Quat, Vec3};
-use phong_figures::geometry::sphere;
-use phong_figures::normals::{face_normals, vertex_normals};
-use phong_figures::shading::phong::Lighting;
-use phong_figures::triangulate::triangulate;
-use phong_figures::{Scene, Shader, ShadingMode, draw_mesh, render};
 use proptest::prelude::*;
 
-use crate::reference::pixel_xy;
+use super::reference::pixel_xy;
 
 fn unit_vector() -> impl Strategy<Value = Vec3> {
     (-1.0f32..1.0, -1.0f32..1.0, -1.0f32..1.0)
@@ -128,7 +130,7 @@ proptest! {
         let mut s = Scene { shading: ShadingMode::Analytic, size: s.size.max(8), ..s };
         s.viewer = Some(eye * far);
         let turn = |v: Vec3| Vec3::new(-v.y, v.x, v.z);
-        let turned = Scene { light: phong_figures::DirectionalLight { direction: turn(s.light.direction), ..s.light }, viewer: s.viewer.map(turn), ..s.clone() };
+        let turned = Scene { light: crate::DirectionalLight { direction: turn(s.light.direction), ..s.light }, viewer: s.viewer.map(turn), ..s.clone() };
         let (a, b) = (render(&s).unwrap(), render(&turned).unwrap());
         let n = s.size;
         // Inside, by more than a pixel's half-diagonal, so the outline's anti-aliasing (tiny-skia
@@ -160,7 +162,7 @@ proptest! {
         let s = Scene { size: s.size.max(16), ..s };
         let shader = Shader::new(&s);
         let draw = |shading| {
-            let mut pixmap = phong_figures::tiny_skia::Pixmap::new(s.size, s.size).unwrap();
+            let mut pixmap = crate::tiny_skia::Pixmap::new(s.size, s.size).unwrap();
             draw_mesh(&mut pixmap, &Scene { shading, ..s.clone() }, &shader, &mesh, &faces, &averaged);
             pixmap
         };

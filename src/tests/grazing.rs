@@ -1,14 +1,14 @@
 //! Lights at the edges of the lit hemisphere, the terminator, and degenerate meshes.
 
+use crate::geometry::sphere_mesh;
+use crate::normals::{face_normals, vertex_normals};
+use crate::triangulate::Mesh;
+use crate::{Scene, ShadingMode, render};
 use glam::Vec3;
-use phong_figures::geometry::sphere_mesh;
-use phong_figures::normals::{face_normals, vertex_normals};
-use phong_figures::triangulate::Mesh;
-use phong_figures::{Scene, ShadingMode, render};
 
-use crate::reference::{expected_pixel, pixel_xy};
+use super::reference::{expected_pixel, pixel_xy};
 
-fn red(pixmap: &phong_figures::tiny_skia::Pixmap, i: u32, j: u32) -> u8 {
+fn red(pixmap: &crate::tiny_skia::Pixmap, i: u32, j: u32) -> u8 {
     pixmap.pixel(i, j).unwrap().red()
 }
 
@@ -147,7 +147,7 @@ fn the_coarsest_mesh_renders_its_four_triangles() {
             size: 128,
             shading,
             vertices: 5,
-            background: phong_figures::Background::Colour(Vec3::ZERO),
+            background: crate::Background::Colour(Vec3::ZERO),
             ..Scene::default()
         };
         s.light.direction = Vec3::new(0.3, -1.0, -0.6); // lights each face differently
@@ -229,7 +229,7 @@ fn vertex_normals_that_cancel_fall_back_to_a_unit_normal() {
             );
         }
         // Shaded, the fallback normal gives finite colours.
-        let shader = phong_figures::Shader::new(&Scene::default());
+        let shader = crate::shading::Shader::new(&Scene::default());
         assert!(shader.shade(Vec3::ZERO, normals[0]).is_finite());
     }
 }

@@ -1,16 +1,16 @@
 //! Every parameter at its edge: tiny and huge images, the coarsest and degenerate meshes,
 //! grazing and hidden lights, zero and saturated colours.
 
+use crate::geometry::sphere;
+use crate::normals::{face_normals, vertex_normals};
+use crate::scene::max_size;
+use crate::triangulate::triangulate;
+use crate::{Error, Scene, ShadingMode, render};
 use glam::{DVec2, Vec3};
-use phong_figures::geometry::sphere;
-use phong_figures::normals::{face_normals, vertex_normals};
-use phong_figures::scene::max_size;
-use phong_figures::triangulate::triangulate;
-use phong_figures::{Error, Scene, ShadingMode, render};
 
-use crate::reference::{pixel_xy, worst_difference};
+use super::reference::{pixel_xy, worst_difference};
 
-fn rgb(pixmap: &phong_figures::tiny_skia::Pixmap, i: u32, j: u32) -> [u8; 3] {
+fn rgb(pixmap: &crate::tiny_skia::Pixmap, i: u32, j: u32) -> [u8; 3] {
     let p = pixmap.pixel(i, j).unwrap();
     [p.red(), p.green(), p.blue()]
 }
@@ -68,7 +68,7 @@ fn scene(shading: ShadingMode, size: u32) -> Scene {
 fn tiny_and_odd_images_render_sensibly() {
     let white = [255u8; 3];
     let centre_reference =
-        crate::reference::expected_pixel(&scene(ShadingMode::Analytic, 3), 1, 1).unwrap();
+        super::reference::expected_pixel(&scene(ShadingMode::Analytic, 3), 1, 1).unwrap();
     for shading in ShadingMode::ALL {
         // 1×1: the disc (radius 0.45 px) covers about 64 % of the one pixel, which blends the
         // sphere's centre colour with the background (measured: 76 % by tiny-skia's coverage).
@@ -105,8 +105,8 @@ fn the_largest_size_is_allowed_and_one_more_is_refused_without_allocating() {
     let max = max_size();
     assert!(max >= 1024, "only {max} px would fit");
     // The check itself, at a fixed maximum (the live one moves with the machine's free memory).
-    phong_figures::scene::validate_size(max, max).unwrap();
-    let message = phong_figures::scene::validate_size(max + 1, max)
+    crate::scene::validate_size(max, max).unwrap();
+    let message = crate::scene::validate_size(max + 1, max)
         .unwrap_err()
         .to_string();
     assert!(
@@ -190,7 +190,7 @@ fn saturated_and_linear_extremes_match_the_reference() {
 
 #[test]
 fn reinhard_compresses_only_what_clamping_would_flatten() {
-    use phong_figures::shading::ToneMap;
+    use crate::ToneMap;
     let mut s = Scene {
         size: 96,
         shading: ShadingMode::Analytic,
@@ -225,4 +225,15 @@ fn reinhard_compresses_only_what_clamping_would_flatten() {
     .unwrap();
     let b = render(&s).unwrap();
     assert_eq!(a.data(), b.data());
+}
+
+/// Item 9: an image too big to allocate says so, not "invalid value for --size".
+#[test]
+fn item9_allocation_failure_says_not_enough_memory() {
+    let camera = crate::Camera { size: 1 << 30 };
+    let err = crate::raster::new_pixmap(camera).unwrap_err().to_string();
+    assert_eq!(
+        err, "not enough memory for a 1073741824×1073741824 panel image",
+        "{err}"
+    );
 }

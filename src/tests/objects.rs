@@ -1,13 +1,13 @@
 //! The ellipsoid (normal matrix against the naive model matrix) and the terrain (hillshade)
 //! through the renderer.
 
+use crate::geometry::terrain::{Terrain, TerrainPreset};
+use crate::measure::error_stats;
+use crate::object::{Object, fitted, world_mesh};
+use crate::sun::{sun_directional, to_sun};
+use crate::transform::{NormalTransform, ellipsoid_normal};
+use crate::{Background, DirectionalLight, Material, Scene, ShadingMode, render};
 use glam::{DVec2, DVec3, Vec3};
-use phong_figures::geometry::terrain::{Terrain, TerrainPreset};
-use phong_figures::measure::error_stats;
-use phong_figures::object::{Object, fitted, world_mesh};
-use phong_figures::shading::sun::{sun_directional, to_sun};
-use phong_figures::transform::{NormalTransform, ellipsoid_normal};
-use phong_figures::{Background, DirectionalLight, Material, Scene, ShadingMode, render};
 
 const SCALE: Vec3 = Vec3::new(2.0, 1.0, 0.5);
 
@@ -27,7 +27,7 @@ fn ellipsoid(normals: NormalTransform, shading: ShadingMode) -> Scene {
 #[test]
 fn correct_vertex_normals_are_the_exact_ellipsoid_normal_and_naive_ones_are_not() {
     let scene = ellipsoid(NormalTransform::NormalMatrix, ShadingMode::Phong);
-    let model = phong_figures::geometry::sphere_mesh(scene.vertices).unwrap();
+    let model = crate::geometry::sphere_mesh(scene.vertices).unwrap();
     let worst = |method| {
         let scene = ellipsoid(method, ShadingMode::Phong);
         let (mesh, _, vertex) = world_mesh(&scene, model.clone(), false);
@@ -151,8 +151,7 @@ fn top_down_diffuse_terrain_is_the_hillshade() {
                 let s = 0.45 * 128.0;
                 let p = DVec2::new((i as f64 + 0.5 - 64.0) / s, (64.0 - j as f64 - 0.5) / s);
                 let want = 255.0 * hillshade(&terrain, p, azimuth, altitude);
-                let got =
-                    |img: &phong_figures::tiny_skia::Pixmap| img.pixel(i, j).unwrap().red() as f64;
+                let got = |img: &crate::tiny_skia::Pixmap| img.pixel(i, j).unwrap().red() as f64;
                 worst_analytic = worst_analytic.max((got(&analytic) - want).abs());
                 worst_phong = worst_phong.max((got(&phong) - want).abs());
                 sum_phong += (got(&phong) - want).abs();
@@ -181,8 +180,8 @@ fn top_down_diffuse_terrain_is_the_hillshade() {
 /// irregular mesh tried lose more than the placement gains), so that render is the uniform one.
 #[test]
 fn adaptive_meshes_are_closer_to_analytic_than_uniform_at_equal_vertex_count() {
-    use phong_figures::measure::in_interior;
-    use phong_figures::object::MeshKind;
+    use crate::MeshKind;
+    use crate::measure::in_interior;
     let sun = sun_directional(315.0, 45.0);
     let hills = Object::Terrain {
         preset: TerrainPreset::Hills,
