@@ -14,6 +14,7 @@ mod lecturer;
 mod light_types;
 mod panels;
 mod raster;
+mod readme;
 mod reference;
 mod safety;
 mod serve;
