@@ -7,22 +7,10 @@
 //! (M⁻ᵀn)·(Mt) = n·t = 0). Both are here, so a figure can show the wrong one next to the right one.
 //!
 //! A [`ModelTransform`] is built only from a scale that is safe to invert: every component finite
-//! and positive, the smallest at least [`MIN_SCALE_RATIO`] of the largest. Anything flatter is
-//! refused with an error naming `--scale`, instead of producing inf or meaningless normals.
-//!
-//! ```
-//! # fn main() -> Result<(), phong_figures::Error> {
-//! use glam::Vec3;
-//! use phong_figures::transform::{ModelTransform, NormalTransform};
-//! let ellipsoid = ModelTransform::from_scale(Vec3::new(2.0, 1.0, 0.5))?;
-//! let mesh = phong_figures::geometry::sphere_mesh(100)?;
-//! let normals: Vec<Vec3> = mesh.positions.clone(); // the unit sphere's exact normals
-//! let (scaled, scaled_normals) = ellipsoid.apply(&mesh, &normals, NormalTransform::NormalMatrix);
-//! assert_eq!(scaled.num_triangles(), mesh.num_triangles());
-//! assert!(scaled_normals.iter().all(|n| (n.length() - 1.0).abs() < 1e-5));
-//! assert!(ModelTransform::from_scale(Vec3::new(1.0, 1.0, 1e-9)).is_err());
-//! # Ok(()) }
-//! ```
+//! and positive, the smallest at least [`crate::scene::MIN_SCALE_RATIO`] of the largest. Anything flatter is
+//! refused with an error naming `--scale`, instead of producing inf or meaningless normals
+//! (`tests::an_ellipsoids_normals_through_the_normal_matrix_stay_unit`, which was this module's
+//! example when the module was public).
 
 use glam::{Mat3, Mat4, Quat, Vec3};
 
@@ -122,6 +110,22 @@ mod tests {
     use crate::normals::{face_normals, vertex_normals};
     use crate::scene::MIN_SCALE_RATIO;
     use glam::{DMat3, DQuat, DVec3};
+
+    #[test]
+    fn an_ellipsoids_normals_through_the_normal_matrix_stay_unit() {
+        let ellipsoid = ModelTransform::from_scale(Vec3::new(2.0, 1.0, 0.5)).unwrap();
+        let mesh = sphere_mesh(100).unwrap();
+        let normals: Vec<Vec3> = mesh.positions.clone(); // the unit sphere's exact normals
+        let (scaled, scaled_normals) =
+            ellipsoid.apply(&mesh, &normals, NormalTransform::NormalMatrix);
+        assert_eq!(scaled.num_triangles(), mesh.num_triangles());
+        assert!(
+            scaled_normals
+                .iter()
+                .all(|n| (n.length() - 1.0).abs() < 1e-5)
+        );
+        assert!(ModelTransform::from_scale(Vec3::new(1.0, 1.0, 1e-9)).is_err());
+    }
 
     const LECTURE_SCALE: Vec3 = Vec3::new(2.0, 1.0, 0.5);
 
