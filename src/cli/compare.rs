@@ -10,7 +10,7 @@ use serde::Deserialize;
 use super::config::Config;
 use super::figure_args::FigureArgs;
 use super::figure_run;
-use super::params::figure_keys;
+use super::params::{figure_keys, repeated_keys};
 use super::scene_file::SceneFile;
 
 /// `phong-figures compare`: its own help and default for the flags that take a list here.
@@ -122,7 +122,9 @@ pub fn parse_panel(text: &str) -> Result<SceneFile, Error> {
         message,
     };
     let mut table = toml::Table::new();
-    let mut lights = Vec::new();
+    // The `@repeat` keys' values, in order (`light=…; light=…`).
+    let repeated = repeated_keys();
+    let mut lists: Vec<(String, Vec<toml::Value>)> = Vec::new();
     for item in text.split(';').map(str::trim).filter(|i| !i.is_empty()) {
         let Some((key, value)) = item.split_once('=') else {
             return Err(bad(item, format!("'{item}' is not KEY=VALUE")));
@@ -134,11 +136,15 @@ pub fn parse_panel(text: &str) -> Result<SceneFile, Error> {
                 "is the figure's, not a panel's: give it once, outside --panel".into(),
             ));
         }
-        let value = match key {
-            "light" => {
-                lights.push(toml::Value::String(value.to_string()));
-                continue;
+        if repeated.iter().any(|k| k == key) {
+            let item = toml::Value::String(value.to_string());
+            match lists.iter_mut().find(|(k, _)| k == key) {
+                Some((_, values)) => values.push(item),
+                None => lists.push((key.to_string(), vec![item])),
             }
+            continue;
+        }
+        let value = match key {
             "caption" => toml::Value::String(value.to_string()),
             _ => toml_value(value),
         };
@@ -146,8 +152,8 @@ pub fn parse_panel(text: &str) -> Result<SceneFile, Error> {
             return Err(bad(key, "is given twice".into()));
         }
     }
-    if !lights.is_empty() {
-        table.insert("light".into(), toml::Value::Array(lights));
+    for (key, values) in lists {
+        table.insert(key, toml::Value::Array(values));
     }
     // Each key alone first, so an error names it.
     for (key, value) in &table {

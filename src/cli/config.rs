@@ -15,6 +15,7 @@ use phong_figures::sun;
 use phong_figures::{Background, Error, Scene, ShadingMode};
 
 use super::figure_args::{FigureArgs, LayoutArgs, OverlayArgs, RunArgs};
+use super::params::panel_list_keys;
 use super::scene_args::SceneArgs;
 use super::scene_file::{Loaded, OneOrMany, SceneFile, TripleOr, narrow3};
 
@@ -381,17 +382,26 @@ impl Config {
         Ok(config)
     }
 
+    /// How many values the `@panels` key `key` has (its use: where the merged list is kept).
+    /// Every build checks every such key, so a key marked without an arm here fails every test
+    /// that builds a `Config`.
+    fn values_given(&self, key: &str) -> (&'static str, usize) {
+        match key {
+            "shading" => ("shading", self.shadings.len()),
+            "shininess" => ("shininess", self.shininess.len()),
+            "specular-model" => ("specular-model", self.specular_models.len()),
+            "normal-transform" => ("normal-transform", self.normal_transforms.len()),
+            _ => unreachable!("the @panels key '{key}' has no list in Config"),
+        }
+    }
+
     /// Checks what a figure may not use but was given (lists, layout), and the bounds that are
     /// the same for flags and files: at most [`MAX_VALUES`] values per list, a `--width-cm`
     /// that fits at the `--dpi`.
     fn check_given(&self) -> Result<(), Error> {
-        let lists = [
-            ("shading", self.shadings.len()),
-            ("shininess", self.shininess.len()),
-            ("specular-model", self.specular_models.len()),
-            ("normal-transform", self.normal_transforms.len()),
-        ];
-        for (name, count) in lists {
+        // The `@panels` keys of the parameter table (`params.rs`), each one panel per value.
+        for key in panel_list_keys() {
+            let (name, count) = self.values_given(&key);
             if count > MAX_VALUES {
                 return self.blame(Err(Error::invalid(
                     name,

@@ -21,14 +21,13 @@ use phong_figures::{Background, ShadingMode};
 use serde::{Deserialize, Serialize};
 
 /// Declares the flag groups and the scene file from one table. Each entry is a flag's doc
-/// comment and `#[arg]` attributes, `@figure` if the key is the whole figure's (not a panel's),
-/// `name: FlagType`, then `file KeyType` (with `serde(...)` attributes for the key where it
-/// needs them). `file_only` lists the keys whose flags are one
-/// subcommand's own (`render --caption`, `sweep --sweep`, `compare --panel`).
+/// comment and `#[arg]` attributes, an optional marker, `name: FlagType`, then `file KeyType`
+/// (with `serde(...)` attributes for the key where it needs them). The markers: `@figure`, the
+/// key is the whole figure's (not a panel's); `@panels`, a list whose values are one panel each
+/// (at most `MAX_VALUES`); `@repeat`, a key a `--panel` may give more than once (its values
+/// collected into a list). `file_only` lists the keys whose flags are one subcommand's own
+/// (`render --caption`, `sweep --sweep`, `compare --panel`).
 macro_rules! parameters {
-    (@figure $key:expr) => {
-        $key
-    };
     (
         $(
             $(#[$group_attr:meta])*
@@ -72,15 +71,14 @@ macro_rules! parameters {
             )*
         }
 
-        /// The keys marked `@figure`: the whole figure's, never one panel's (a `--panel` or a
-        /// `[[panel]]` table may not set them).
-        pub fn figure_keys() -> Vec<String> {
+        /// Every marked key (as written in a file) with its marker: `("figure", "size")`.
+        fn marked() -> Vec<(&'static str, String)> {
             [
-                $($($(parameters!(@$scope stringify!($name)),)?)*)*
-                $($(parameters!(@$only_scope stringify!($only)),)?)*
+                $($($((stringify!($scope), stringify!($name)),)?)*)*
+                $($((stringify!($only_scope), stringify!($only)),)?)*
             ]
             .iter()
-            .map(|k: &&str| k.replace('_', "-"))
+            .map(|&(marker, k): &(&'static str, &str)| (marker, k.replace('_', "-")))
             .collect()
         }
 
@@ -102,7 +100,7 @@ parameters! {
     pub struct SceneArgs {
         /// How colour is computed across each triangle.
         #[arg(long, value_enum, value_delimiter = ',', default_value = "phong")]
-        shading: Vec<ShadingMode>, file Option<OneOrMany<String>>;
+        @panels shading: Vec<ShadingMode>, file Option<OneOrMany<String>>;
         /// Image width and height in pixels; the sphere's silhouette has radius 0.45·size.
         #[arg(long, default_value_t = 512, allow_hyphen_values = true)]
         @figure size: u32, file Option<u32>;
@@ -131,7 +129,7 @@ parameters! {
         /// The specular exponent: higher is a smaller, sharper highlight (0 gives a uniform specular
         /// term wherever the surface is lit).
         #[arg(long, value_delimiter = ',', default_value = "32", value_parser = parse_values, allow_hyphen_values = true)]
-        shininess: Vec<Values>, file Option<OneOrMany<f64>>;
+        @panels shininess: Vec<Values>, file Option<OneOrMany<f64>>;
         /// The viewer's position x,y,z (outside the sphere) [default: at infinity along +z].
         #[arg(long, value_name = "X,Y,Z", value_parser = parse_triple, allow_hyphen_values = true)]
         viewer: Option<Vec3>, file Option<TripleOr>;
@@ -157,14 +155,14 @@ parameters! {
         /// area:pos=X,Y,Z:normal=X,Y,Z:size=W,H[:atten=C,L,Q], each with [:colour=R,G,B];
         /// defaults atten=1,0.09,0.032 (1/(c + l·d + q·d²)), cone=12.5,17.5 degrees.
         #[arg(long = "light", value_name = "KIND:KEY=VALUE:...", value_parser = parse_light, allow_hyphen_values = true)]
-        light: Vec<Light>, file Option<OneOrMany<String>>;
+        @repeat light: Vec<Light>, file Option<OneOrMany<String>>;
         /// Sample points per area light (a fixed pattern: fewer is faster and noisier).
         #[arg(long, default_value_t = phong_figures::scene::DEFAULT_AREA_SAMPLES, allow_hyphen_values = true)]
         area_samples: u32, file Option<u32>;
         /// The specular term: phong (max(V·R, 0)^s) or blinn (max(N·H, 0)^s, H = normalize(L + V);
         /// an exponent about 4× Phong's gives a similar highlight).
         #[arg(long, value_enum, value_delimiter = ',', default_value = "phong")]
-        specular_model: Vec<SpecularModel>, file Option<OneOrMany<String>>;
+        @panels specular_model: Vec<SpecularModel>, file Option<OneOrMany<String>>;
         /// What to draw: the unit sphere, an ellipsoid (the sphere scaled by --scale) or a terrain.
         #[arg(long, value_enum, default_value_t = ObjectKind::Sphere)]
         object: ObjectKind, file Option<String>;
@@ -176,7 +174,7 @@ parameters! {
         /// How the ellipsoid's normals are transformed: correct (the normal matrix,
         /// mat3(transpose(inverse(model)))) or naive (the model matrix).
         #[arg(long, value_enum, value_delimiter = ',', default_value = "correct")]
-        normal_transform: Vec<NormalTransform>, file Option<OneOrMany<String>>;
+        @panels normal_transform: Vec<NormalTransform>, file Option<OneOrMany<String>>;
         /// The terrain: hills (h = Σ aₖ·exp(−|p − cₖ|²/(2σₖ²)), 6 Gaussians placed by the seed),
         /// waves (h = 0.15·sin(1.5πx)·sin(1.5πy)) or crater (h = 0.25·exp(−((r² − 0.3025)/0.12)²)
         /// − 0.35·exp(−r²/0.12)), over [−1, 1]².
@@ -252,6 +250,31 @@ parameters! {
         /// `[[panel]]` tables: each panel's own keys over the figure's (`compare --panel`).
         panel: Option<Vec<SceneFile>>;
     }
+}
+
+/// The keys with this marker (`figure`, `panels`, `repeat`), as written in a file.
+fn keys_marked(marker: &str) -> Vec<String> {
+    marked()
+        .into_iter()
+        .filter(|(m, _)| *m == marker)
+        .map(|(_, key)| key)
+        .collect()
+}
+
+/// The keys marked `@figure`: the whole figure's, never one panel's (a `--panel` or a
+/// `[[panel]]` table may not set them).
+pub fn figure_keys() -> Vec<String> {
+    keys_marked("figure")
+}
+
+/// The keys marked `@panels`: lists whose values are one panel each (`--shading flat,phong`).
+pub fn panel_list_keys() -> Vec<String> {
+    keys_marked("panels")
+}
+
+/// The keys marked `@repeat`: a `--panel` may give them more than once (`light=…; light=…`).
+pub fn repeated_keys() -> Vec<String> {
+    keys_marked("repeat")
 }
 
 fn parse_light(text: &str) -> Result<Light, String> {
@@ -638,5 +661,50 @@ mod tests {
             let figure = figure_keys().contains(&key) || key == "panel";
             assert_eq!(refused, figure, "{key}");
         }
+    }
+
+    /// Each marker is one of the three the table knows; the `@panels` keys are the lists that
+    /// make one panel per value, each refused past `MAX_VALUES` by its name; a `@repeat` key
+    /// given twice in a `--panel` is a list of both, any other key given twice is refused.
+    #[test]
+    fn the_markers_are_known_and_each_list_key_takes_effect() {
+        for (marker, key) in marked() {
+            assert!(
+                ["figure", "panels", "repeat"].contains(&marker),
+                "{key}: @{marker}"
+            );
+        }
+        assert_eq!(
+            panel_list_keys(),
+            ["shading", "shininess", "specular-model", "normal-transform"]
+        );
+        let many = vec!["1"; phong_figures::figure::sweep::MAX_VALUES + 1].join(",");
+        for (key, one) in [
+            ("shading", "flat"),
+            ("shininess", "1"),
+            ("specular-model", "phong"),
+            ("normal-transform", "naive"),
+        ] {
+            let value = if key == "shininess" {
+                many.clone()
+            } else {
+                vec![one; phong_figures::figure::sweep::MAX_VALUES + 1].join(",")
+            };
+            let argv = ["phong-figures", "compare", &format!("--{key}"), &value];
+            let matches = Cli::command().try_get_matches_from(argv).expect("parses");
+            let cli = Cli::from_arg_matches(&matches).expect("converts");
+            let Command::Compare(a) = &cli.command else {
+                unreachable!()
+            };
+            let sub = matches.subcommand().expect("a subcommand").1;
+            let err = compare::configure(a, sub).expect_err(key).to_string();
+            assert!(err.contains(key) && err.contains("at most"), "{key}: {err}");
+        }
+        assert_eq!(repeated_keys(), ["light"]);
+        let panel = compare::parse_panel("light=point:pos=2,2,3; light=directional:dir=1,-1,-1")
+            .expect("two lights");
+        assert_eq!(panel.light.map(|l| l.to_vec().len()), Some(2));
+        let twice = compare::parse_panel("ambient=0.1; ambient=0.2").unwrap_err();
+        assert!(twice.to_string().contains("given twice"), "{twice}");
     }
 }
