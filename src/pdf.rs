@@ -7,7 +7,7 @@
 //! one filled (and seam-stroked) path each, overlays are strokes and fills. Captions and labels are
 //! real text, selectable and searchable: the bundled DejaVu Sans embedded (subset by krilla, with
 //! a ToUnicode map), each glyph at the pen position the PNG's outline has it
-//! ([`crate::text::Line::glyphs`]: same advances and kerning, no reshaping).
+//! (`crate::text::Line::glyphs`: same advances and kerning, no reshaping).
 //! Per-pixel panels are images of their pixels, deflate-compressed (lossless).
 //!
 //! The same drawing always writes the same bytes: krilla writes no date or random id unless

@@ -88,7 +88,7 @@ pub enum ToneMap {
     Clamp,
     /// Reinhard's operator with a white point, per channel: c·(1 + c/w²)/(1 + c), where w is the
     /// largest value the frame can produce (see
-    /// [`white_point`](crate::shading::tone::white_point)). Values at w map to 1; when w ≤ 1
+    /// `white_point`). Values at w map to 1; when w ≤ 1
     /// nothing can clip and the operator is the identity, so it differs from `Clamp` only where
     /// clamping would have flattened something.
     #[cfg_attr(
@@ -269,7 +269,7 @@ pub struct Scene {
     /// honoured, straight down included.
     pub view: Option<View>,
     /// `--crease`: split vertex normals where faces meet at more than this many degrees
-    /// ([`crate::normals::split_at_creases`]); `None` averages over every face, as the lecture does.
+    /// (`crate::normals::split_at_creases`); `None` averages over every face, as the lecture does.
     pub crease: Option<f32>,
 }
 

@@ -33,7 +33,7 @@ use crate::{Error, Scene, ShadingMode, StageTimes, object};
 /// [`Object::default_sun`](crate::scene::Object::default_sun); [`Scene::of`] lights a solid so).
 pub const DEFAULT_SUN_DEG: (f32, f32) = crate::scene::SOLID_SUN_DEG;
 
-/// The white directional light from [`DEFAULT_SUN_DEG`].
+/// The white directional light from `DEFAULT_SUN_DEG`.
 pub fn default_light() -> crate::DirectionalLight {
     crate::shading::sun::sun_directional(DEFAULT_SUN_DEG.0, DEFAULT_SUN_DEG.1)
 }

@@ -1,7 +1,7 @@
 //! SVG output: any [`Drawing`] (a diagram, or a figure laid out by [`crate::figure::vector`]) as
 //! vector shapes, per-pixel panels as embedded PNGs.
 //!
-//! Text is written as glyph outline paths (from [`crate::text`], the same outlines the
+//! Text is written as glyph outline paths (from `crate::text`, the same outlines the
 //! PNG fills), not as `<text>` elements: an SVG with `<text font-family="DejaVu Sans">` looks
 //! right only where that font is installed (resvg, browsers and PDF converters otherwise
 //! substitute another font with other widths, and labels placed clear of the arrows would move

@@ -22,7 +22,7 @@ pub struct DiffuseGeometry {
     pub to_light: Vec3,
     /// N·L = cos θ.
     pub n_dot_l: f32,
-    /// max(N·L, 0), from [`diffuse_factor`].
+    /// max(N·L, 0), from `diffuse_factor`.
     pub factor: f32,
 }
 

@@ -7,8 +7,8 @@
 //! [`Drawing::to_pixmap`] fills and strokes it with tiny-skia, [`crate::svg::drawing`] writes it
 //! as SVG elements.
 //!
-//! The vectors and printed numbers come from [`crate::shading::phong`] (`diffuse_factor`,
-//! `reflect`, `specular_factor`) and the normals from [`crate::normals`], so a diagram shows the
+//! The vectors and printed numbers come from `crate::shading::phong` (`diffuse_factor`,
+//! `reflect`, `specular_factor`) and the normals from `crate::normals`, so a diagram shows the
 //! numbers the renderer uses. A drawing also records where it put each arrow and label
 //! ([`ArrowRecord`], [`LabelRecord`]) so tests can check the pixels against the maths and that
 //! no label covers an arrow.

@@ -3,7 +3,7 @@
 //! `--shape square`, the cube's cross-section with its face normals, the diagonal averaged corner
 //! normals and the normals split at a crease.
 //!
-//! The averaged normals are computed by the renderer's own [`crate::normals::vertex_normals`]:
+//! The averaged normals are computed by the renderer's own `crate::normals::vertex_normals`:
 //! the cross-section's polygon is extruded into a strip of quads (two triangles each) one unit
 //! deep, and the normals of its front edge are read off. In that strip every quad meets each of
 //! its corners at 90° in total, so the renderer's angle weighting gives each of a vertex's two
@@ -29,7 +29,7 @@ pub struct CrossSection {
     pub vertices: Vec<Vec2>,
     /// One unit normal per face (face i runs from vertex i to vertex i + 1).
     pub face_normals: Vec<Vec2>,
-    /// One averaged unit normal per vertex, from [`crate::normals::vertex_normals`].
+    /// One averaged unit normal per vertex, from `crate::normals::vertex_normals`.
     pub vertex_normals: Vec<Vec2>,
     /// The exact sphere normal at each vertex (the vertex itself, on the unit circle).
     pub analytic_normals: Vec<Vec2>,
@@ -91,7 +91,7 @@ fn extrude(polygon: &[Vec2]) -> Mesh {
 /// A square cross-section of the cube (corners at (±1, ±1)): its face normals, the averaged
 /// normal at each corner (pointing diagonally, between the two faces), and the normals split at
 /// a 30° crease (one per face at each corner, as `--crease 30` makes them), all computed by the
-/// renderer's own [`crate::normals`] on the extruded strip.
+/// renderer's own `crate::normals` on the extruded strip.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SquareSection {
     /// The corners, counter-clockwise from (1, 1).

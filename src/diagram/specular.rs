@@ -33,7 +33,7 @@ pub struct SpecularGeometry {
     pub v_dot_r: f32,
     /// The exponent.
     pub shininess: f32,
-    /// max(V·R, 0)^shininess, from [`specular_factor`].
+    /// max(V·R, 0)^shininess, from `specular_factor`.
     pub factor: f32,
 }
 

@@ -1,5 +1,5 @@
 //! The lecture's four types of light, as data: their kinds, geometry and colour. What each
-//! delivers at a surface point is the shading's ([`crate::shading::lights`]); the `--light`
+//! delivers at a surface point is the shading's (`crate::shading::lights`); the `--light`
 //! syntax is [`light_syntax`](super::light_syntax).
 
 use glam::{Vec2, Vec3};
@@ -71,7 +71,7 @@ pub enum LightKind {
         /// The side it emits towards (not normalised).
         normal: Vec3,
         /// Width (along the rectangle's horizontal axis, see
-        /// [`area_axes`](crate::shading::lights::area_axes)) and height.
+        /// `area_axes`) and height.
         size: Vec2,
         /// How each sample falls off with distance.
         attenuation: Attenuation,

@@ -1,6 +1,6 @@
 //! What a scene draws, as data: the object and its parameters (the ellipsoid's scale and normal
 //! transform, the terrain's preset and seed, the solids' scale) and where its mesh's vertices go.
-//! The meshes, normals and exact surfaces are [`crate::object`]'s.
+//! The meshes, normals and exact surfaces are `crate::object`'s.
 
 use std::fmt;
 use std::str::FromStr;
@@ -23,7 +23,7 @@ pub enum Object {
         normals: NormalTransform,
     },
     /// A heightfield z = h(x, y) over [−1, 1]², seen from straight above or, with
-    /// [`crate::scene::View`], obliquely ([`crate::oblique`]).
+    /// [`crate::scene::View`], obliquely (`crate::oblique`).
     Terrain {
         /// Which formula.
         preset: TerrainPreset,
@@ -31,7 +31,7 @@ pub enum Object {
         seed: u64,
     },
     /// The cube [−1, 1]³ under the model matrix scale(`scale`), seen by the oblique camera
-    /// ([`crate::solid`]).
+    /// (`crate::solid`).
     Cube {
         /// sx, sy, sz: the half-edges.
         scale: Vec3,
@@ -100,7 +100,7 @@ pub enum MeshKind {
     #[cfg_attr(feature = "cli", value(help = "The uniform pattern"))]
     Uniform,
     /// Error-driven insertion where the shading changes fastest
-    /// ([`crate::geometry::adaptive`]), same vertex budget.
+    /// (`crate::geometry::adaptive`), same vertex budget.
     #[cfg_attr(feature = "cli", value(help = "Error-driven refinement"))]
     Adaptive,
 }

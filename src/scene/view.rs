@@ -1,5 +1,5 @@
 //! Where the oblique camera looks from (`--elevation`, `--azimuth`), as data with its checks.
-//! The camera's basis and framing are [`crate::geometry::view`]'s.
+//! The camera's basis and framing are `crate::geometry::view`'s.
 
 use crate::Error;
 

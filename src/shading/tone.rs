@@ -13,7 +13,7 @@ pub use crate::scene::ToneMap;
 
 impl ToneMap {
     /// Maps a shaded value into [0, 1]. `white` is the frame's white point; NaN maps to 0. For
-    /// one colour (`Vec3`) or several at once ([`lanes`](super::lanes)).
+    /// one colour (`Vec3`) or several at once (`lanes`).
     #[inline(always)]
     pub fn apply<V: Vector>(self, colour: V, white: f32) -> V {
         let c = colour.map(|c| c.max(c.splat(0.0))); // also turns NaN into 0

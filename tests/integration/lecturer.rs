@@ -268,9 +268,9 @@ fn item6_terms_in_two_rows_keep_the_sign_at_the_break() {
     );
 }
 
-/// Item 9 (an image too big to allocate says so, not "invalid value for --size") is a test of
-/// the raster's allocation: `tests::edges::item9_allocation_failure_says_not_enough_memory` in
-/// the crate.
+// Item 9 (an image too big to allocate says so, not "invalid value for --size") is a test of
+// the raster's allocation: `tests::edges::item9_allocation_failure_says_not_enough_memory` in
+// the crate.
 
 /// Item 10: clap's whole message for usage errors, exit 2.
 #[test]
