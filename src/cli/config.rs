@@ -148,35 +148,74 @@ impl Config {
         let mut scene = a.to_scene();
         let mut shadings = a.shadings();
         let mut shininess = a.shininess_values();
-        // A panel's key counts first; a file key only where its flag was not given on the
-        // command line.
+        // Each key as taken (a panel's first; a file's only where its flag was not given on the
+        // command line), bound one by one: a key of the table without its `take!` below is an
+        // unused variable (a warning, an error under clippy's -D warnings), a key missing here
+        // does not compile.
+        let SceneFile {
+            shading: taken_shading,
+            size: taken_size,
+            vertices: taken_vertices,
+            light_dir: taken_light_dir,
+            light_colour: taken_light_colour,
+            colour: taken_colour,
+            ambient: taken_ambient,
+            diffuse: taken_diffuse,
+            specular: taken_specular,
+            shininess: taken_shininess,
+            viewer: taken_viewer,
+            background: taken_background,
+            dpi: taken_dpi,
+            linear: taken_linear,
+            tone: taken_tone,
+            specular_model: taken_specular_model,
+            light: taken_light,
+            area_samples: taken_area_samples,
+            object: taken_object,
+            scale: taken_scale,
+            normal_transform: taken_normal_transform,
+            terrain: taken_terrain,
+            terrain_seed: taken_terrain_seed,
+            mesh: taken_mesh,
+            crease: taken_crease,
+            elevation: taken_elevation,
+            azimuth: taken_azimuth,
+            sun_azimuth: taken_sun_azimuth,
+            sun_altitude: taken_sun_altitude,
+            png: taken_png,
+            wireframe: taken_wireframe,
+            light_arrow: taken_light_arrow,
+            normals: taken_normals,
+            width_cm: taken_width_cm,
+            columns: taken_columns,
+            caption_pt: taken_caption_pt,
+            sweep: taken_sweep,
+            title: taken_title,
+            caption: taken_caption,
+            panel: _, // the file's panels are the figure's, taken whole below
+        } = SceneFile::taken(over, &keys, on_cli);
         macro_rules! take {
-            ($id:literal, $key:ident, $v:ident => $apply:expr) => {
-                let value = match over.and_then(|o| o.$key.clone()) {
-                    Some(v) => Some(v),
-                    None if !on_cli($id) => keys.$key.clone(),
-                    None => None,
-                };
-                if let Some($v) = value {
+            ($key:ident, $v:ident => $apply:expr) => {
+                if let Some($v) = $key {
                     $apply;
                 }
             };
         }
-        take!("shading", shading, v => shadings = words::<ShadingMode>("shading", &v, &bad)?);
+        take!(taken_shading, v => shadings = words::<ShadingMode>("shading", &v, &bad)?);
         scene.shading = shadings.first().copied().unwrap_or_default();
-        take!("size", size, v => scene.size = v);
-        take!("vertices", vertices, v => scene.vertices = v);
-        take!("light_dir", light_dir, v => scene.light.direction = narrow3(v));
-        take!("light_colour", light_colour, v => scene.light.colour = narrow3(v));
-        take!("colour", colour, v => scene.material.colour = narrow3(v));
-        take!("ambient", ambient, v => scene.material.ambient = v as f32);
-        take!("diffuse", diffuse, v => scene.material.diffuse = v as f32);
-        take!("specular", specular, v => scene.material.specular = v as f32);
-        take!("shininess", shininess, v => {
+        take!(taken_size, v => scene.size = v);
+        take!(taken_vertices, v => scene.vertices = v);
+        take!(taken_light_dir, v => scene.light.direction = narrow3(v));
+        take!(taken_light_colour, v => scene.light.colour = narrow3(v));
+        take!(taken_colour, v => scene.material.colour = narrow3(v));
+        take!(taken_ambient, v => scene.material.ambient = v as f32);
+        take!(taken_diffuse, v => scene.material.diffuse = v as f32);
+        take!(taken_specular, v => scene.material.specular = v as f32);
+        take!(taken_shininess, v => {
             shininess = v.to_vec().into_iter().map(|s| s as f32).collect();
         });
         scene.material.shininess = shininess.first().copied().unwrap_or(32.0);
-        take!("viewer", viewer, v => {
+        take!(taken_viewer, v => {
             scene.viewer = match v {
                 TripleOr::Triple(t) => Some(narrow3(t)),
                 TripleOr::Word(w) if w == "infinity" => None,
@@ -186,7 +225,7 @@ impl Config {
                 }
             }
         });
-        take!("background", background, v => {
+        take!(taken_background, v => {
             scene.background = match v {
                 TripleOr::Triple(t) => Background::Colour(narrow3(t)),
                 TripleOr::Word(w) if w == "transparent" => Background::Transparent,
@@ -196,32 +235,32 @@ impl Config {
                 }
             }
         });
-        take!("dpi", dpi, v => scene.dpi = v as f32);
-        take!("linear", linear, v => scene.linear = v);
-        take!("tone", tone, v => scene.tone = word::<ToneMap>("tone", &v, &bad)?);
+        take!(taken_dpi, v => scene.dpi = v as f32);
+        take!(taken_linear, v => scene.linear = v);
+        take!(taken_tone, v => scene.tone = word::<ToneMap>("tone", &v, &bad)?);
         let mut specular_models = a.specular_model.clone();
-        take!("specular_model", specular_model, v => {
+        take!(taken_specular_model, v => {
             specular_models = words::<SpecularModel>("specular-model", &v, &bad)?;
         });
         scene.specular_model = specular_models.first().copied().unwrap_or_default();
-        take!("light", light, v => {
+        take!(taken_light, v => {
             scene.lights = v
                 .to_vec()
                 .iter()
                 .map(|text| text.parse::<Light>().map_err(|m| bad("light", m)))
                 .collect::<Result<_, _>>()?;
         });
-        take!("area_samples", area_samples, v => scene.area_samples = v);
+        take!(taken_area_samples, v => scene.area_samples = v);
         let (mut kind, mut scale, mut terrain, mut seed) =
             (a.object, a.scale, a.terrain, a.terrain_seed);
         let mut normal_transforms = a.normal_transform.clone();
-        take!("object", object, v => kind = word("object", &v, &bad)?);
-        take!("scale", scale, v => scale = Some(narrow3(v)));
-        take!("normal_transform", normal_transform, v => {
+        take!(taken_object, v => kind = word("object", &v, &bad)?);
+        take!(taken_scale, v => scale = Some(narrow3(v)));
+        take!(taken_normal_transform, v => {
             normal_transforms = words::<NormalTransform>("normal-transform", &v, &bad)?;
         });
-        take!("terrain", terrain, v => terrain = word("terrain", &v, &bad)?);
-        take!("terrain_seed", terrain_seed, v => seed = v);
+        take!(taken_terrain, v => terrain = word("terrain", &v, &bad)?);
+        take!(taken_terrain_seed, v => seed = v);
         // The scale is checked when given, whatever the object (a typo is never ignored).
         if let Some(given) = scale.filter(|_| on_cli("scale") || keys.scale.is_some()) {
             let checked = phong_figures::scene::validate_scale(given);
@@ -238,18 +277,18 @@ impl Config {
             seed,
         );
         let mut mesh = a.mesh;
-        take!("mesh", mesh, v => mesh = word("mesh", &v, &bad)?);
+        take!(taken_mesh, v => mesh = word("mesh", &v, &bad)?);
         scene.mesh = mesh;
-        take!("crease", crease, v => scene.crease = Some(v as f32));
+        take!(taken_crease, v => scene.crease = Some(v as f32));
         let (mut elevation, mut azimuth) = (a.elevation, a.azimuth);
-        take!("elevation", elevation, v => elevation = Some(v as f32));
-        take!("azimuth", azimuth, v => azimuth = Some(v as f32));
+        take!(taken_elevation, v => elevation = Some(v as f32));
+        take!(taken_azimuth, v => azimuth = Some(v as f32));
         // What was given, the other angle the object's default (the library decides it).
         scene.view = phong_figures::scene::given_view(&scene.object, elevation, azimuth);
         // The sun: given (flag or file), or the terrain's default light unless a direction was.
         let (mut azimuth, mut altitude) = (a.sun_azimuth, a.sun_altitude);
-        take!("sun_azimuth", sun_azimuth, v => azimuth = Some(v as f32));
-        take!("sun_altitude", sun_altitude, v => altitude = Some(v as f32));
+        take!(taken_sun_azimuth, v => azimuth = Some(v as f32));
+        take!(taken_sun_altitude, v => altitude = Some(v as f32));
         let direction_given = on_cli("light_dir")
             || keys.light_dir.is_some()
             || over.is_some_and(|o| o.light_dir.is_some());
@@ -291,16 +330,16 @@ impl Config {
             scene.light.direction = -sun::to_sun(az, alt);
         }
         let mut png = a.png;
-        take!("png", png, v => png = word("png", &v, &bad)?);
+        take!(taken_png, v => png = word("png", &v, &bad)?);
         let o = flags.overlays;
         let mut overlays = Overlays {
             wireframe: o.wireframe,
             normals: o.normals,
             light_arrow: o.light_arrow,
         };
-        take!("wireframe", wireframe, v => overlays.wireframe = v);
-        take!("light_arrow", light_arrow, v => overlays.light_arrow = v);
-        take!("normals", normals, v => {
+        take!(taken_wireframe, v => overlays.wireframe = v);
+        take!(taken_light_arrow, v => overlays.light_arrow = v);
+        take!(taken_normals, v => {
             // "none" is the file's word for no --normals flag.
             overlays.normals = match v.as_str() {
                 "none" => None,
@@ -316,19 +355,19 @@ impl Config {
         let (mut width_cm, mut columns, mut caption_pt) = flags
             .layout
             .map_or((None, 0, 9.0), |l| (l.width_cm, l.columns, l.caption_pt));
-        take!("width_cm", width_cm, v => width_cm = Some(v as f32));
-        take!("columns", columns, v => columns = v);
-        take!("caption_pt", caption_pt, v => caption_pt = v as f32);
+        take!(taken_width_cm, v => width_cm = Some(v as f32));
+        take!(taken_columns, v => columns = v);
+        take!(taken_caption_pt, v => caption_pt = v as f32);
         let mut sweep = flags
             .sweep
             .map(parse_sweep)
             .transpose()
             .map_err(|m| Error::invalid("sweep", flags.sweep.unwrap_or(""), m))?;
-        take!("sweep", sweep, v => sweep = Some(parse_sweep(&v).map_err(|m| bad("sweep", m))?));
+        take!(taken_sweep, v => sweep = Some(parse_sweep(&v).map_err(|m| bad("sweep", m))?));
         let mut title = flags.layout.and_then(|l| l.title.clone());
-        take!("title", title, v => title = Some(v));
+        take!(taken_title, v => title = Some(v));
         let mut caption = None;
-        take!("caption", caption, v => caption = Some(v));
+        take!(taken_caption, v => caption = Some(v));
         // An empty title or caption (as --print-scene writes "none") is none.
         let (title, caption) = (
             title.filter(|t| !t.trim().is_empty()),

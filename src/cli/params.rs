@@ -3,8 +3,9 @@
 //! scene-file key is read as. From that one declaration come the clap flag groups
 //! ([`SceneArgs`], [`OverlayArgs`], [`LayoutArgs`]), the scene-file struct [`SceneFile`] (so
 //! every flag is a key of the same name, `--panel` keys included, and `--print-scene` writes
-//! them) and [`KEYS`], the list the tests check against `--help` and `--print-scene`. What each
-//! parameter does to the scene is its use: `Config::build` (file < flags < panel) and
+//! them), [`SceneFile::taken`] (which value of each key counts: a panel's over the flag over the file's), the keys by
+//! marker (`@figure`, `@panels`, `@repeat`) and the list the tests check against `--help` and
+//! `--print-scene`. What each parameter does to the scene is its use: `Config::build` and
 //! `Config::to_file` (`--print-scene`). docs/design.md explains the choice.
 
 use clap::Args;
@@ -69,6 +70,30 @@ macro_rules! parameters {
                 $(#[$only_attr])*
                 pub $only: $only_key,
             )*
+        }
+
+        impl SceneFile {
+            /// Every key as `Config::build` takes it: a panel's key (`over`) first, else the
+            /// file's where its flag was not given on the command line (`on_cli`, by clap id,
+            /// which is the row's name). One line per row, so no key can be left out.
+            pub fn taken(
+                over: Option<&SceneFile>,
+                file: &SceneFile,
+                on_cli: impl Fn(&str) -> bool,
+            ) -> SceneFile {
+                SceneFile {
+                    $($(
+                        $name: over.and_then(|o| o.$name.clone()).or_else(|| {
+                            (!on_cli(stringify!($name))).then(|| file.$name.clone()).flatten()
+                        }),
+                    )*)*
+                    $(
+                        $only: over.and_then(|o| o.$only.clone()).or_else(|| {
+                            (!on_cli(stringify!($only))).then(|| file.$only.clone()).flatten()
+                        }),
+                    )*
+                }
+            }
         }
 
         /// Every marked key (as written in a file) with its marker: `("figure", "size")`.
