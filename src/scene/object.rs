@@ -156,12 +156,13 @@ impl Object {
         matches!(self, Object::Cube { .. } | Object::Cylinder { .. })
     }
 
-    /// Whether `p` lies strictly inside the object, where a light would light nothing that is
-    /// seen (the terrain is a surface with no inside: never).
-    pub fn contains(&self, p: Vec3) -> bool {
+    /// Whether `p` lies strictly inside the object seen from `view` (the ellipsoid's fit depends
+    /// on it, [`fitted_in`]), where a light would light nothing that is seen (the terrain is a
+    /// surface with no inside: never).
+    pub fn contains(&self, p: Vec3, view: crate::scene::view::View) -> bool {
         match *self {
             Object::Sphere => p.length_squared() < 1.0,
-            Object::Ellipsoid { scale, .. } => (p / fitted(scale)).length_squared() < 1.0,
+            Object::Ellipsoid { scale, .. } => (p / fitted_in(scale, view)).length_squared() < 1.0,
             Object::Cube { scale } => (p / scale).abs().max_element() < 1.0,
             Object::Cylinder { scale } => {
                 let q = p / scale;
@@ -186,6 +187,23 @@ impl Object {
 /// on-screen semi-axis to the sphere's radius; the lights are given in this fitted space).
 pub fn fitted(scale: Vec3) -> Vec3 {
     scale / scale.x.max(scale.y)
+}
+
+/// The ellipsoid's semi-axes as drawn from `view`: `scale` divided by the largest half-extent its
+/// outline has on screen over a full turn of azimuth at that elevation,
+/// max(m, √(m²·sin²el + c²·cos²el)) with m = max(a, b). So an orbit keeps its size, the outline
+/// fits the frame from every view, and straight down (or whenever c ≤ m) it is [`fitted`].
+pub fn fitted_in(scale: Vec3, view: crate::scene::view::View) -> Vec3 {
+    let m = scale.x.max(scale.y);
+    if scale.z <= m || view.elevation >= 90.0 {
+        return fitted(scale);
+    }
+    let el = (view.elevation as f64).to_radians();
+    let (m, c) = (m as f64, scale.z as f64);
+    let r = (m * m * el.sin().powi(2) + c * c * el.cos().powi(2))
+        .sqrt()
+        .max(m);
+    (scale.as_dvec3() / r).as_vec3()
 }
 
 /// The terrain's default sun, (azimuth, altitude) in degrees: north-west, 45° up, light from the

@@ -5,6 +5,7 @@ mod api;
 mod cli;
 mod cli_objects;
 mod diagrams;
+mod ellipsoid_views;
 mod figures;
 mod formats;
 mod golden;
