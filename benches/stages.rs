@@ -1,13 +1,14 @@
 //! Each stage of a render, on one thread unless the name says otherwise.
 //!
-//! `cargo bench --bench stages` (add a filter, e.g. `-- phong`, to run some).
+//! `cargo bench --features bench --bench stages` (add a filter, e.g. `-- phong`, to run some; the
+//! `bench` feature makes the stage modules timed here public, docs/design.md "The public API").
 
 use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use phong_figures::object::{MeshKind, Object};
+use phong_figures::Object;
 use phong_figures::output::{PngCompression, encode_png};
 use phong_figures::raster;
 use phong_figures::{
@@ -70,34 +71,59 @@ fn mesh_stages(c: &mut Criterion) {
         });
     }
     group.finish();
-    // The terrain's uniform mesh, and the adaptive meshes against it (object::model_mesh, as
-    // render makes them: Gouraud's colour interpolation, 512 px, the default light).
-    let hills = Object::Terrain {
-        preset: phong_figures::geometry::terrain::TerrainPreset::Hills,
-        seed: 1,
+    // The adaptive meshes (geometry::adaptive::adaptive_mesh as render calls it: Gouraud's colour
+    // interpolation, 512 px, the default light) against the sphere's uniform mesh.
+    let scene = Scene {
+        size: 512,
+        shading: ShadingMode::Gouraud,
+        ..Scene::default()
     };
+    let shader = Shader::new(&scene);
+    let colour = |p, n| shader.shade(p, n);
+    let tolerance = 0.25 / scene.camera().scale() as f64;
+    let hills = geometry::terrain::Terrain::new(geometry::terrain::TerrainPreset::Hills, 1);
+    let gouraud = geometry::adaptive::Interpolation::Colour;
     let mut group = c.benchmark_group("adaptive");
     group.sample_size(10);
-    for (name, object) in [("sphere", Object::Sphere), ("hills", hills)] {
-        for vertices in [400, 1600, 6400] {
-            for mesh in [MeshKind::Uniform, MeshKind::Adaptive] {
-                let scene = Scene {
-                    size: 512,
-                    vertices,
-                    object,
-                    mesh,
-                    shading: ShadingMode::Gouraud,
-                    ..Scene::default()
-                };
-                let shader = Shader::new(&scene);
-                let id = BenchmarkId::new(format!("{name}-{}", mesh.name()), vertices);
-                group.bench_function(id, |b| {
-                    b.iter(|| {
-                        phong_figures::object::model_mesh(black_box(&scene), &shader).unwrap()
-                    })
-                });
-            }
-        }
+    for vertices in [400, 1600, 6400] {
+        group.bench_with_input(
+            BenchmarkId::new("sphere-uniform", vertices),
+            &vertices,
+            |b, &v| b.iter(|| geometry::sphere_mesh(black_box(v)).unwrap()),
+        );
+        group.bench_with_input(
+            BenchmarkId::new("sphere-adaptive", vertices),
+            &vertices,
+            |b, &v| {
+                b.iter(|| {
+                    let sphere = geometry::adaptive::SphereMap;
+                    geometry::adaptive::adaptive_mesh(
+                        &sphere,
+                        black_box(v),
+                        tolerance,
+                        gouraud,
+                        colour,
+                    )
+                    .unwrap()
+                })
+            },
+        );
+        group.bench_with_input(
+            BenchmarkId::new("hills-adaptive", vertices),
+            &vertices,
+            |b, &v| {
+                b.iter(|| {
+                    geometry::adaptive::adaptive_mesh(
+                        &hills,
+                        black_box(v),
+                        tolerance,
+                        gouraud,
+                        colour,
+                    )
+                    .unwrap()
+                })
+            },
+        );
     }
     group.finish();
     let mesh = geometry::sphere_mesh(6400).unwrap();
@@ -302,8 +328,8 @@ fn oblique_scene(shading: ShadingMode) -> Scene {
         size: 512,
         vertices: 6400,
         shading,
-        object: phong_figures::object::Object::Terrain {
-            preset: phong_figures::geometry::terrain::TerrainPreset::Hills,
+        object: phong_figures::Object::Terrain {
+            preset: phong_figures::TerrainPreset::Hills,
             seed: 1,
         },
         ..Scene::default()

@@ -25,11 +25,11 @@
 //! ```
 
 use glam::Vec3;
+use phong_figures::NormalTransform;
+use phong_figures::Object;
+use phong_figures::View;
 use phong_figures::figure::{self, Figure, Layout, Panel, PanelSize, SweepParam, animation, sweep};
-use phong_figures::geometry::view::View;
-use phong_figures::object::Object;
 use phong_figures::output::PngCompression;
-use phong_figures::transform::NormalTransform;
 use phong_figures::{DirectionalLight, Scene, ShadingMode, output};
 
 fn main() -> Result<(), phong_figures::Error> {

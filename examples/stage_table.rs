@@ -7,8 +7,8 @@
 
 use std::time::{Duration, Instant};
 
-use phong_figures::object::without_mesh_cache;
 use phong_figures::output::{PngCompression, encode_png, encode_png_with};
+use phong_figures::tradeoff::timed_frame;
 use phong_figures::{Scene, ShadingMode, render_frame};
 
 const REPEATS: usize = 15;
@@ -111,8 +111,9 @@ fn scaling() {
                 ..Scene::default()
             };
             let r = median_of(3, || {
-                let frame =
-                    without_mesh_cache(|| render_frame(&scene)).expect("the scene is valid");
+                // tradeoff's timed frame: the mesh made every time (no mesh cache).
+                let (frame, _) =
+                    timed_frame(&scene, PngCompression::Fast).expect("the scene is valid");
                 vec![frame.times.triangulate, frame.times.normals]
             });
             println!("{vertices:>8} {:>10.3} {:>10.3}", r[0], r[1]);
@@ -237,13 +238,10 @@ fn stages() {
                 let mut stages: [Vec<Duration>; 4] = Default::default();
                 let mut triangles = 0;
                 for _ in 0..REPEATS + 1 {
-                    // The mesh made every time: the table is what each stage costs.
-                    let frame =
-                        without_mesh_cache(|| render_frame(&scene)).expect("the scene is valid");
-                    let start = Instant::now();
-                    let png = encode_png(&frame.pixmap, scene.dpi, PngCompression::Balanced);
-                    let encode = start.elapsed();
-                    std::hint::black_box(png.expect("encoding succeeds"));
+                    // tradeoff's timed frame: the mesh made every time (no mesh cache), then
+                    // the balanced encode timed.
+                    let (frame, encode) =
+                        timed_frame(&scene, PngCompression::Balanced).expect("the scene is valid");
                     triangles = frame.mesh.map_or(0, |m| m.mesh.num_triangles());
                     let t = frame.times;
                     for (v, d) in stages

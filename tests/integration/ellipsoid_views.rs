@@ -5,11 +5,11 @@
 //! sphere, and at the numerical extremes of docs/stability.md.
 
 use glam::{DVec2, DVec3, Vec3};
-use phong_figures::geometry::view::View;
+use phong_figures::NormalTransform;
+use phong_figures::Object;
+use phong_figures::View;
 use phong_figures::measure::error_stats;
-use phong_figures::object::Object;
 use phong_figures::tiny_skia::Pixmap;
-use phong_figures::transform::NormalTransform;
 use phong_figures::{DirectionalLight, Material, Scene, ShadingMode, render};
 
 use crate::reference::pixel_xy;

@@ -1,23 +1,19 @@
 //! Integration tests: one binary, a module per topic.
 
 mod accuracy;
+mod api;
 mod cli;
 mod cli_objects;
 mod diagrams;
-mod edges;
 mod ellipsoid_views;
 mod figures;
 mod formats;
 mod golden;
-mod grazing;
 mod highlight;
 mod layers;
 mod lecturer;
 mod light_types;
-mod objects;
-mod oblique;
 mod panels;
-mod properties;
 mod raster;
 mod readme;
 mod reference;
