@@ -63,7 +63,7 @@ pub trait MapSurface {
     fn outline_midpoint(&self, a: DVec2, b: DVec2) -> DVec2;
     /// The map point of the exact surface the camera sees at image point `xy` (top-down view).
     fn map_at_image(&self, xy: DVec2) -> DVec2;
-    /// The share of the budget the uniform start takes (see [`adaptive_samples`]).
+    /// The share of the budget the uniform start takes (see `refine`).
     fn start_fraction(&self) -> f64;
 }
 
@@ -165,7 +165,9 @@ struct Vertex {
 /// approximated by `interpolation`. First, each outline edge whose chord strays more than
 /// `outline_tolerance` (in world units, as the camera projects them; e.g. 0.25 px /
 /// [`Camera::scale`](crate::Camera::scale)) from the true outline is split. Stops early only if
-/// no triangle has any error left.
+/// no triangle has any error left. (The tests' view of the sampler: [`adaptive_mesh`] builds its
+/// mesh from `refine`'s triangulation directly.)
+#[cfg(test)]
 pub fn adaptive_samples(
     surface: &impl MapSurface,
     budget: u32,
@@ -177,7 +179,7 @@ pub fn adaptive_samples(
     delaunay.vertices().map(map_point).collect()
 }
 
-/// The triangulation [`adaptive_samples`] ends with, and the exact surface at its vertices
+/// The triangulation `adaptive_samples` ends with, and the exact surface at its vertices
 /// (indexed as the triangulation's vertices).
 ///
 /// The refinement is greedy and local: every triangle's best candidate waits in a priority queue
@@ -335,7 +337,7 @@ fn map_point(v: spade::handles::VertexHandle<'_, Point2<f64>>) -> DVec2 {
     DVec2::new(v.position().x, v.position().y)
 }
 
-/// [`adaptive_samples`], triangulated and lifted: the adaptive counterpart of a uniform mesh —
+/// The adaptive samples (`refine`), triangulated and lifted: the adaptive counterpart of a uniform mesh —
 /// unless it is not predicted clearly closer to the exact surface than the uniform mesh of the
 /// same budget ([`KEEP_ADAPTIVE_BELOW`]), in which case that is returned.
 ///
