@@ -16,6 +16,7 @@ pub mod depth;
 mod flat;
 pub mod modes;
 pub(crate) mod per_pixel;
+mod rows;
 pub mod surface;
 
 use glam::{Vec2, Vec3};
@@ -260,7 +261,11 @@ pub fn draw_gouraud(
         vertex_colours,
         shader,
     };
-    draw(pixmap, &regions(camera, mesh), &program);
+    let regions = regions(camera, mesh);
+    match crate::shading::lanes::arch() {
+        Some(arch) => rows::draw_rows(pixmap, &regions, &program, arch),
+        None => draw(pixmap, &regions, &program),
+    }
 }
 
 /// Phong shading: the averaged vertex normals (and the depth) interpolated across each triangle,
@@ -278,7 +283,13 @@ pub fn draw_phong(
         vertex_normals,
         shader,
     };
-    draw(pixmap, &regions(camera, mesh), &program);
+    let regions = regions(camera, mesh);
+    match crate::shading::lanes::arch() {
+        Some(arch) if shader.one_light_from_afar() => {
+            rows::draw_rows(pixmap, &regions, &modes::PhongFromAfar(&program), arch)
+        }
+        _ => draw(pixmap, &regions, &program),
+    }
 }
 
 /// Anti-aliased coverage of the mesh's outline, the polygon of its silhouette edges.

@@ -94,6 +94,20 @@ impl<C: RowColour> pulp::WithSimd for RowPass<'_, C> {
     }
 }
 
+/// A mode whose colour at a pixel depends on three attributes interpolated there and on nothing
+/// else (Gouraud; Phong under the lecture's one light seen from afar): a band of it can first be
+/// rasterised into a buffer of those attributes, then shaded whole rows at a time
+/// ([`super::rows`]).
+pub trait Attributes: Sync {
+    /// The shader that encodes the colours.
+    fn shader(&self) -> &Shader;
+    /// The region's planes of the three attributes, or `None` if it is degenerate.
+    fn planes(&self, region: &Region) -> Option<Planes<3>>;
+    /// The unclamped colour from the attributes interpolated at a pixel, for one pixel (`Vec3`)
+    /// or several at once ([`lanes`]).
+    fn colour_of<V: Vector>(&self, attributes: [V::Lane; 3]) -> V;
+}
+
 /// Gouraud's row: the interpolated colour.
 struct GouraudRow(RowPlanes<3>);
 
@@ -103,6 +117,48 @@ impl RowColour for GouraudRow {
         let [r, g, b] = self.0.at(x);
         V::from_lanes(r, g, b)
     }
+}
+
+impl Attributes for GouraudProgram<'_> {
+    fn shader(&self) -> &Shader {
+        self.shader
+    }
+    #[inline]
+    fn planes(&self, region: &Region) -> Option<Planes<3>> {
+        self.setup(region)
+    }
+    #[inline(always)]
+    fn colour_of<V: Vector>(&self, [r, g, b]: [V::Lane; 3]) -> V {
+        V::from_lanes(r, g, b)
+    }
+}
+
+/// Phong shading under the lecture's one directional light seen from afar
+/// ([`Shader::one_light_from_afar`]): the colour depends on the interpolated normal only.
+pub struct PhongFromAfar<'a>(pub &'a PhongProgram<'a>);
+
+impl Attributes for PhongFromAfar<'_> {
+    fn shader(&self) -> &Shader {
+        self.0.shader
+    }
+    #[inline]
+    fn planes(&self, region: &Region) -> Option<Planes<3>> {
+        let values = region
+            .carriers
+            .map(|v| self.0.vertex_normals[v as usize].to_array());
+        Planes::new(region.corners, values)
+    }
+    #[inline(always)]
+    fn colour_of<V: Vector>(&self, normal: [V::Lane; 3]) -> V {
+        lit_from_afar(self.0.shader, normal)
+    }
+}
+
+/// The interpolated normal's components renormalised and lit by the one light seen from afar.
+#[inline(always)]
+fn lit_from_afar<V: Vector>(shader: &Shader, [nx, ny, nz]: [V::Lane; 3]) -> V {
+    let normal = unit(V::from_lanes(nx, ny, nz));
+    shader.lit_by_one_light(normal, normal.splat(shader.view_dir))
 }
 
 /// Phong's row under the lecture's one directional light seen from afar: the interpolated
@@ -116,9 +172,7 @@ impl RowColour for PhongRow<'_> {
     #[inline(always)]
     fn colour<V: Vector>(&self, x: V::Lane) -> V {
         let [nx, ny, nz, _] = self.planes.at(x);
-        let normal = unit(V::from_lanes(nx, ny, nz));
-        self.shader
-            .lit_by_one_light(normal, normal.splat(self.shader.view_dir))
+        lit_from_afar(self.shader, [nx, ny, nz])
     }
 }
 

@@ -82,7 +82,13 @@ impl<const K: usize> RowPlanes<K> {
     /// ([`lanes`](crate::shading::lanes)), by the same operations.
     #[inline(always)]
     pub fn at<L: Lane>(&self, x: L) -> [L; K] {
-        std::array::from_fn(|k| x.splat(self.at_row[k]) + x.splat(self.dx[k]) * x)
+        std::array::from_fn(|k| self.at_one(k, x))
+    }
+
+    /// Attribute k at column position x, as [`RowPlanes::at`] gives it.
+    #[inline(always)]
+    pub fn at_one<L: Lane>(&self, k: usize, x: L) -> L {
+        x.splat(self.at_row[k]) + x.splat(self.dx[k]) * x
     }
 }
 
@@ -180,43 +186,123 @@ pub fn covered_spans(
     }
     // Edge k runs from v[k] to v[k+1]; inside is E ≥ 0. On an edge (E = 0) a pixel is kept only
     // for top or left edges, so neighbours sharing the edge never both take it. E is affine in
-    // the pixel position: along a row it changes by step_x per pixel, so where each edge lets
-    // the row in or out is found by one division per edge and row, not a test per pixel.
+    // the pixel position: along a row it changes by step_x per pixel, down a column by step_y.
+    // Where each edge lets a row in or out is an integer quotient, kept exactly from row to row
+    // by a quotient and remainder stepped like Bresenham's line (no division per row).
     let edges: [([i64; 2], [i64; 2]); 3] = [(v[0], v[1]), (v[1], v[2]), (v[2], v[0])];
-    let bias = edges.map(|(a, b)| {
-        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-        let top_left = dy < 0 || (dy == 0 && dx > 0);
-        if top_left { 0 } else { -1 }
-    });
-    let step_x = edges.map(|(a, b)| -(b[1] - a[1]) * s);
-    let step_y = edges.map(|(a, b)| (b[0] - a[0]) * s);
-    let inverse = step_x.map(|step| if step == 0 { 0.0 } else { 1.0 / step as f64 });
     let half = s / 2;
     let corner = [i0 as i64 * s + half, j0 as i64 * s + half];
-    let mut row_start = [0, 1, 2].map(|k| edge_function(edges[k].0, edges[k].1, corner) + bias[k]);
+    let mut walks = edges.map(|(a, b)| {
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let top_left = dy < 0 || (dy == 0 && dx > 0);
+        let e = edge_function(a, b, corner) + if top_left { 0 } else { -1 };
+        EdgeWalk::new(e, -dy * s, dx * s)
+    });
     let columns = (i1 - i0) as i64;
     for j in j0..j1 {
         // The pixels n = 0, 1, … from i0 inside every edge: E_k + n·step_x[k] ≥ 0 for all k.
         let (mut first, mut end) = (0, columns);
-        for k in 0..3 {
-            let (e, step) = (row_start[k], step_x[k]);
-            if step > 0 && e < 0 {
-                first = first.max(first_inside(e, step, inverse[k]));
-            } else if step < 0 {
-                end = end.min(if e < 0 {
-                    0
-                } else {
-                    last_inside(e, step, inverse[k]) + 1
-                });
-            } else if step == 0 && e < 0 {
-                end = 0;
+        for walk in &walks {
+            match walk.kind {
+                Side::Left => first = first.max(walk.quotient),
+                Side::Right => end = end.min(walk.quotient + 1),
+                Side::Level if walk.remainder < 0 => end = 0,
+                Side::Level => {}
             }
         }
         if first < end {
             visit(j, i0 + first as u32..i0 + end as u32);
         }
-        for k in 0..3 {
-            row_start[k] += step_y[k];
+        for walk in &mut walks {
+            walk.next_row();
+        }
+    }
+}
+
+/// Which way an edge bounds a row: the pixels right of it (E grows along the row), left of it
+/// (E falls), or all or none (E is the same along the row).
+#[derive(Clone, Copy)]
+enum Side {
+    Left,
+    Right,
+    Level,
+}
+
+/// One edge's bound on the rows of a triangle, row after row. With E the edge function at the
+/// row's first pixel and s = |step_x| its change per pixel: a left edge lets in the pixels
+/// n ≥ ⌈−E/s⌉, a right edge the pixels n ≤ ⌊E/s⌋. The quotient q and the remainder r, with
+/// E = r − q·s (left) or E = q·s + r (right) and 0 ≤ r < s, step exactly as E grows by step_y
+/// each row. A level edge (s = 0) keeps E itself in `remainder`.
+#[derive(Clone, Copy)]
+struct EdgeWalk {
+    kind: Side,
+    quotient: i64,
+    remainder: i64,
+    /// |step_x|.
+    step: i64,
+    /// step_y = a·s + b with 0 ≤ b < s: the quotient's and the remainder's change per row
+    /// (for a level edge, b = step_y).
+    per_row: (i64, i64),
+}
+
+impl EdgeWalk {
+    fn new(e: i64, step_x: i64, step_y: i64) -> Self {
+        if step_x == 0 {
+            return EdgeWalk {
+                kind: Side::Level,
+                quotient: 0,
+                remainder: e,
+                step: 0,
+                per_row: (0, step_y),
+            };
+        }
+        let s = step_x.abs();
+        let per_row = (step_y.div_euclid(s), step_y.rem_euclid(s));
+        if step_x > 0 {
+            // q = ⌈−E/s⌉, r = q·s + E.
+            let quotient = -(e.div_euclid(s));
+            EdgeWalk {
+                kind: Side::Left,
+                quotient,
+                remainder: quotient * s + e,
+                step: s,
+                per_row,
+            }
+        } else {
+            // q = ⌊E/s⌋, r = E − q·s.
+            EdgeWalk {
+                kind: Side::Right,
+                quotient: e.div_euclid(s),
+                remainder: e.rem_euclid(s),
+                step: s,
+                per_row,
+            }
+        }
+    }
+
+    /// E grows by step_y.
+    #[inline(always)]
+    fn next_row(&mut self) {
+        let (a, b) = self.per_row;
+        match self.kind {
+            Side::Level => self.remainder += b,
+            Side::Left => {
+                // r + step_y = (r + b) + a·s: q falls by a, and by one more if r + b ≥ s.
+                self.remainder += b;
+                self.quotient -= a;
+                if self.remainder >= self.step {
+                    self.remainder -= self.step;
+                    self.quotient -= 1;
+                }
+            }
+            Side::Right => {
+                self.remainder += b;
+                self.quotient += a;
+                if self.remainder >= self.step {
+                    self.remainder -= self.step;
+                    self.quotient += 1;
+                }
+            }
         }
     }
 }
@@ -224,34 +310,6 @@ pub fn covered_spans(
 /// Twice the signed area of (a, b, p): positive when p lies to the left of a→b (y down).
 fn edge_function(a: [i64; 2], b: [i64; 2], p: [i64; 2]) -> i64 {
     (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
-}
-
-/// The least n ≥ 0 with e + n·step ≥ 0, for e < 0 < step (`inverse` = 1/step): estimated in
-/// floating point (no integer division, and no libm `ceil`), then made exact.
-#[inline]
-fn first_inside(e: i64, step: i64, inverse: f64) -> i64 {
-    let mut n = (-e as f64 * inverse) as i64;
-    while e + n * step < 0 {
-        n += 1;
-    }
-    while n > 0 && e + (n - 1) * step >= 0 {
-        n -= 1;
-    }
-    n
-}
-
-/// The greatest n with e + n·step ≥ 0, for step < 0 ≤ e (`inverse` = 1/step), as
-/// [`first_inside`].
-#[inline]
-fn last_inside(e: i64, step: i64, inverse: f64) -> i64 {
-    let mut n = (e as f64 * -inverse) as i64;
-    while n > 0 && e + n * step < 0 {
-        n -= 1;
-    }
-    while e + (n + 1) * step >= 0 {
-        n += 1;
-    }
-    n
 }
 
 #[cfg(test)]

@@ -175,6 +175,12 @@ impl<S: Simd> Wide<S> {
         }
     }
 
+    /// Stores the first `out.len()` lanes (at most [`Lane::LANES`]) into `out`.
+    #[inline(always)]
+    pub fn store(self, out: &mut [f32]) {
+        self.simd.partial_store_f32s(out, self.v);
+    }
+
     #[inline(always)]
     fn with(self, v: S::f32s) -> Self {
         Wide { simd: self.simd, v }
@@ -483,11 +489,17 @@ pub fn arch() -> Option<pulp::Arch> {
 /// as `i as f32 + 0.5` gives each (the integers are exact in f32, and so is adding ½ to them).
 #[inline(always)]
 pub fn centres<S: Simd>(simd: S, start: u32) -> Wide<S> {
+    let base = Wide::splat_in(simd, start as f32);
+    base + iota(simd) + Wide::splat_in(simd, 0.5)
+}
+
+/// 0, 1, 2, … in the lanes.
+#[inline(always)]
+pub fn iota<S: Simd>(simd: S) -> Wide<S> {
     const IOTA: [f32; MAX_LANES] = [
         0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0,
     ];
-    let base = Wide::splat_in(simd, start as f32);
-    base + Wide::load(simd, &IOTA) + Wide::splat_in(simd, 0.5)
+    Wide::load(simd, &IOTA)
 }
 
 #[cfg(test)]

@@ -1,0 +1,181 @@
+//! The buffered per-pixel pass: a band's attributes first, then its rows shaded whole.
+//!
+//! At fine meshes a triangle's row is only a few pixels long, so shading span by span leaves most
+//! lanes of a SIMD group empty and pays a span's setup every few pixels. Here each band is drawn
+//! in two steps: every region's covered pixels get their three attributes from the region's
+//! planes (the same evaluation, `at_row + dx·x`, as the span-by-span pass, so the same floats),
+//! into a structure of arrays for the band; then each row is shaded left to right in groups of
+//! as many pixels as the instruction set has lanes, from contiguous memory, and only the covered
+//! pixels are written. A pixel takes the attributes of the last region covering it, as when the
+//! regions are filled one after another.
+
+use std::cell::RefCell;
+
+use pulp::Simd;
+
+use super::modes::Attributes;
+use super::per_pixel::{RowPlanes, Target, covered_spans};
+use super::{BAND_ROWS, Region, bin_by_band, for_each_band};
+use crate::shading::lanes::{self, Lane, MAX_LANES, V3, Wide};
+
+/// One band's buffered attributes, reused from band to band on each thread.
+#[derive(Default)]
+struct Band {
+    /// Floats per row: the width and room for one group of lanes past its end.
+    stride: usize,
+    /// The three attributes, row-major, `stride` per row.
+    values: [Vec<f32>; 3],
+    /// 1 where a region covered the pixel, else 0.
+    covered: Vec<f32>,
+    /// Per row, the columns between the first and the last covered pixel (empty: none).
+    extent: Vec<(u32, u32)>,
+    /// The covered spans, in region order, to be evaluated into `values`.
+    spans: Vec<Span>,
+}
+
+/// One region's covered pixels in one row: where they start in the band's buffers, how many,
+/// the first one's column, and the region's planes along the row.
+struct Span {
+    at: u32,
+    len: u32,
+    first: u32,
+    row: RowPlanes<3>,
+}
+
+impl Band {
+    /// Readies the band for `rows` rows of `width` pixels. The attributes are left as they are
+    /// (they are read only where `covered` is set), and `covered` was cleared after the last
+    /// band (see [`ShadeBand`]), so only a larger band than before costs a fill.
+    fn prepare(&mut self, width: u32, rows: usize) {
+        let stride = width as usize + MAX_LANES;
+        if stride != self.stride {
+            self.covered.clear();
+        }
+        self.stride = stride;
+        let len = self.stride * rows;
+        for values in &mut self.values {
+            if values.len() < len {
+                values.resize(len, 0.0);
+            }
+        }
+        if self.covered.len() < len {
+            self.covered.resize(len, 0.0);
+        }
+        self.extent.clear();
+        self.extent.resize(rows, (u32::MAX, 0));
+        self.spans.clear();
+    }
+}
+
+thread_local! {
+    static BAND: RefCell<Band> = RefCell::default();
+}
+
+/// Fills every region with `program`'s colours, band by band in parallel, each band buffered and
+/// shaded whole rows at a time on `arch`'s instruction set. The same bytes as
+/// [`super::draw`] gives with the program's span-by-span pass.
+pub fn draw_rows<A: Attributes>(
+    pixmap: &mut tiny_skia::Pixmap,
+    regions: &[Region],
+    program: &A,
+    arch: pulp::Arch,
+) {
+    let width = pixmap.width();
+    let bins = bin_by_band(regions, pixmap.height(), BAND_ROWS);
+    for_each_band(pixmap, BAND_ROWS, |band_index, target| {
+        BAND.with_borrow_mut(|band| {
+            let first_row = target.rows.start;
+            band.prepare(width, target.rows.len());
+            for &index in &bins[band_index] {
+                let region = &regions[index as usize];
+                let Some(planes) = program.planes(region) else {
+                    continue;
+                };
+                covered_spans(region.corners, width, target.rows.clone(), |j, columns| {
+                    let r = (j - first_row) as usize;
+                    let extent = &mut band.extent[r];
+                    *extent = (extent.0.min(columns.start), extent.1.max(columns.end));
+                    band.spans.push(Span {
+                        at: (r * band.stride) as u32 + columns.start,
+                        len: columns.len() as u32,
+                        first: columns.start,
+                        row: planes.row(j as f32 + 0.5),
+                    });
+                });
+            }
+            arch.dispatch(ShadeBand {
+                program,
+                band,
+                target,
+            });
+        });
+    });
+}
+
+/// Evaluates a buffered band's spans and shades its rows on one instruction set.
+struct ShadeBand<'a, 'b, A> {
+    program: &'a A,
+    band: &'a mut Band,
+    target: &'a mut Target<'b>,
+}
+
+impl<A: Attributes> pulp::WithSimd for ShadeBand<'_, '_, A> {
+    type Output = ();
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, simd: S) {
+        let lanes = S::F32_LANES;
+        let (band, shader) = (self.band, self.program.shader());
+        // The attributes of every span at its pixel centres, in groups of lanes (the planes
+        // evaluated as the span-by-span pass does, at `i + 0.5`), stored up to the span's end.
+        let one = Wide::splat_in(simd, 1.0);
+        for span in &band.spans {
+            let mut n = 0;
+            while n < span.len {
+                let (at, count) = ((span.at + n) as usize, (span.len - n).min(lanes as u32));
+                let end = at + count as usize;
+                let x = lanes::centres(simd, span.first + n);
+                for (k, values) in band.values.iter_mut().enumerate() {
+                    span.row.at_one(k, x).store(&mut values[at..end]);
+                }
+                one.store(&mut band.covered[at..end]);
+                n += lanes as u32;
+            }
+        }
+        // Each row from its first covered pixel to its last, a group of lanes at a time.
+        let width = self.target.width as usize;
+        let mut bytes = [0u8; 4 * MAX_LANES];
+        for (r, &(lo, hi)) in band.extent.iter().enumerate() {
+            if lo >= hi {
+                continue;
+            }
+            let (row_values, row_pixels) = (r * band.stride, r * 4 * width);
+            let mut start = lo as usize;
+            while start < hi as usize {
+                let at = row_values + start;
+                let covered = &band.covered[at..at + lanes];
+                let count = covered.iter().filter(|&&c| c != 0.0).count();
+                if count > 0 {
+                    let load = |values: &Vec<f32>| Wide::load(simd, &values[at..at + lanes]);
+                    let [a, b, c] = &band.values;
+                    let colour: V3<Wide<S>> = self.program.colour_of([load(a), load(b), load(c)]);
+                    let levels = shader.levels(colour);
+                    levels.x.rgba(levels.y, levels.z, &mut bytes);
+                    let out = row_pixels + 4 * start;
+                    if count == lanes && start + lanes <= width {
+                        self.target.data[out..out + 4 * lanes].copy_from_slice(&bytes[..4 * lanes]);
+                    } else {
+                        for (k, &c) in covered.iter().enumerate() {
+                            if c != 0.0 {
+                                let (o, b) = (out + 4 * k, 4 * k);
+                                self.target.data[o..o + 4].copy_from_slice(&bytes[b..b + 4]);
+                            }
+                        }
+                    }
+                }
+                start += lanes;
+            }
+            // Ready for the next band: nothing outside the extents was set.
+            band.covered[row_values + lo as usize..row_values + hi as usize].fill(0.0);
+        }
+    }
+}
