@@ -8,7 +8,8 @@ use super::{BAND_ROWS, disc_mask, for_each_band, mask_of};
 use crate::Error;
 use crate::object::{Object, fitted};
 use crate::scene::Camera;
-use crate::shading::Shader;
+use crate::shading::lanes::{self, Lane, MAX_LANES, V3, Vector, Wide};
+use crate::shading::{Shader, sphere_normal_at};
 
 /// Anti-aliased coverage of the object's exact outline: the sphere's disc, the ellipse of the
 /// fitted semi-axes, or the terrain's square [−1, 1]².
@@ -51,9 +52,92 @@ pub fn draw_analytic(
     shader: &Shader,
     object: &Object,
 ) {
+    if let (Object::Sphere, Some(arch), true) =
+        (object, lanes::arch(), shader.one_light_from_afar())
+    {
+        return draw_sphere_rows(pixmap, camera, mask, shader, arch);
+    }
     let terrain = crate::object::terrain_of(object);
     let surface = |xy| crate::object::exact_surface(object, terrain.as_ref(), xy);
     draw_exact(pixmap, camera, mask, shader, surface);
+}
+
+/// The sphere's analytic pass under the lecture's one light seen from afar, shaded along each
+/// row as many pixels at a time as the instruction set has lanes: the pixel centres' world
+/// (x, y) as [`Camera::pixel_centre`] computes them, the exact normal
+/// ([`sphere_normal_at`]), lit and encoded, written where the mask covers the pixel. The same
+/// bytes as the pixel-by-pixel pass ([`draw_exact`]).
+fn draw_sphere_rows(
+    pixmap: &mut tiny_skia::Pixmap,
+    camera: Camera,
+    mask: &Mask,
+    shader: &Shader,
+    arch: pulp::Arch,
+) {
+    let coverage = mask.data();
+    let width = camera.size as usize;
+    for_each_band(pixmap, BAND_ROWS, |_, target| {
+        let first = target.rows.start as usize;
+        for (r, pixels) in target.data.chunks_exact_mut(4 * width).enumerate() {
+            let row = first + r;
+            let covered = &coverage[row * width..(row + 1) * width];
+            let Some(lo) = covered.iter().position(|&c| c != 0) else {
+                continue;
+            };
+            let hi = covered.iter().rposition(|&c| c != 0).map_or(lo, |k| k + 1);
+            arch.dispatch(SphereRow {
+                camera,
+                shader,
+                row: row as u32,
+                columns: lo..hi,
+                covered,
+                pixels,
+            });
+        }
+    });
+}
+
+/// One row of [`draw_sphere_rows`] on one instruction set.
+struct SphereRow<'a> {
+    camera: Camera,
+    shader: &'a Shader,
+    row: u32,
+    columns: std::ops::Range<usize>,
+    covered: &'a [u8],
+    pixels: &'a mut [u8],
+}
+
+impl pulp::WithSimd for SphereRow<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, simd: S) {
+        let lanes = S::F32_LANES;
+        let (shader, width) = (self.shader, self.covered.len());
+        let half = 0.5 * self.camera.size as f32;
+        let scale = Wide::splat_in(simd, self.camera.scale());
+        // Camera::pixel_centre's y, the same for the whole row.
+        let y = Wide::splat_in(simd, self.camera.pixel_centre(0, self.row).y);
+        let mut bytes = [0u8; 4 * MAX_LANES];
+        let mut start = self.columns.start;
+        while start < self.columns.end {
+            let end = (start + lanes).min(width);
+            let covered = &self.covered[start..end];
+            if covered.iter().any(|&c| c != 0) {
+                let x = (lanes::centres(simd, start as u32) - Wide::splat_in(simd, half)) / scale;
+                let normal: V3<Wide<S>> = sphere_normal_at(x, y);
+                let colour = shader.lit_by_one_light(normal, normal.splat(shader.view_dir));
+                let levels = shader.levels(colour);
+                levels.x.rgba(levels.y, levels.z, &mut bytes);
+                for (k, &c) in covered.iter().enumerate() {
+                    if c != 0 {
+                        let o = 4 * (start + k);
+                        self.pixels[o..o + 4].copy_from_slice(&bytes[4 * k..4 * k + 4]);
+                    }
+                }
+            }
+            start += lanes;
+        }
+    }
 }
 
 /// The analytic mode: at every pixel the mask touches, `surface(x, y)` gives the exact surface

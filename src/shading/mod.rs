@@ -251,12 +251,29 @@ pub fn linear_to_srgb(c: f32) -> f32 {
 /// The exact sphere normal seen at world (x, y), for the analytic reference. Points beyond the
 /// silhouette (only ever anti-aliasing coverage there) take the normal of the nearest rim point.
 pub fn analytic_sphere_normal(xy: Vec2) -> Vec3 {
-    let r2 = xy.length_squared();
-    if r2 < 1.0 {
-        xy.extend((1.0 - r2).sqrt())
-    } else {
-        xy.normalize_or(Vec2::X).extend(0.0)
-    }
+    sphere_normal_at(xy.x, xy.y)
+}
+
+/// [`analytic_sphere_normal`] at world (x, y), for one point (`Vec3`) or several at once
+/// ([`lanes`]): inside the unit disc (x, y, √(1 − x² − y²)), beyond it (x, y)/|(x, y)| (glam's
+/// `normalize_or(Vec2::X)`: 1/|(x, y)|, where finite and positive) with z = 0.
+#[inline(always)]
+pub fn sphere_normal_at<V: Vector>(x: V::Lane, y: V::Lane) -> V {
+    let r2 = x * x + y * y;
+    let (zero, one) = (x.splat(0.0), x.splat(1.0));
+    let rcp = one / r2.sqrt();
+    let finite = x.and(
+        rcp.greater_than(zero),
+        rcp.less_than(x.splat(f32::INFINITY)),
+    );
+    let rim = V::from_lanes(
+        x.select(finite, x * rcp, one),
+        x.select(finite, y * rcp, zero),
+        zero,
+    );
+    let inside = r2.less_than(one);
+    let any = rim; // any vector of the lane type, to select with
+    any.select(inside, V::from_lanes(x, y, (one - r2).sqrt()), rim)
 }
 
 #[cfg(test)]
@@ -325,6 +342,33 @@ mod tests {
             255.0,
         ] {
             assert_eq!(round_to_level(v), v.round() as u8, "{v}");
+        }
+    }
+
+    #[test]
+    fn the_sphere_normal_is_glams_formula_bit_for_bit() {
+        // sphere_normal_at (written for lanes) against the formula it replaced, inside the disc,
+        // on and beyond the rim, at the centre and far out.
+        let glam = |xy: Vec2| {
+            let r2 = xy.length_squared();
+            if r2 < 1.0 {
+                xy.extend((1.0 - r2).sqrt())
+            } else {
+                xy.normalize_or(Vec2::X).extend(0.0)
+            }
+        };
+        let mut points = vec![Vec2::ZERO, Vec2::X, Vec2::NEG_Y, Vec2::splat(1e20)];
+        for k in 0..20_000 {
+            let (a, r) = (k as f32 * 0.618_034, 1.2 * (k as f32 / 20_000.0).sqrt());
+            points.push(r * Vec2::new(a.cos(), a.sin()));
+        }
+        for p in points {
+            let (want, got) = (glam(p), analytic_sphere_normal(p));
+            assert_eq!(
+                want.to_array().map(f32::to_bits),
+                got.to_array().map(f32::to_bits),
+                "{p}"
+            );
         }
     }
 
