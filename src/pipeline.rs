@@ -86,23 +86,42 @@ pub(crate) fn render_frame_in(scene: &Scene, view: ViewKind) -> Result<Frame, Er
     let camera = scene.camera();
     let shader = Shader::new(scene);
     let mut times = StageTimes::default();
-    let mut pixmap = raster::new_pixmap(camera)?;
-    let meshed = mesh_stage(scene, &shader, view, &mut times)?;
     let empty = NormalMesh::default();
+    // On a second core: the image is allocated (and its pages touched) while the mesh is
+    // built, and the mesh's outline mask drawn while it is shaded.
+    let (pixmap, staged) = rayon::join(
+        || raster::new_pixmap(camera),
+        || -> Result<_, Error> {
+            let meshed = mesh_stage(scene, &shader, view, &mut times)?;
+            let start = Instant::now();
+            let mesh = meshed.as_ref().map_or(&empty.0, |m| &m.0);
+            let target = Target::new(scene, view, mesh)?;
+            Ok((meshed, target, start.elapsed()))
+        },
+    );
+    let (mut pixmap, (meshed, target, target_time)) = (pixmap?, staged?);
     let (mesh, face_normals, vertex_normals) = meshed.as_ref().unwrap_or(&empty);
 
     let start = Instant::now();
-    let target = Target::new(scene, view, mesh)?;
-    shade(
-        &mut pixmap,
-        scene,
-        &shader,
-        (mesh, face_normals, vertex_normals),
-        &target,
-    )?;
-    let (mask, to_frame) = target.outline(&mut pixmap, camera, mesh)?;
+    let (shaded, early_mask) = rayon::join(
+        || {
+            shade(
+                &mut pixmap,
+                scene,
+                &shader,
+                (mesh, face_normals, vertex_normals),
+                &target,
+            )
+        },
+        || target.mesh_outline(camera, mesh).transpose(),
+    );
+    shaded?;
+    let (mask, to_frame) = match early_mask? {
+        Some(mask) => (mask, None),
+        None => target.outline(&mut pixmap, camera, mesh)?,
+    };
     raster::composite(&mut pixmap, &mask, scene.background);
-    times.shade = start.elapsed();
+    times.shade = target_time + start.elapsed();
     // The analytic mode keeps no mesh (the oblique one drew through a dense depth mesh); a
     // solid's is handed on in view space, where the overlays draw it.
     let mesh = meshed.filter(|_| scene.shading.uses_mesh()).map(|meshed| {
@@ -130,7 +149,7 @@ pub(crate) struct Target {
     /// When set, the colours before rounding, one per pixel (NaN where no triangle covers it),
     /// from the same pixel programs the view's pass runs, instead of drawing: what `tradeoff`
     /// measures.
-    float: Option<std::cell::RefCell<Vec<glam::Vec3>>>,
+    float: Option<std::sync::Mutex<Vec<glam::Vec3>>>,
 }
 
 /// The three rasterisers.
@@ -180,7 +199,7 @@ impl Target {
         let Some(out) = &self.float else {
             return Ok(false);
         };
-        *out.borrow_mut() = match &self.raster {
+        *out.lock().unwrap_or_else(|poisoned| poisoned.into_inner()) = match &self.raster {
             Raster::Map { .. } => {
                 raster::shade_float(camera, &raster::regions(camera, mesh), program)?
             }
@@ -188,6 +207,14 @@ impl Target {
             Raster::Solid(view) => view.depth().shade_float(camera, program),
         };
         Ok(true)
+    }
+
+    /// The outline of the top-down map's mesh, which depends on the mesh alone (so it may be
+    /// drawn while the mesh is shaded); `None` where the outline is another's (the analytic
+    /// mode's exact one, the oblique and solid views').
+    fn mesh_outline(&self, camera: Camera, mesh: &Mesh) -> Option<Result<tiny_skia::Mask, Error>> {
+        matches!(self.raster, Raster::Map { outline: None })
+            .then(|| raster::silhouette_mask(camera, mesh))
     }
 
     /// The outline to composite with (the oblique views also fill their fringe pixels here),
@@ -360,5 +387,6 @@ fn float_pass(
     Ok(target
         .float
         .expect("invariant broken: the target is the float pass")
-        .into_inner())
+        .into_inner()
+        .unwrap_or_else(|poisoned| poisoned.into_inner()))
 }
