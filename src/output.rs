@@ -111,7 +111,11 @@ fn encode_png_in_strips(pixmap: &Pixmap, dpi: f32, level: u32) -> Result<Vec<u8>
     use rayon::prelude::*;
 
     let (width, height) = (pixmap.width() as usize, pixmap.height() as usize);
-    let opaque = pixmap.pixels().iter().all(|p| p.alpha() == 255);
+    // Whether every pixel is opaque, on every core (AND of the alphas, which vectorises).
+    let opaque = pixmap
+        .pixels()
+        .par_chunks(1 << 16)
+        .all(|chunk| chunk.iter().fold(255, |all, p| all & p.alpha()) == 255);
     let channels = if opaque { 3 } else { 4 };
     let row_bytes = channels * width;
     let strips = height.div_ceil(STRIP_ROWS);
