@@ -39,7 +39,7 @@ pub const SKIRT_PIXELS: f32 = 1.5;
 /// Rows per band of the parallel passes. Bands, not threads, divide the work, and every pixel's
 /// colour depends only on its own position and triangle, so the image is the same byte for byte
 /// on any number of threads.
-pub const BAND_ROWS: u32 = 16;
+pub const BAND_ROWS: u32 = 32;
 
 /// A new, fully transparent image of the camera's size.
 pub fn new_pixmap(camera: Camera) -> Result<Pixmap, Error> {
