@@ -179,3 +179,50 @@ impl<A: Attributes> pulp::WithSimd for ShadeBand<'_, '_, A> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use glam::{Vec2, Vec3};
+
+    use super::*;
+    use crate::raster::modes::GouraudProgram;
+    use crate::raster::{draw, new_pixmap};
+    use crate::scene::{Camera, Scene};
+    use crate::shading::Shader;
+
+    #[test]
+    fn buffered_rows_give_the_bytes_of_the_span_by_span_pass() {
+        // Overlapping regions (a later one covers an earlier one, as the passes draw them in
+        // order), slivers, regions partly off the image and across bands, an odd width so rows
+        // end inside a group of lanes.
+        let mut seed = 99u64;
+        let mut next = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 40) as f32 / (1u64 << 24) as f32
+        };
+        let size = 77;
+        let colours: Vec<Vec3> = (0..90)
+            .map(|_| Vec3::new(next(), next(), next()) * 1.2 - 0.1)
+            .collect();
+        let regions: Vec<Region> = (0..30u32)
+            .map(|t| Region {
+                corners: [0; 3].map(|_| Vec2::new(90.0 * next() - 6.0, 90.0 * next() - 6.0)),
+                triangle: t as usize,
+                carriers: [3 * t, 3 * t + 1, 3 * t + 2],
+            })
+            .collect();
+        let shader = Shader::new(&Scene::default());
+        let program = GouraudProgram {
+            vertex_colours: &colours,
+            shader: &shader,
+        };
+        let camera = Camera { size };
+        let (mut rows, mut spans) = (new_pixmap(camera).unwrap(), new_pixmap(camera).unwrap());
+        draw_rows(&mut rows, &regions, &program, pulp::Arch::new());
+        draw(&mut spans, &regions, &program);
+        assert!(spans.data().iter().any(|&b| b != 0));
+        assert_eq!(rows.data(), spans.data());
+    }
+}
