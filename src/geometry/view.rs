@@ -13,7 +13,7 @@ use glam::{DVec3, Vec2, Vec3};
 
 use crate::geometry::terrain::Terrain;
 
-pub use crate::scene::view::{DEFAULT_AZIMUTH_DEG, DEFAULT_ELEVATION_DEG, View};
+pub use crate::scene::view::View;
 
 impl View {
     /// The camera's basis in world space: (right, up, towards the camera), orthonormal. The one
@@ -92,6 +92,16 @@ impl ViewTransform {
         }
     }
 
+    /// The view of an object already framed in world space (the ellipsoid, scaled to fit by
+    /// [`crate::object::fitted_in`]): centred on the origin, one world unit one view unit.
+    pub fn unframed(view: View) -> Self {
+        ViewTransform {
+            basis: view.basis(),
+            centre: [0.0, 0.0],
+            fit: 1.0,
+        }
+    }
+
     /// The view of a terrain: [`ViewTransform::new`] with its height range (a 129 × 129 sample,
     /// widened by 2 % of the range and 1e-3 for what lies between samples).
     pub fn of_terrain(view: View, terrain: &Terrain) -> Self {
@@ -127,11 +137,6 @@ impl ViewTransform {
             n.dot(self.basis[2]),
         )
         .as_vec3()
-    }
-
-    /// How many view units one world unit spans across the image.
-    pub fn fit(&self) -> f32 {
-        self.fit as f32
     }
 }
 

@@ -1,6 +1,6 @@
 //! What a scene draws, as data: the object and its parameters (the ellipsoid's scale and normal
 //! transform, the terrain's preset and seed, the solids' scale) and where its mesh's vertices go.
-//! The meshes, normals and exact surfaces are [`crate::object`]'s.
+//! The meshes, normals and exact surfaces are `crate::object`'s.
 
 use std::fmt;
 use std::str::FromStr;
@@ -23,7 +23,7 @@ pub enum Object {
         normals: NormalTransform,
     },
     /// A heightfield z = h(x, y) over [−1, 1]², seen from straight above or, with
-    /// [`crate::scene::View`], obliquely ([`crate::oblique`]).
+    /// [`crate::scene::View`], obliquely (`crate::oblique`).
     Terrain {
         /// Which formula.
         preset: TerrainPreset,
@@ -31,7 +31,7 @@ pub enum Object {
         seed: u64,
     },
     /// The cube [−1, 1]³ under the model matrix scale(`scale`), seen by the oblique camera
-    /// ([`crate::solid`]).
+    /// (`crate::solid`).
     Cube {
         /// sx, sy, sz: the half-edges.
         scale: Vec3,
@@ -100,7 +100,7 @@ pub enum MeshKind {
     #[cfg_attr(feature = "cli", value(help = "The uniform pattern"))]
     Uniform,
     /// Error-driven insertion where the shading changes fastest
-    /// ([`crate::geometry::adaptive`]), same vertex budget.
+    /// (`crate::geometry::adaptive`), same vertex budget.
     #[cfg_attr(feature = "cli", value(help = "Error-driven refinement"))]
     Adaptive,
 }
@@ -156,12 +156,13 @@ impl Object {
         matches!(self, Object::Cube { .. } | Object::Cylinder { .. })
     }
 
-    /// Whether `p` lies strictly inside the object, where a light would light nothing that is
-    /// seen (the terrain is a surface with no inside: never).
-    pub fn contains(&self, p: Vec3) -> bool {
+    /// Whether `p` lies strictly inside the object seen from `view` (the ellipsoid's fit depends
+    /// on it, [`fitted_in`]), where a light would light nothing that is seen (the terrain is a
+    /// surface with no inside: never).
+    pub fn contains(&self, p: Vec3, view: crate::scene::view::View) -> bool {
         match *self {
             Object::Sphere => p.length_squared() < 1.0,
-            Object::Ellipsoid { scale, .. } => (p / fitted(scale)).length_squared() < 1.0,
+            Object::Ellipsoid { scale, .. } => (p / fitted_in(scale, view)).length_squared() < 1.0,
             Object::Cube { scale } => (p / scale).abs().max_element() < 1.0,
             Object::Cylinder { scale } => {
                 let q = p / scale;
@@ -186,6 +187,23 @@ impl Object {
 /// on-screen semi-axis to the sphere's radius; the lights are given in this fitted space).
 pub fn fitted(scale: Vec3) -> Vec3 {
     scale / scale.x.max(scale.y)
+}
+
+/// The ellipsoid's semi-axes as drawn from `view`: `scale` divided by the largest half-extent its
+/// outline has on screen over a full turn of azimuth at that elevation,
+/// max(m, √(m²·sin²el + c²·cos²el)) with m = max(a, b). So an orbit keeps its size, the outline
+/// fits the frame from every view, and straight down (or whenever c ≤ m) it is [`fitted`].
+pub fn fitted_in(scale: Vec3, view: crate::scene::view::View) -> Vec3 {
+    let m = scale.x.max(scale.y);
+    if scale.z <= m || view.elevation >= 90.0 {
+        return fitted(scale);
+    }
+    let el = (view.elevation as f64).to_radians();
+    let (m, c) = (m as f64, scale.z as f64);
+    let r = (m * m * el.sin().powi(2) + c * c * el.cos().powi(2))
+        .sqrt()
+        .max(m);
+    (scale.as_dvec3() / r).as_vec3()
 }
 
 /// The terrain's default sun, (azimuth, altitude) in degrees: north-west, 45° up, light from the

@@ -62,6 +62,46 @@ fn figure_commands() -> Vec<(&'static str, Vec<&'static str>)> {
                 "200",
             ],
         ),
+        // The ellipsoid from the side (the solids' camera): flat as polygons, and the mesh and
+        // the light arrow drawn over a Phong raster where the view puts them.
+        (
+            "render-ellipsoid-side-flat",
+            vec![
+                "render",
+                "--object",
+                "ellipsoid",
+                "--shading",
+                "flat",
+                "--size",
+                "192",
+                "--vertices",
+                "200",
+                "--elevation",
+                "25",
+                "--azimuth",
+                "150",
+            ],
+        ),
+        (
+            "render-ellipsoid-side-overlays",
+            vec![
+                "render",
+                "--object",
+                "ellipsoid",
+                "--size",
+                "448",
+                "--vertices",
+                "60",
+                "--elevation",
+                "25",
+                "--azimuth",
+                "150",
+                "--wireframe",
+                "--normals",
+                "vertex",
+                "--light-arrow",
+            ],
+        ),
         (
             "compare",
             vec!["compare", "--size", "96", "--vertices", "60"],
@@ -590,7 +630,9 @@ fn a_flat_renders_pdf_has_one_filled_path_per_triangle_and_no_image() {
         background: Background::Transparent,
         ..Scene::default()
     };
-    let triangles = phong_figures::object::shaded_mesh(&scene, true)
+    let triangles = phong_figures::render_frame(&scene)
+        .unwrap()
+        .mesh
         .unwrap()
         .mesh
         .num_triangles();
@@ -637,21 +679,20 @@ fn a_flat_cubes_pdf_has_one_filled_path_per_visible_triangle_and_no_image() {
         size: 128,
         vertices: 200,
         shading: ShadingMode::Flat,
-        object: phong_figures::object::Object::Cube {
+        object: phong_figures::Object::Cube {
             scale: glam::Vec3::ONE,
         },
         background: Background::Transparent,
         ..Scene::default()
     };
-    let whole = phong_figures::geometry::solid::Solid::Cube
-        .mesh(200)
-        .unwrap();
-    let visible = phong_figures::object::shaded_mesh(&scene, true)
+    // The triangles the frame was drawn from (the visible half of the closed mesh,
+    // `tests::solids::the_default_view_sees_half_the_closed_cube` in the crate).
+    let visible = phong_figures::render_frame(&scene)
+        .unwrap()
+        .mesh
         .unwrap()
         .mesh
         .num_triangles();
-    // Three faces of six in the default view: half the closed mesh, the back faces culled.
-    assert_eq!(2 * visible, whole.num_triangles());
     let ops: Vec<String> = content_streams(&pdf)
         .iter()
         .flat_map(|s| s.split_whitespace().map(String::from).collect::<Vec<_>>())
@@ -826,19 +867,6 @@ fn a_sphere_seen_from_the_other_side_is_lit_from_the_other_side() {
             "azimuth {azimuth}: {worst} levels from --light-dir {light}"
         );
     }
-    // An ellipsoid is not symmetric: turning its lights would not be turning the camera.
-    phong_figures()
-        .args([
-            "sweep",
-            "--object",
-            "ellipsoid",
-            "--sweep",
-            "azimuth=0,90",
-            "-o",
-        ])
-        .arg(dir.path().join("e.png"))
-        .assert()
-        .code(2);
 }
 
 #[test]
