@@ -16,6 +16,7 @@ pub mod depth;
 mod flat;
 pub mod modes;
 pub(crate) mod per_pixel;
+mod rows;
 pub mod surface;
 
 use glam::{Vec2, Vec3};
@@ -38,7 +39,7 @@ pub const SKIRT_PIXELS: f32 = 1.5;
 /// Rows per band of the parallel passes. Bands, not threads, divide the work, and every pixel's
 /// colour depends only on its own position and triangle, so the image is the same byte for byte
 /// on any number of threads.
-pub const BAND_ROWS: u32 = 16;
+pub const BAND_ROWS: u32 = 32;
 
 /// A new, fully transparent image of the camera's size.
 pub fn new_pixmap(camera: Camera) -> Result<Pixmap, Error> {
@@ -260,7 +261,11 @@ pub fn draw_gouraud(
         vertex_colours,
         shader,
     };
-    draw(pixmap, &regions(camera, mesh), &program);
+    let regions = regions(camera, mesh);
+    match crate::shading::lanes::arch() {
+        Some(arch) => rows::draw_rows(pixmap, &regions, &program, arch),
+        None => draw(pixmap, &regions, &program),
+    }
 }
 
 /// Phong shading: the averaged vertex normals (and the depth) interpolated across each triangle,
@@ -278,7 +283,13 @@ pub fn draw_phong(
         vertex_normals,
         shader,
     };
-    draw(pixmap, &regions(camera, mesh), &program);
+    let regions = regions(camera, mesh);
+    match crate::shading::lanes::arch() {
+        Some(arch) if shader.one_light_from_afar() => {
+            rows::draw_rows(pixmap, &regions, &modes::PhongFromAfar(&program), arch)
+        }
+        _ => draw(pixmap, &regions, &program),
+    }
 }
 
 /// Anti-aliased coverage of the mesh's outline, the polygon of its silhouette edges.
