@@ -261,11 +261,11 @@ pub fn draw_gouraud(
         vertex_colours,
         shader,
     };
-    let regions = regions(camera, mesh);
-    match crate::shading::lanes::arch() {
-        Some(arch) => rows::draw_rows(pixmap, &regions, &program, arch),
-        None => draw(pixmap, &regions, &program),
-    }
+    // Span by span (each span in lanes inside `fill_span`): the buffered rows pass takes fewer
+    // instructions for Gouraud too, but measured slower in time (1024 px, 6,400 vertices, one
+    // thread, quiet machine: 12.7–13.0 ms against 11.6), its attribute buffer costing more in
+    // memory traffic than the lerp it saves; Phong's longer per-pixel program gains from it.
+    draw(pixmap, &regions(camera, mesh), &program);
 }
 
 /// Phong shading: the averaged vertex normals (and the depth) interpolated across each triangle,
