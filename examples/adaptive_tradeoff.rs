@@ -14,6 +14,7 @@
 use std::time::{Duration, Instant};
 
 use phong_figures::TerrainPreset;
+use phong_figures::measure::log_log_slope;
 use phong_figures::measure::{error_stats, in_interior};
 use phong_figures::output::PngCompression;
 use phong_figures::sun::sun_directional;
@@ -32,28 +33,11 @@ fn main() -> Result<(), phong_figures::Error> {
         let repeats = args.next().map_or(5, |a| a.parse().expect("REPEATS"));
         return ladder(max, repeats);
     }
-    let objects = [
-        ("sphere", Object::Sphere),
-        (
-            "terrain hills",
-            Object::Terrain {
-                preset: TerrainPreset::Hills,
-                seed: 1,
-            },
-        ),
-        (
-            "terrain crater",
-            Object::Terrain {
-                preset: TerrainPreset::Crater,
-                seed: 1,
-            },
-        ),
-    ];
     println!(
         "| object | mode | vertices | uniform RMSE | adaptive RMSE | uniform ms | adaptive ms |"
     );
     println!("|---|---|---|---|---|---|---|");
-    for (name, object) in objects {
+    for (name, object) in objects() {
         for shading in [ShadingMode::Gouraud, ShadingMode::Phong] {
             for vertices in [400, 1600] {
                 let mut scene = Scene {
@@ -131,18 +115,6 @@ fn objects() -> [(&'static str, Object); 3] {
     ]
 }
 
-/// Least-squares slope of ln y against ln x.
-fn slope(points: &[(f64, f64)]) -> f64 {
-    let logs: Vec<(f64, f64)> = points.iter().map(|(x, y)| (x.ln(), y.ln())).collect();
-    let n = logs.len() as f64;
-    let (mx, my) = logs
-        .iter()
-        .fold((0.0, 0.0), |(a, b), (x, y)| (a + x / n, b + y / n));
-    let sxy: f64 = logs.iter().map(|(x, y)| (x - mx) * (y - my)).sum();
-    let sxx: f64 = logs.iter().map(|(x, _)| (x - mx).powi(2)).sum();
-    sxy / sxx
-}
-
 fn ladder(max: u32, repeats: usize) -> Result<(), phong_figures::Error> {
     let rungs: Vec<u32> = [25, 100, 400, 1600, 6400, 25_600, 102_400, 409_600]
         .into_iter()
@@ -194,7 +166,7 @@ fn ladder(max: u32, repeats: usize) -> Result<(), phong_figures::Error> {
                     .filter(|(u, _)| u.requested >= 400)
                     .map(|r| (r.0.requested as f64, pick(r)))
                     .collect();
-                slope(&points)
+                log_log_slope(points).unwrap_or(f64::NAN)
             };
             exponents.push((
                 name,

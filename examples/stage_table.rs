@@ -7,6 +7,7 @@
 
 use std::time::{Duration, Instant};
 
+use phong_figures::measure::log_log_slope;
 use phong_figures::output::{PngCompression, encode_png, encode_png_with};
 use phong_figures::tradeoff::timed_frame;
 use phong_figures::{Scene, ShadingMode, render_frame};
@@ -34,19 +35,6 @@ fn median_of(repeats: usize, mut f: impl FnMut() -> Vec<Duration>) -> Vec<f64> {
     (0..runs[0].len())
         .map(|k| median(runs.iter().map(|r| r[k]).collect()))
         .collect()
-}
-
-/// The least-squares slope of ln(ms) against ln(x): the exponent of ms ∝ xᵖ.
-fn exponent(points: &[(f64, f64)]) -> f64 {
-    let logs: Vec<(f64, f64)> = points.iter().map(|&(x, y)| (x.ln(), y.ln())).collect();
-    let n = logs.len() as f64;
-    let (mx, my) = (
-        logs.iter().map(|p| p.0).sum::<f64>() / n,
-        logs.iter().map(|p| p.1).sum::<f64>() / n,
-    );
-    let sxy: f64 = logs.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
-    let sxx: f64 = logs.iter().map(|p| (p.0 - mx) * (p.0 - mx)).sum();
-    sxy / sxx
 }
 
 /// How each stage grows: the shading pass and the encode against image size (6,400 vertices),
@@ -90,7 +78,7 @@ fn scaling() {
                 .zip(&rows)
                 .map(|(&s, r)| (s as f64, r[k]))
                 .collect();
-            exponent(&points)
+            log_log_slope(points).unwrap_or(f64::NAN)
         };
         println!(
             "  {:.2} / {:.2} (in the side; 2 = per pixel)",
@@ -128,7 +116,7 @@ fn scaling() {
             .filter(|(n, _)| **n >= 400)
             .map(|(&n, r)| (n as f64, r[k]))
             .collect();
-        exponent(&points)
+        log_log_slope(points).unwrap_or(f64::NAN)
     };
     println!(
         "exponent (400 vertices and up): mesh {:.2}, normals {:.2}",

@@ -64,9 +64,47 @@ pub fn in_interior(camera: Camera, i: u32, j: u32) -> bool {
     camera.pixel_centre(i, j).length() <= INTERIOR_RADIUS
 }
 
+/// The least-squares slope of ln y against ln x: p in y ∝ xᵖ (a convergence order, a cost's
+/// growth with the image size or the vertex count). Points with x or y not positive and finite
+/// are skipped; `None` with fewer than two distinct x.
+pub fn log_log_slope(points: impl IntoIterator<Item = (f64, f64)>) -> Option<f64> {
+    let usable = |v: f64| v > 0.0 && v.is_finite();
+    let logs: Vec<(f64, f64)> = points
+        .into_iter()
+        .filter(|&(x, y)| usable(x) && usable(y))
+        .map(|(x, y)| (x.ln(), y.ln()))
+        .collect();
+    if logs.len() < 2 {
+        return None;
+    }
+    let n = logs.len() as f64;
+    let (mx, my) = logs
+        .iter()
+        .fold((0.0, 0.0), |(a, b), (x, y)| (a + x / n, b + y / n));
+    let sxy: f64 = logs.iter().map(|(x, y)| (x - mx) * (y - my)).sum();
+    let sxx: f64 = logs.iter().map(|(x, _)| (x - mx).powi(2)).sum();
+    (sxx > 0.0).then(|| sxy / sxx)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_log_log_slope_is_the_exponent_and_skips_what_has_no_logarithm() {
+        let square = (1..=6).map(|k| (k as f64, 3.0 * (k as f64).powi(2)));
+        assert!((log_log_slope(square).unwrap() - 2.0).abs() < 1e-12);
+        let with_gaps = [
+            (1.0, 1.0),
+            (2.0, 0.0),
+            (4.0, f64::NAN),
+            (4.0, 0.25),
+            (-1.0, 5.0),
+        ];
+        assert!((log_log_slope(with_gaps).unwrap() + 1.0).abs() < 1e-12);
+        assert_eq!(log_log_slope([(2.0, 3.0)]), None);
+        assert_eq!(log_log_slope([(2.0, 3.0), (2.0, 5.0)]), None);
+    }
 
     #[test]
     fn identical_images_have_no_error_and_a_shift_is_measured() {

@@ -306,21 +306,7 @@ pub fn measure(
 /// ln(h) over a mode's rows, with `error` picking the error measure. `None` with fewer than two
 /// usable points.
 pub fn convergence_order(rows: &[Measurement], error: impl Fn(&Measurement) -> f64) -> Option<f64> {
-    let points: Vec<(f64, f64)> = rows
-        .iter()
-        .filter(|r| error(r) > 0.0 && error(r).is_finite())
-        .map(|r| ((r.edge_length as f64).ln(), error(r).ln()))
-        .collect();
-    if points.len() < 2 {
-        return None;
-    }
-    let n = points.len() as f64;
-    let (mx, my) = points
-        .iter()
-        .fold((0.0, 0.0), |(a, b), (x, y)| (a + x / n, b + y / n));
-    let sxy: f64 = points.iter().map(|(x, y)| (x - mx) * (y - my)).sum();
-    let sxx: f64 = points.iter().map(|(x, _)| (x - mx).powi(2)).sum();
-    (sxx > 0.0).then(|| sxy / sxx)
+    measure::log_log_slope(rows.iter().map(|r| (r.edge_length as f64, error(r))))
 }
 
 /// The CSV columns, in order, as `--help` documents them.
