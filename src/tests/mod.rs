@@ -16,3 +16,13 @@ mod objects;
 mod oblique;
 mod properties;
 mod solids;
+
+/// The RGBA bytes of `scene`'s render on a pool of `threads` threads: for the checks that the
+/// output does not depend on the thread count.
+fn render_on_threads(scene: &crate::Scene, threads: usize) -> Vec<u8> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+        .install(|| crate::render(scene).unwrap().data().to_vec())
+}

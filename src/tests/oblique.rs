@@ -304,14 +304,11 @@ fn oblique_output_is_the_same_on_any_number_of_threads() {
     };
     for shading in ShadingMode::ALL {
         let scene = terrain_scene(TerrainPreset::Hills, view, shading);
-        let run = |threads| {
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap()
-                .install(|| render(&scene).unwrap().data().to_vec())
-        };
-        assert_eq!(run(1), run(3), "{shading:?}");
+        assert_eq!(
+            super::render_on_threads(&scene, 1),
+            super::render_on_threads(&scene, 3),
+            "{shading:?}"
+        );
     }
 }
 

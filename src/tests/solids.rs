@@ -435,14 +435,11 @@ fn solids_render_the_same_bytes_on_any_number_of_threads() {
     for object in [CUBE, CYLINDER] {
         for shading in ShadingMode::ALL {
             let s = scene(object, shading, Some(30.0), crate::scene::view::SOLID_VIEW);
-            let run = |threads| {
-                rayon::ThreadPoolBuilder::new()
-                    .num_threads(threads)
-                    .build()
-                    .unwrap()
-                    .install(|| render(&s).unwrap().data().to_vec())
-            };
-            assert_eq!(run(1), run(3), "{object:?} {shading:?}");
+            assert_eq!(
+                super::render_on_threads(&s, 1),
+                super::render_on_threads(&s, 3),
+                "{object:?} {shading:?}"
+            );
         }
     }
 }
