@@ -148,11 +148,23 @@ impl PixelProgram for SeenPoint<'_> {
     }
 }
 
-/// The analytic mode: the exact height and normal at the (x, y) the dense mesh's depth test found.
-struct ExactTerrain<'a> {
+/// The analytic mode: the exact height and normal at the (x, y) the dense mesh's depth test
+/// found, drawn through the depth buffer ([`ObliqueRaster::draw_depth`], or its float pass).
+pub(crate) struct ExactTerrain<'a> {
     seen: SeenPoint<'a>,
-    terrain: &'a Terrain,
+    terrain: Terrain,
     shader: &'a Shader,
+}
+
+impl<'a> ExactTerrain<'a> {
+    /// The analytic program of the scene's terrain on `mesh`, its dense depth mesh.
+    pub(crate) fn new(scene: &Scene, mesh: &'a Mesh, shader: &'a Shader) -> Result<Self, Error> {
+        Ok(ExactTerrain {
+            seen: SeenPoint { mesh },
+            terrain: terrain_of(scene)?,
+            shader,
+        })
+    }
 }
 
 impl PixelProgram for ExactTerrain<'_> {
@@ -252,24 +264,6 @@ impl ObliqueRaster {
         program: &P,
     ) -> Vec<Vec3> {
         depth::shade_float_depth(camera, &self.regions, &self.depths, program)
-    }
-
-    /// Analytic: the exact height and normal where the dense mesh's depth test looks.
-    pub(crate) fn draw_analytic(
-        &self,
-        pixmap: &mut tiny_skia::Pixmap,
-        scene: &Scene,
-        mesh: &Mesh,
-        shader: &Shader,
-    ) -> Result<(), Error> {
-        let terrain = terrain_of(scene)?;
-        let program = ExactTerrain {
-            seen: SeenPoint { mesh },
-            terrain: &terrain,
-            shader,
-        };
-        depth::draw_depth(pixmap, &self.regions, &self.depths, &program);
-        Ok(())
     }
 
     /// The union of the projected triangles, after giving its fringe pixels a drawn neighbour's

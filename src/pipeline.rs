@@ -210,6 +210,23 @@ impl Target {
         Ok(true)
     }
 
+    /// Runs the analytic mode's per-pixel program (`surface` at each pixel centre `mask` touches,
+    /// lit by `shader`) as the float pass if this target is one: then true.
+    fn run_float_seen(
+        &self,
+        camera: Camera,
+        mask: &tiny_skia::Mask,
+        shader: &Shader,
+        surface: impl Fn(glam::Vec2) -> Option<(glam::Vec3, glam::Vec3)> + Sync,
+    ) -> Result<bool, Error> {
+        let Some(out) = &self.float else {
+            return Ok(false);
+        };
+        *out.lock().unwrap_or_else(|poisoned| poisoned.into_inner()) =
+            raster::surface::shade_float_seen(camera, mask, shader, surface)?;
+        Ok(true)
+    }
+
     /// The outline of the top-down map's mesh, which depends on the mesh alone (so it may be
     /// drawn while the mesh is shaded); `None` where the outline is another's (the analytic
     /// mode's exact one, the oblique and solid views').
@@ -304,23 +321,32 @@ pub(crate) fn shade(
                 }
             }
         },
-        ShadingMode::Analytic if target.float.is_some() => {
-            return Err(Error::invalid(
-                "shading",
-                "analytic",
-                "the float pass is for the mesh modes; the analytic reference is exact",
-            ));
-        }
+        // The exact surface at each pixel: found by the view (the map's exact_surface at the
+        // pixel centre, the oblique terrain through its dense depth mesh, a solid's ray), lit by
+        // the shader; the float pass runs the same per-pixel program.
         ShadingMode::Analytic => match &target.raster {
             Raster::Map { outline } => {
                 let mask = match outline {
                     Some(mask) => mask,
                     None => &raster::surface::outline_mask(camera, &scene.object)?,
                 };
-                raster::surface::draw_analytic(pixmap, camera, mask, shader, &scene.object);
+                let surface = raster::surface::map_surface(&scene.object);
+                if !target.run_float_seen(camera, mask, shader, surface)? {
+                    raster::surface::draw_analytic(pixmap, camera, mask, shader, &scene.object);
+                }
             }
-            Raster::Oblique(view) => view.draw_analytic(pixmap, scene, mesh, shader)?,
-            Raster::Solid(view) => view.draw_analytic(pixmap, scene, shader),
+            Raster::Oblique(view) => {
+                let program = oblique::ExactTerrain::new(scene, mesh, shader)?;
+                if !target.run_float(camera, mesh, &program)? {
+                    view.draw_depth(pixmap, &program);
+                }
+            }
+            Raster::Solid(view) => {
+                let (mask, surface) = view.exact(scene);
+                if !target.run_float_seen(camera, mask, shader, &surface)? {
+                    raster::surface::draw_seen(pixmap, camera, mask, shader, surface);
+                }
+            }
         },
     }
     Ok(())

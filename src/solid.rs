@@ -228,12 +228,15 @@ impl SolidRaster {
         self.depth.draw_flat_in(pixmap, &order, colours, shader);
     }
 
-    /// Analytic: each pixel's ray against the exact solid.
-    pub(crate) fn draw_analytic(
+    /// Analytic: the exact outline, and the exact surface point and world normal each pixel
+    /// centre's ray meets (`None` where it misses), for [`surface::draw_seen`] and its float
+    /// pass.
+    pub(crate) fn exact(
         &self,
-        pixmap: &mut tiny_skia::Pixmap,
         scene: &Scene,
-        shader: &Shader,
+    ) -> (
+        &tiny_skia::Mask,
+        impl Fn(Vec2) -> Option<(Vec3, Vec3)> + Sync + '_,
     ) {
         let mask = self
             .exact_outline
@@ -241,9 +244,7 @@ impl SolidRaster {
             .expect("invariant broken: the analytic mode's raster has its outline");
         let d = scene.view().to_camera();
         let (shape, transform) = (self.shape, &self.transform);
-        surface::draw_seen(pixmap, scene.camera(), mask, shader, |xy| {
-            shape.hit(transform, d, xy)
-        });
+        (mask, move |xy| shape.hit(transform, d, xy))
     }
 
     /// The outline (after giving its fringe pixels a drawn neighbour's colour) and the view

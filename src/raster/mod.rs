@@ -198,11 +198,7 @@ pub fn shade_float<P: PixelProgram>(
     program: &P,
 ) -> Result<Vec<Vec3>, Error> {
     let size = camera.size;
-    let pixels = size as usize * size as usize;
-    let mut out = Vec::new();
-    out.try_reserve_exact(pixels)
-        .map_err(|_| Error::out_of_memory("measurement", size, size))?;
-    out.resize(pixels, Vec3::NAN);
+    let mut out = float_image(camera)?;
     for region in regions {
         if let Some(setup) = program.setup(region) {
             covered_pixels(region.corners, size, 0..size, |i, j| {
@@ -210,6 +206,19 @@ pub fn shade_float<P: PixelProgram>(
             });
         }
     }
+    Ok(out)
+}
+
+/// A float image of the camera's size, every pixel NaN (not drawn), reserved fallibly: a buffer
+/// that cannot be allocated is [`Error::OutOfMemory`] (a "measurement image", 12 bytes per
+/// pixel).
+fn float_image(camera: Camera) -> Result<Vec<Vec3>, Error> {
+    let size = camera.size;
+    let pixels = size as usize * size as usize;
+    let mut out = Vec::new();
+    out.try_reserve_exact(pixels)
+        .map_err(|_| Error::out_of_memory("measurement", size, size))?;
+    out.resize(pixels, Vec3::NAN);
     Ok(out)
 }
 

@@ -2,6 +2,7 @@
 //! surface point and normal at each pixel the mask touches.
 
 use glam::{Vec2, Vec3};
+use rayon::prelude::*;
 use tiny_skia::{Mask, PathBuilder, Rect};
 
 use super::{BAND_ROWS, disc_mask, for_each_band, mask_of};
@@ -43,8 +44,8 @@ pub fn outline_mask(camera: Camera, object: &Object) -> Result<Mask, Error> {
     mask_of(camera, builder)
 }
 
-/// The analytic reference for `object`: its exact surface
-/// ([`exact_surface`](crate::object::exact_surface)) at every pixel `mask` touches.
+/// The analytic reference for `object`: its exact surface ([`map_surface`]) at every pixel
+/// `mask` touches.
 pub fn draw_analytic(
     pixmap: &mut tiny_skia::Pixmap,
     camera: Camera,
@@ -57,16 +58,22 @@ pub fn draw_analytic(
     {
         return draw_sphere_rows(pixmap, camera, mask, shader, arch);
     }
+    draw_seen(pixmap, camera, mask, shader, map_surface(object));
+}
+
+/// The analytic mode's surface of an object seen from straight above: the exact surface point
+/// and unit normal ([`exact_surface`](crate::object::exact_surface)) at a pixel centre's world
+/// (x, y), for [`draw_seen`] and [`shade_float_seen`].
+pub fn map_surface(object: &Object) -> impl Fn(Vec2) -> Option<(Vec3, Vec3)> + Sync + '_ {
     let terrain = crate::object::terrain_of(object);
-    let surface = |xy| crate::object::exact_surface(object, terrain.as_ref(), xy);
-    draw_exact(pixmap, camera, mask, shader, surface);
+    move |xy| Some(crate::object::exact_surface(object, terrain.as_ref(), xy))
 }
 
 /// The sphere's analytic pass under the lecture's one light seen from afar, shaded along each
 /// row as many pixels at a time as the instruction set has lanes: the pixel centres' world
 /// (x, y) as [`Camera::pixel_centre`] computes them, the exact normal
 /// ([`sphere_normal_at`]), lit and encoded, written where the mask covers the pixel. The same
-/// bytes as the pixel-by-pixel pass ([`draw_exact`]).
+/// bytes as the pixel-by-pixel pass ([`draw_seen`] of [`map_surface`]).
 fn draw_sphere_rows(
     pixmap: &mut tiny_skia::Pixmap,
     camera: Camera,
@@ -141,20 +148,9 @@ impl pulp::WithSimd for SphereRow<'_> {
 }
 
 /// The analytic mode: at every pixel the mask touches, `surface(x, y)` gives the exact surface
-/// point and unit normal at the pixel centre's world (x, y), lit by the shader.
-pub fn draw_exact(
-    pixmap: &mut tiny_skia::Pixmap,
-    camera: Camera,
-    mask: &Mask,
-    shader: &Shader,
-    surface: impl Fn(Vec2) -> (Vec3, Vec3) + Sync,
-) {
-    draw_seen(pixmap, camera, mask, shader, |xy| Some(surface(xy)));
-}
-
-/// [`draw_exact`] for a surface that a pixel centre may miss (`None`: the pixel is left
-/// transparent, for [`super::depth::fill_fringe`]); the pixel centre is given in the camera's
-/// framing units (view space for an oblique camera).
+/// point and unit normal the pixel centre sees ([`seen_colour`]), lit and encoded; a pixel whose
+/// centre misses the surface (`None`) is left transparent, for [`super::depth::fill_fringe`].
+/// The pixel centre is given in the camera's framing units (view space for an oblique camera).
 pub fn draw_seen(
     pixmap: &mut tiny_skia::Pixmap,
     camera: Camera,
@@ -173,13 +169,55 @@ pub fn draw_seen(
             }
             let index = first + index;
             let (i, j) = ((index % width) as u32, (index / width) as u32);
-            let Some((position, normal)) = surface(camera.pixel_centre(i, j)) else {
+            let Some(colour) = seen_colour(camera, shader, &surface, i, j) else {
                 continue;
             };
-            let [r, g, b] = shader.encode(shader.shade(position, normal));
+            let [r, g, b] = shader.encode(colour);
             pixel.copy_from_slice(&[r, g, b, 255]);
         }
     });
+}
+
+/// [`draw_seen`]'s colours before rounding (unclamped), one per pixel, row-major: the analytic
+/// mode's float pass. NaN where the mask does not touch the pixel or its centre misses the
+/// surface, as [`draw_seen`] leaves those pixels undrawn. A buffer that cannot be allocated is
+/// [`Error::OutOfMemory`] (a "measurement image", 12 bytes per pixel).
+pub fn shade_float_seen(
+    camera: Camera,
+    mask: &Mask,
+    shader: &Shader,
+    surface: impl Fn(Vec2) -> Option<(Vec3, Vec3)> + Sync,
+) -> Result<Vec<Vec3>, Error> {
+    let mut out = super::float_image(camera)?;
+    let width = camera.size as usize;
+    out.par_chunks_mut(width)
+        .zip(mask.data().par_chunks(width))
+        .enumerate()
+        .for_each(|(j, (row, coverage))| {
+            for (i, (colour, &c)) in row.iter_mut().zip(coverage).enumerate() {
+                if c != 0
+                    && let Some(seen) = seen_colour(camera, shader, &surface, i as u32, j as u32)
+                {
+                    *colour = seen;
+                }
+            }
+        });
+    Ok(out)
+}
+
+/// The analytic colour of pixel (i, j) before rounding: [`Shader::shade`] at the surface point
+/// and normal `surface` gives for the pixel centre, `None` where the centre misses the surface.
+/// The one per-pixel program of [`draw_seen`] and [`shade_float_seen`].
+#[inline(always)]
+fn seen_colour(
+    camera: Camera,
+    shader: &Shader,
+    surface: &impl Fn(Vec2) -> Option<(Vec3, Vec3)>,
+    i: u32,
+    j: u32,
+) -> Option<Vec3> {
+    let (position, normal) = surface(camera.pixel_centre(i, j))?;
+    Some(shader.shade(position, normal))
 }
 
 /// Anti-aliased coverage of the convex hull of `points` (in pixels): the exact outline of a convex

@@ -191,17 +191,25 @@ impl Shader {
         self.levels(colour).to_array().map(round_to_level)
     }
 
-    /// [`Shader::encode`] before the rounding, 255·c, for one colour (`Vec3`) or several at once
-    /// ([`lanes`]; [`Lane::levels`] rounds them).
+    /// [`Shader::encode`] before the rounding, 255·c (c the [`output_value`](Shader::output_value)),
+    /// for one colour (`Vec3`) or several at once ([`lanes`]; [`Lane::levels`] rounds them).
     #[inline(always)]
     pub fn levels<V: Vector>(&self, colour: V) -> V {
+        self.output_value(colour) * colour.any_lane().splat(255.0)
+    }
+
+    /// A shaded value as it is written, before scaling to levels and rounding: brought into
+    /// [0, 1] by the tone map (by default clamped) and sRGB-encoded in linear mode. What
+    /// [`Shader::levels`] scales and [`Shader::encode`] rounds, and what measurements before
+    /// rounding compare (`tradeoff`'s `rmse_float`).
+    #[inline(always)]
+    pub fn output_value<V: Vector>(&self, colour: V) -> V {
         let c = self.tone.apply(colour, self.white);
-        let c = if self.linear {
+        if self.linear {
             c.map(|channel| channel.map(linear_to_srgb))
         } else {
             c
-        };
-        c * colour.any_lane().splat(255.0)
+        }
     }
 }
 /// The cutoff on x = 1 − V·R beyond which the specular term adds less than

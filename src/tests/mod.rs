@@ -11,6 +11,7 @@ mod reference;
 
 mod diagrams;
 mod edges;
+mod float_pass;
 mod grazing;
 mod objects;
 mod oblique;

@@ -18,9 +18,7 @@ use crate::frame::Frame;
 use crate::measure::{self, error_stats};
 use crate::object;
 use crate::output::{PngCompression, encode_png};
-use crate::shading::lights::sum_terms;
-use crate::shading::scene_lights::effective_lights;
-use crate::shading::{Shader, linear_to_srgb, srgb_to_linear};
+use crate::shading::Shader;
 use crate::{Error, Scene, ShadingMode, render_frame};
 
 /// The modes a trade-off compares (analytic is the reference).
@@ -120,68 +118,30 @@ fn median(mut values: Vec<f64>) -> f64 {
     values[values.len() / 2]
 }
 
-/// The analytic reference in float (clamped, encoded to sRGB in linear mode, not rounded), and
-/// which pixels of the interior lie in its highlight.
+/// The analytic reference: its image, its colours before rounding (as written: tone-mapped,
+/// sRGB-encoded in linear mode; NaN where it draws nothing), and which pixels lie in its
+/// highlight.
 struct Reference {
     image: tiny_skia::Pixmap,
     colours: Vec<Vec3>,
     highlight: Vec<bool>,
 }
 
+/// The analytic render of `scene` (already seen, [`crate::viewpoint::seen`]) and its float pass
+/// ([`crate::frame_float_colours`]: the same per-pixel program, the colours before rounding).
+/// The highlight is where the specular term of every light that shades the scene, in the
+/// scene's specular model, exceeds [`HIGHLIGHT_THRESHOLD`] in its largest channel: the float
+/// pass of [`specular_only`].
 fn reference(scene: &Scene) -> Result<Reference, Error> {
     let scene = Scene {
         shading: ShadingMode::Analytic,
         ..scene.clone()
     };
-    let (camera, shader) = (scene.camera(), Shader::new(&scene));
-    let size = camera.size;
-    let terrain = object::terrain_of(&scene.object);
-    // The highlight is the specular term of every light that shades the scene (its colours
-    // decoded as the shader decodes them), in the scene's specular model.
-    let lights: Vec<_> = effective_lights(&scene)
+    let colours = frame_colours(&scene)?;
+    let highlight = crate::frame_float_colours(&specular_only(&scene))?
         .into_iter()
-        .map(|mut light| {
-            if scene.linear {
-                light.colour = light.colour.map(srgb_to_linear);
-            }
-            light.prepare(scene.area_samples)
-        })
+        .map(|c| c.max_element() > HIGHLIGHT_THRESHOLD)
         .collect();
-    let solid = match crate::solid::draws(&scene) {
-        true => Some(crate::solid::exact_surfaces(&scene)?),
-        false => None,
-    };
-    let term_colours: Vec<_> = lights
-        .iter()
-        .map(|l| l.term_colours(&scene.material))
-        .collect();
-    let (mut colours, mut highlight) = (Vec::new(), Vec::new());
-    for j in 0..size {
-        for i in 0..size {
-            // The analytic render's colour there, before rounding (a solid's misses are outside
-            // the measured interior).
-            let (position, normal) = match &solid {
-                Some(seen) => seen[(j * size + i) as usize].unwrap_or((Vec3::ZERO, Vec3::Z)),
-                None => object::exact_surface(
-                    &scene.object,
-                    terrain.as_ref(),
-                    camera.pixel_centre(i, j),
-                ),
-            };
-            colours.push(output_value(&shader, shader.shade(position, normal)));
-            let to_viewer = shader.to_viewer(position);
-            let terms = sum_terms(
-                &lights,
-                &term_colours,
-                &scene.material,
-                scene.specular_model,
-                position,
-                normal,
-                to_viewer,
-            );
-            highlight.push(terms.specular.max_element() > HIGHLIGHT_THRESHOLD);
-        }
-    }
     Ok(Reference {
         image: crate::render(&scene)?,
         colours,
@@ -189,37 +149,40 @@ fn reference(scene: &Scene) -> Result<Reference, Error> {
     })
 }
 
-/// A colour as it is written, before rounding: tone-mapped (clamped by default) and
-/// sRGB-encoded in linear mode, as [`Shader::encode`] does before it rounds.
-fn output_value(shader: &Shader, colour: Vec3) -> Vec3 {
-    let c = shader.tone.apply(colour, shader.white);
-    if shader.linear {
-        c.map(linear_to_srgb)
-    } else {
-        c
-    }
+/// The scene lit by its specular terms alone: ambient and diffuse strength 0 and a white object
+/// (1 in sRGB is 1 in linear light too), so fragColour = 1 · (0 + 0 + Σ specular) is the sum
+/// of the lights' specular terms, lightColour · specularStrength · factor, as the shader
+/// computes them (the lights' colours decoded in linear mode).
+fn specular_only(scene: &Scene) -> Scene {
+    let mut only = scene.clone();
+    only.material.ambient = 0.0;
+    only.material.diffuse = 0.0;
+    only.material.colour = Vec3::ONE;
+    only
 }
 
-/// The frame's colours before rounding, one per pixel, through the render's own dispatch and
-/// pixel programs ([`crate::float_colours`]), then written as the image is (tone, sRGB).
-fn float_colours(scene: &Scene, frame: &Frame) -> Result<Vec<Vec3>, Error> {
-    let shader = Shader::new(scene);
-    let shaded = frame
-        .mesh
-        .as_ref()
-        .expect("invariant broken: mesh modes keep their mesh");
-    Ok(crate::float_colours(scene, shaded)?
+/// The frame's colours as written, before rounding ([`Shader::output_value`] of
+/// [`crate::frame_float_colours`]), one per pixel, NaN where nothing is drawn.
+fn frame_colours(scene: &Scene) -> Result<Vec<Vec3>, Error> {
+    let shader = Shader::new(&crate::viewpoint::seen(scene));
+    Ok(crate::frame_float_colours(scene)?
         .into_iter()
-        .map(|c| output_value(&shader, c))
+        .map(|c| {
+            if c.is_finite() {
+                shader.output_value(c)
+            } else {
+                c
+            }
+        })
         .collect())
 }
 
-/// RMSE in levels between two float images over the pixels `keep` selects (uncovered pixels,
-/// NaN, are skipped).
+/// RMSE in levels between two float images over the pixels `keep` selects (pixels either image
+/// leaves undrawn, NaN, are skipped).
 fn float_rmse(a: &[Vec3], b: &[Vec3], keep: impl Fn(usize) -> bool) -> f64 {
     let (mut sum, mut count) = (0f64, 0usize);
     for (index, (x, y)) in a.iter().zip(b).enumerate() {
-        if keep(index) && x.is_finite() {
+        if keep(index) && x.is_finite() && y.is_finite() {
             sum += (255.0 * (*x - *y)).length_squared() as f64;
             count += 3;
         }
@@ -266,16 +229,7 @@ pub fn measure(
             let highlight = error_stats(&frame.pixmap, &reference.image, |i, j| {
                 inside(i, j) && reference.highlight[j as usize * size + i as usize]
             });
-            let colours = if solid {
-                let shader = Shader::new(&scene);
-                let float = crate::frame_float_colours(&scene)?;
-                float
-                    .into_iter()
-                    .map(|c| output_value(&shader, c))
-                    .collect()
-            } else {
-                float_colours(&scene, &frame)?
-            };
+            let colours = frame_colours(&scene)?;
             let mesh = &frame
                 .mesh
                 .as_ref()
@@ -399,4 +353,120 @@ pub fn to_csv(rows: &[Measurement]) -> String {
         );
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::DVec3;
+
+    use super::*;
+    use crate::{Light, SpecularModel};
+
+    fn srgb_to_linear(c: f64) -> f64 {
+        if c <= 0.04045 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
+    }
+
+    #[test]
+    fn the_highlight_is_the_specular_sum_of_every_light_in_the_scenes_model() {
+        // Two lights (a directional one from the top left, a coloured point light at the
+        // bottom right), Blinn–Phong, linear light: the highlight mask of the specular-only
+        // float pass against the definition written out in f64 from the lecture's formulas,
+        // Σ lightColour · specularStrength · max(N·H, 0)^shininess · attenuation, with no
+        // highlight where N·L ≤ 0, the light colours decoded from sRGB.
+        let lights: Vec<Light> = vec![
+            Light::directional(Vec3::new(1.0, -1.0, -1.0)),
+            "point:pos=2,-2,3:colour=0.5,0.6,1:atten=1,0.09,0.032"
+                .parse()
+                .unwrap(),
+        ];
+        let scene = Scene {
+            size: 96,
+            lights,
+            specular_model: SpecularModel::Blinn,
+            linear: true,
+            material: crate::Material {
+                shininess: 64.0,
+                ..Default::default()
+            },
+            ..Scene::default()
+        };
+        let got = reference(&crate::viewpoint::seen(&scene))
+            .unwrap()
+            .highlight;
+
+        let n = scene.size as f64;
+        let (specular, shininess) = (scene.material.specular as f64, 64.0);
+        let decoded = |c: [f64; 3]| DVec3::from_array(c.map(srgb_to_linear));
+        let sources = [
+            (
+                None,
+                DVec3::new(-1.0, 1.0, 1.0).normalize(),
+                decoded([1.0; 3]),
+            ),
+            (
+                Some(DVec3::new(2.0, -2.0, 3.0)),
+                DVec3::ZERO,
+                decoded([0.5, 0.6, 1.0]),
+            ),
+        ];
+        let (mut near_threshold, mut upper_left, mut lower_right) = (0, 0, 0);
+        for j in 0..scene.size {
+            for i in 0..scene.size {
+                let s = 0.45 * n;
+                let (x, y) = (
+                    (i as f64 + 0.5 - n / 2.0) / s,
+                    (n / 2.0 - j as f64 - 0.5) / s,
+                );
+                let r2 = x * x + y * y;
+                if r2 >= 1.0 {
+                    continue;
+                }
+                let normal = DVec3::new(x, y, (1.0 - r2).sqrt()); // also the surface point
+                let to_viewer = DVec3::Z;
+                let mut sum = DVec3::ZERO;
+                for (position, direction, colour) in sources {
+                    let (to_light, intensity) = match position {
+                        None => (direction, 1.0),
+                        Some(p) => {
+                            let d = (p - normal).length();
+                            ((p - normal) / d, 1.0 / (1.0 + 0.09 * d + 0.032 * d * d))
+                        }
+                    };
+                    if normal.dot(to_light) <= 0.0 {
+                        continue;
+                    }
+                    let halfway = (to_light + to_viewer).normalize();
+                    let factor = normal.dot(halfway).max(0.0).powf(shininess);
+                    sum += colour * specular * factor * intensity;
+                }
+                let peak = sum.max_element();
+                let k = (j * scene.size + i) as usize;
+                if (peak - HIGHLIGHT_THRESHOLD as f64).abs() < 1e-4 {
+                    near_threshold += 1;
+                    continue;
+                }
+                let want = peak > HIGHLIGHT_THRESHOLD as f64;
+                assert_eq!(got[k], want, "pixel ({i}, {j}): specular peak {peak}");
+                if want && x < 0.0 && y > 0.0 {
+                    upper_left += 1;
+                }
+                if want && x > 0.0 && y < 0.0 {
+                    lower_right += 1;
+                }
+            }
+        }
+        assert!(
+            near_threshold < 5,
+            "{near_threshold} pixels at the threshold"
+        );
+        // Both lights make a highlight.
+        assert!(
+            upper_left > 20 && lower_right > 5,
+            "{upper_left}, {lower_right}"
+        );
+    }
 }
