@@ -79,9 +79,7 @@ extern crate self as phong_figures;
 
 pub use error::Error;
 pub use frame::{Frame, ShadedMesh, StageTimes};
-pub use pipeline::{
-    float_colours, frame_float_colours, render, render_frame, render_oblique_frame,
-};
+pub use pipeline::{frame_float_colours, render, render_frame, render_oblique_frame};
 pub use scene::{
     Attenuation, Background, Camera, DirectionalLight, Light, LightKind, Material, MeshKind,
     NormalTransform, Object, ObjectKind, Scene, ShadingMode, SpecularModel, TerrainPreset, ToneMap,

@@ -1,6 +1,6 @@
 //! The one pipeline of every frame: a scene to pixels, for the top-down map (sphere, ellipsoid,
 //! terrain from straight above), the oblique terrain view, the solids (cube, cylinder) and the
-//! measuring float pass. The facade (`lib.rs`) re-exports [`render`], [`render_frame`] and the
+//! measuring float pass (every mode, the analytic reference included). The facade (`lib.rs`) re-exports [`render`], [`render_frame`] and the
 //! rest.
 
 use std::time::Instant;
@@ -147,9 +147,9 @@ pub(crate) fn render_frame_in(scene: &Scene, view: ViewKind) -> Result<Frame, Er
 /// pass instead of the pixels.
 pub(crate) struct Target {
     raster: Raster,
-    /// When set, the colours before rounding, one per pixel (NaN where no triangle covers it),
-    /// from the same pixel programs the view's pass runs, instead of drawing: what `tradeoff`
-    /// measures.
+    /// When set, the colours before rounding, one per pixel (NaN where nothing is drawn), from
+    /// the same pixel programs the view's pass runs (the analytic mode's included), instead of
+    /// drawing: what `tradeoff` measures.
     float: Option<std::sync::Mutex<Vec<glam::Vec3>>>,
 }
 
@@ -376,23 +376,13 @@ pub fn draw_mesh(
     .expect("invariant broken: the mask has the pixmap's size");
 }
 
-/// The frame's colours before rounding (unclamped, NaN outside the mesh), one per pixel, by the
-/// same dispatch and pixel programs as the top-down map's render: for measuring.
-pub fn float_colours(scene: &Scene, mesh: &ShadedMesh) -> Result<Vec<glam::Vec3>, Error> {
-    let target = Target {
-        raster: Raster::Map { outline: None },
-        float: None,
-    };
-    float_pass(
-        scene,
-        (&mesh.mesh, &mesh.face_normals, &mesh.vertex_normals),
-        target,
-    )
-}
-
-/// The frame's colours before rounding (unclamped, NaN where no triangle covers the pixel
-/// centre), one per pixel, through [`render_frame`]'s own stages (mesh, normals, the view's
-/// rasteriser) with the float pass as target: for measuring any view, the solids' included.
+/// The frame's colours before rounding (unclamped; NaN where nothing is drawn: no triangle
+/// covers the pixel centre, or for the analytic mode the outline does not touch the pixel or
+/// its centre misses the surface), one per pixel, through [`render_frame`]'s own stages (mesh,
+/// normals, the view's rasteriser and its pixel programs, in every shading mode) with the float
+/// pass as target: for measuring any view and mode, the analytic reference included. Rounded by
+/// [`Shader::encode`] they are the render's pixels before the outline is composited (and, in
+/// the oblique and solid views, the undrawn fringe filled).
 pub fn frame_float_colours(scene: &Scene) -> Result<Vec<glam::Vec3>, Error> {
     scene.validate()?;
     let view = ViewKind::of(scene);

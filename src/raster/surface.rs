@@ -148,7 +148,7 @@ impl pulp::WithSimd for SphereRow<'_> {
 }
 
 /// The analytic mode: at every pixel the mask touches, `surface(x, y)` gives the exact surface
-/// point and unit normal the pixel centre sees ([`seen_colour`]), lit and encoded; a pixel whose
+/// point and unit normal the pixel centre sees, lit ([`Shader::shade`]) and encoded; a pixel whose
 /// centre misses the surface (`None`) is left transparent, for [`super::depth::fill_fringe`].
 /// The pixel centre is given in the camera's framing units (view space for an oblique camera).
 pub fn draw_seen(
@@ -169,19 +169,20 @@ pub fn draw_seen(
             }
             let index = first + index;
             let (i, j) = ((index % width) as u32, (index / width) as u32);
-            let Some(colour) = seen_colour(camera, shader, &surface, i, j) else {
+            let Some((position, normal)) = surface(camera.pixel_centre(i, j)) else {
                 continue;
             };
-            let [r, g, b] = shader.encode(colour);
+            let [r, g, b] = shader.encode(shader.shade(position, normal));
             pixel.copy_from_slice(&[r, g, b, 255]);
         }
     });
 }
 
 /// [`draw_seen`]'s colours before rounding (unclamped), one per pixel, row-major: the analytic
-/// mode's float pass. NaN where the mask does not touch the pixel or its centre misses the
-/// surface, as [`draw_seen`] leaves those pixels undrawn. A buffer that cannot be allocated is
-/// [`Error::OutOfMemory`] (a "measurement image", 12 bytes per pixel).
+/// mode's float pass, the same surface point and normal lit by the same [`Shader::shade`]. NaN
+/// where the mask does not touch the pixel or its centre misses the surface, as [`draw_seen`]
+/// leaves those pixels undrawn. A buffer that cannot be allocated is [`Error::OutOfMemory`] (a
+/// "measurement image", 12 bytes per pixel).
 pub fn shade_float_seen(
     camera: Camera,
     mask: &Mask,
@@ -196,28 +197,14 @@ pub fn shade_float_seen(
         .for_each(|(j, (row, coverage))| {
             for (i, (colour, &c)) in row.iter_mut().zip(coverage).enumerate() {
                 if c != 0
-                    && let Some(seen) = seen_colour(camera, shader, &surface, i as u32, j as u32)
+                    && let Some((position, normal)) =
+                        surface(camera.pixel_centre(i as u32, j as u32))
                 {
-                    *colour = seen;
+                    *colour = shader.shade(position, normal);
                 }
             }
         });
     Ok(out)
-}
-
-/// The analytic colour of pixel (i, j) before rounding: [`Shader::shade`] at the surface point
-/// and normal `surface` gives for the pixel centre, `None` where the centre misses the surface.
-/// The one per-pixel program of [`draw_seen`] and [`shade_float_seen`].
-#[inline(always)]
-fn seen_colour(
-    camera: Camera,
-    shader: &Shader,
-    surface: &impl Fn(Vec2) -> Option<(Vec3, Vec3)>,
-    i: u32,
-    j: u32,
-) -> Option<Vec3> {
-    let (position, normal) = surface(camera.pixel_centre(i, j))?;
-    Some(shader.shade(position, normal))
 }
 
 /// Anti-aliased coverage of the convex hull of `points` (in pixels): the exact outline of a convex
