@@ -1,8 +1,9 @@
 //! From shaded meshes to pixels.
 //!
-//! Every mode draws opaque colours into a colour pixmap without anti-aliasing (flat as one
-//! tiny-skia path per triangle, the others by the per-pixel pass of `per_pixel`), so neighbouring
-//! triangles can neither leave a crack nor blend twice along their shared edge. The silhouette is
+//! Every mode draws opaque colours into a colour pixmap without anti-aliasing, by the one
+//! coverage rule of `per_pixel` (flat fills its covered spans with one colour, the others shade
+//! them per pixel), so neighbouring triangles can neither leave a crack nor blend twice along
+//! their shared edge, and every mode colours the same pixels for the same triangle. The silhouette is
 //! anti-aliased once, at the end, by compositing that pixmap over the background through a
 //! coverage mask of the outline ([`silhouette_mask`], [`disc_mask`]), drawn by tiny-skia.
 //!
@@ -13,7 +14,6 @@
 //! from the centre, so they tile the fringe without overlapping each other.
 
 pub mod depth;
-mod flat;
 pub mod modes;
 pub(crate) mod per_pixel;
 mod rows;
@@ -213,9 +213,8 @@ pub fn shade_float<P: PixelProgram>(
     Ok(out)
 }
 
-/// Flat shading: one colour per triangle (unclamped, as [`Shader::shade`] gives it), the
-/// triangles and skirts filled as tiny-skia paths, one fill per colour (a mesh seen from the
-/// front has no overlapping triangles, so the order of fills does not matter).
+/// Flat shading: one colour per triangle (unclamped, as [`Shader::shade`] gives it), encoded
+/// once, the covered spans of the triangles and skirts filled with it.
 pub fn draw_flat(
     pixmap: &mut Pixmap,
     camera: Camera,
@@ -223,29 +222,23 @@ pub fn draw_flat(
     colours: &[Vec3],
     shader: &Shader,
 ) {
-    let program = FlatProgram::new(colours, shader);
-    let colour_of = |region: &Region| program.pixel(&region.triangle, 0, 0);
-    flat::fill_regions(
+    draw(
         pixmap,
         &regions(camera, mesh),
-        colour_of,
-        255,
-        flat::Order::Any,
+        &FlatProgram::new(colours, shader),
     );
 }
 
-/// Flat shading of given regions, each filled as a tiny-skia path in the order given (later
-/// regions cover earlier ones where they overlap, as the oblique view's back-to-front order
-/// needs), with its triangle's colour from `colours`.
+/// Flat shading of given regions, filled in the order given (later regions cover earlier ones
+/// where they overlap, as the oblique view's back-to-front order needs), with its triangle's
+/// colour from `colours`.
 pub fn draw_flat_regions(
     pixmap: &mut Pixmap,
     regions: &[Region],
     colours: &[Vec3],
     shader: &Shader,
 ) {
-    let program = FlatProgram::new(colours, shader);
-    let colour_of = |region: &Region| program.pixel(&region.triangle, 0, 0);
-    flat::fill_regions(pixmap, regions, colour_of, 255, flat::Order::AsGiven);
+    draw(pixmap, regions, &FlatProgram::new(colours, shader));
 }
 
 /// Gouraud shading: colours computed at the vertices (before clamping) and interpolated across
@@ -363,6 +356,44 @@ pub fn composite(pixmap: &mut Pixmap, mask: &Mask, background: Background) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_sphere_mesh_covers_each_pixel_once_across_triangles_skirts_and_bands() {
+        // Every mode (flat included) colours the pixels `covered_pixels` gives each region:
+        // over a whole mesh with its skirts, none twice and no hole well inside the polygon.
+        for (size, vertices) in [(256, 2000), (200, 400), (97, 60), (1024, 6400)] {
+            let camera = crate::scene::Scene {
+                size,
+                ..Default::default()
+            }
+            .camera();
+            let mesh = crate::geometry::sphere_mesh(vertices).unwrap();
+            let mut counts = vec![0u8; (size * size) as usize];
+            for region in regions(camera, &mesh) {
+                per_pixel::covered_pixels(region.corners, size, 0..size, |i, j| {
+                    counts[(j * size + i) as usize] += 1;
+                });
+            }
+            assert!(counts.iter().all(|&c| c <= 1), "{size} px: a pixel twice");
+            // Well inside the polygon of the n silhouette vertices on the unit circle.
+            let n = mesh.silhouette.len() as f32;
+            let inradius = (std::f32::consts::PI / n).cos() - 2.0 / camera.scale();
+            let mut inside = 0;
+            for j in 0..size {
+                for i in 0..size {
+                    if camera.pixel_centre(i, j).length() < inradius {
+                        assert_eq!(
+                            counts[(j * size + i) as usize],
+                            1,
+                            "{size} px: hole at ({i}, {j})"
+                        );
+                        inside += 1;
+                    }
+                }
+            }
+            assert!(inside > size * size / 2, "{size} px: only {inside} inside");
+        }
+    }
 
     #[test]
     fn a_failed_allocation_is_an_error() {

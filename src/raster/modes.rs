@@ -230,6 +230,14 @@ impl PixelProgram for FlatProgram<'_> {
     fn pixel(&self, &triangle: &usize, _: u32, _: u32) -> [u8; 3] {
         self.encoded[triangle]
     }
+    /// One colour for the whole span: its four bytes repeated.
+    #[inline]
+    fn fill_span(&self, &triangle: &usize, _: u32, _: Range<u32>, pixels: &mut [u8]) {
+        let [r, g, b] = self.encoded[triangle];
+        for pixel in pixels.chunks_exact_mut(4) {
+            pixel.copy_from_slice(&[r, g, b, 255]);
+        }
+    }
 }
 
 /// Gouraud shading: the vertices' colours (before clamping) interpolated across each triangle.
