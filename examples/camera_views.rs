@@ -26,7 +26,7 @@ fn main() -> Result<(), phong_figures::Error> {
     std::fs::create_dir_all("output").expect("output/ can be created");
     let cube = Object::Cube { scale: Vec3::ONE };
     // The cube's own default light (the CLI's, when no light is given).
-    let light = phong_figures::default_solid_light();
+    let light = Scene::of(cube).light;
 
     let top = Scene {
         size: 200,

@@ -31,8 +31,7 @@ fn panels(object: Object, vertices: u32, exact: &str) -> Result<Vec<Panel>, phon
         object,
         vertices,
         // The sun the CLI gives the solids.
-        light: phong_figures::default_solid_light(),
-        ..Scene::default()
+        ..Scene::of(object)
     };
     let (per_face, averaged) = vertex_counts(&scene(ShadingMode::Phong, None))?;
     let (_, split) = vertex_counts(&scene(ShadingMode::Phong, Some(30.0)))?;

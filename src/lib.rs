@@ -90,6 +90,6 @@ pub use scene::{
 #[cfg(feature = "bench")]
 pub use shading::Shader;
 pub use shading::sun;
-pub use solid::{default_light as default_solid_light, mesh_report, vertex_counts};
+pub use solid::{mesh_report, vertex_counts};
 pub use tiny_skia;
 pub use triangulate::Mesh;

@@ -34,15 +34,6 @@ use crate::shading::Shader;
 use crate::triangulate::Mesh;
 use crate::{Error, Scene, ShadingMode, StageTimes, object};
 
-/// The solids' default sun, (azimuth, altitude) in degrees ([`crate::scene::SOLID_SUN_DEG`],
-/// [`Object::default_sun`](crate::scene::Object::default_sun); [`Scene::of`] lights a solid so).
-pub const DEFAULT_SUN_DEG: (f32, f32) = crate::scene::SOLID_SUN_DEG;
-
-/// The white directional light from `DEFAULT_SUN_DEG`.
-pub fn default_light() -> crate::DirectionalLight {
-    crate::shading::sun::sun_directional(DEFAULT_SUN_DEG.0, DEFAULT_SUN_DEG.1)
-}
-
 /// The scene with its view filled in ([`Scene::view`]: the given one or the solids' default), so
 /// V is that camera's.
 pub fn seen_scene(scene: &Scene) -> Scene {

@@ -16,9 +16,9 @@ fn scene(object: Object, shading: ShadingMode, crease: Option<f32>, view: View) 
         object,
         view: Some(view),
         crease,
-        light: crate::default_solid_light(),
         background: Background::Colour(Vec3::ZERO),
-        ..Scene::default()
+        // The solids' own sun, as the command line gives them.
+        ..Scene::of(object)
     }
 }
 

@@ -31,9 +31,9 @@ fn a_cube_seen_from_straight_above_shows_its_top_face_only() {
         shading: ShadingMode::Flat,
         object: Object::Cube { scale: Vec3::ONE },
         view: Some(View::default()),
-        light: phong_figures::default_solid_light(),
         background: Background::Transparent,
-        ..Scene::default()
+        // The cube's own sun, as the command line gives it.
+        ..Scene::of(Object::Cube { scale: Vec3::ONE })
     };
     let frame = phong_figures::render_frame(&scene).unwrap();
     // Every drawn triangle is the top face's (its view-space normal towards the camera) ...
