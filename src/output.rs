@@ -60,6 +60,7 @@ const STRIP_ROWS: usize = 64;
 
 /// One row of `pixmap` as a PNG stores it: RGB as is when `opaque` (opaque pixels are
 /// unpremultiplied already: alpha 255 divides by one), else RGBA unpremultiplied.
+#[inline(always)]
 fn unpack_row(pixmap: &Pixmap, y: usize, opaque: bool, out: &mut [u8]) {
     let width = pixmap.width() as usize;
     let source = &pixmap.pixels()[y * width..(y + 1) * width];
@@ -137,12 +138,19 @@ fn encode_png_in_strips(pixmap: &Pixmap, dpi: f32, level: u32) -> Result<Vec<u8>
             if rows.start > 0 {
                 unpack_row(pixmap, rows.start - 1, opaque, &mut previous);
             }
-            for y in rows {
-                unpack_row(pixmap, y, opaque, &mut current);
-                filtered.push(4); // Paeth
-                paeth_filter(&current, &previous, channels, &mut filtered);
-                std::mem::swap(&mut previous, &mut current);
-            }
+            // Compiled for the machine's widest instruction set (pulp's dispatch), where the
+            // unpacking and the filter vectorise; the bytes are the same on any CPU.
+            pulp::Arch::new().dispatch(
+                #[inline(always)]
+                || {
+                    for y in rows {
+                        unpack_row(pixmap, y, opaque, &mut current);
+                        filtered.push(4); // Paeth
+                        paeth_filter(&current, &previous, channels, &mut filtered);
+                        std::mem::swap(&mut previous, &mut current);
+                    }
+                },
+            );
             let adler = adler32(&filtered);
             let last = strip + 1 == strips;
             Ok(Strip {
@@ -181,6 +189,7 @@ fn encode_png_in_strips(pixmap: &Pixmap, dpi: f32, level: u32) -> Result<Vec<u8>
 /// minus whichever of its left (a), upper (b) and upper-left (c) neighbours is nearest to
 /// a + b − c (ties to a, then b). Written over zipped slices without branches, so the compiler
 /// vectorises it.
+#[inline(always)]
 fn paeth_filter(row: &[u8], above: &[u8], channels: usize, out: &mut Vec<u8>) {
     // The first pixel has no left neighbours: a = c = 0, so the predictor is b.
     out.extend(
@@ -212,9 +221,37 @@ fn paeth_filter(row: &[u8], above: &[u8], channels: usize, out: &mut Vec<u8>) {
 
 /// One strip as raw deflate blocks: ended by a sync flush (byte-aligned, not final) or, for the
 /// last strip, the final block.
+///
+/// Each thread keeps its compressor from strip to strip and resets it: a reset stream writes the
+/// same bytes as a new one, without allocating and clearing zlib's window and tables again (a new
+/// compressor per strip was 7 M of the 128 M instructions of a 1024 px encode).
 fn deflate_strip(data: &[u8], level: u32, last: bool) -> Result<Vec<u8>, Error> {
-    use flate2::{Compress, Compression, FlushCompress, Status};
-    let mut compress = Compress::new(Compression::new(level), false);
+    use flate2::{Compress, Compression};
+    thread_local! {
+        static COMPRESSOR: std::cell::RefCell<Option<(u32, Compress)>> = const { std::cell::RefCell::new(None) };
+    }
+    COMPRESSOR.with_borrow_mut(|kept| {
+        let compress = match kept {
+            Some((kept_level, compress)) if *kept_level == level => {
+                compress.reset();
+                compress
+            }
+            _ => {
+                &mut kept
+                    .insert((level, Compress::new(Compression::new(level), false)))
+                    .1
+            }
+        };
+        deflate_with(compress, data, last)
+    })
+}
+
+fn deflate_with(
+    compress: &mut flate2::Compress,
+    data: &[u8],
+    last: bool,
+) -> Result<Vec<u8>, Error> {
+    use flate2::{FlushCompress, Status};
     let flush = if last {
         FlushCompress::Finish
     } else {

@@ -319,43 +319,63 @@ fn mask_of(camera: Camera, builder: PathBuilder) -> Result<Mask, Error> {
 
 /// Puts the opaque shaded colours over the background through the silhouette's coverage, in
 /// place: out = background·(1 − coverage) + colour·coverage (premultiplied for transparency).
+///
+/// Each byte is round((c·m + b·(255 − m)) / 255) with m the coverage, computed exactly without a
+/// division as (t + (t >> 8)) >> 8 for t = c·m + b·(255 − m) + 128 (equal to ⌊(x + 127)/255⌋ for
+/// every x ≤ 255², checked in the tests). The alpha byte is the same mix of 255 over the
+/// background's alpha (255 opaque, 0 transparent): 255, or m. One formula for every pixel, so
+/// fully covered (c stands) and uncovered (b) pixels need no branch and the loop vectorises.
 pub fn composite(pixmap: &mut Pixmap, mask: &Mask, background: Background) {
-    let bg = background.rgb8().unwrap_or_default().map(u32::from);
-    let opaque = background.rgb8().is_some();
+    let [r, g, b] = background.rgb8().unwrap_or_default();
+    let under = [r, g, b, if background.rgb8().is_some() { 255 } else { 0 }].map(u16::from);
     let row_bytes = 4 * pixmap.width() as usize;
     pixmap
         .data_mut()
         .par_chunks_mut(row_bytes)
         .zip(mask.data().par_chunks(row_bytes / 4))
         .for_each(|(row, coverage)| {
-            for (pixel, &m) in row.chunks_exact_mut(4).zip(coverage) {
-                if m == 255 {
-                    pixel[3] = 255; // fully inside: the shaded colour stands
-                    continue;
-                }
-                if m == 0 {
-                    // Fully outside: the background, as the mix below gives it ((255·b + 127)/255 = b).
-                    let alpha = if opaque { 255 } else { 0 };
-                    pixel.copy_from_slice(&[bg[0] as u8, bg[1] as u8, bg[2] as u8, alpha]);
-                    continue;
-                }
-                let m = m as u32;
-                let mix = |c: u8, b: u32| ((c as u32 * m + b * (255 - m) + 127) / 255) as u8;
-                let alpha = if opaque { 255 } else { m as u8 };
-                let out = [
-                    mix(pixel[0], bg[0]),
-                    mix(pixel[1], bg[1]),
-                    mix(pixel[2], bg[2]),
-                    alpha,
-                ];
-                pixel.copy_from_slice(&out);
-            }
+            // Compiled for the machine's widest instruction set (pulp's dispatch), where the
+            // compiler turns the loop into vector instructions.
+            pulp::Arch::new().dispatch(
+                #[inline(always)]
+                || {
+                    for (pixel, &m) in row.chunks_exact_mut(4).zip(coverage) {
+                        let over = [pixel[0], pixel[1], pixel[2], 255];
+                        for k in 0..4 {
+                            pixel[k] = coverage_mix(over[k], under[k], u16::from(m));
+                        }
+                    }
+                },
+            );
         });
+}
+
+/// round((c·m + b·(255 − m)) / 255), exactly, in 16 bits.
+#[inline(always)]
+fn coverage_mix(c: u8, b: u16, m: u16) -> u8 {
+    let t = u16::from(c) * m + b * (255 - m) + 128;
+    ((t + (t >> 8)) >> 8) as u8
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_coverage_mix_is_the_rounded_quotient_for_every_colour_background_and_coverage() {
+        for m in 0..=255u16 {
+            for c in 0..=255u8 {
+                for b in 0..=255u16 {
+                    let x = u32::from(c) * u32::from(m) + u32::from(b) * (255 - u32::from(m));
+                    assert_eq!(
+                        u32::from(coverage_mix(c, b, m)),
+                        (x + 127) / 255,
+                        "{c} {b} {m}"
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn a_sphere_mesh_covers_each_pixel_once_across_triangles_skirts_and_bands() {
