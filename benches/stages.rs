@@ -70,6 +70,26 @@ fn mesh_stages(c: &mut Criterion) {
             b.iter(|| geometry::sphere_mesh(black_box(v)).unwrap())
         });
     }
+    // spade's Delaunay bulk load alone on the same sample points: most of the mesh stage (the
+    // rest is the lift onto the sphere and reading the triangles back), and so its floor.
+    for vertices in [400, 6400, 102_400] {
+        let points: Vec<spade::Point2<f64>> = geometry::sphere::hemisphere_samples(vertices)
+            .iter()
+            .map(|p| spade::Point2::new(p.x, p.y))
+            .collect();
+        group.bench_with_input(
+            BenchmarkId::new("spade-bulk-load-alone", vertices),
+            &points,
+            |b, points| {
+                b.iter(|| {
+                    spade::DelaunayTriangulation::<spade::Point2<f64>>::bulk_load_stable(black_box(
+                        points.clone(),
+                    ))
+                    .unwrap()
+                })
+            },
+        );
+    }
     group.finish();
     // The adaptive meshes (geometry::adaptive::adaptive_mesh as render calls it: Gouraud's colour
     // interpolation, 512 px, the default light) against the sphere's uniform mesh.
@@ -178,13 +198,6 @@ fn pass_group<M: Measurement>(c: &mut Criterion<M>, name: &str, all_threads: boo
             b.iter(|| {
                 pool.install(|| raster::draw_flat(&mut pixmap, camera, &mesh, &flat, &shader))
             })
-        });
-        // The same flat colours through the per-pixel pass's edge-function rasteriser, for
-        // comparison with tiny-skia's path fills.
-        let regions = raster::regions(camera, &mesh);
-        let program = raster::FlatProgram::new(&flat, &shader);
-        group.bench_function(BenchmarkId::new("flat-edge-functions", size), |b| {
-            b.iter(|| pool.install(|| raster::draw(&mut pixmap, &regions, &program)))
         });
         group.bench_function(BenchmarkId::new("gouraud", size), |b| {
             b.iter(|| {
