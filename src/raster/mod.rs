@@ -1,8 +1,9 @@
 //! From shaded meshes to pixels.
 //!
-//! Every mode draws opaque colours into a colour pixmap without anti-aliasing (flat as one
-//! tiny-skia path per triangle, the others by the per-pixel pass of `per_pixel`), so neighbouring
-//! triangles can neither leave a crack nor blend twice along their shared edge. The silhouette is
+//! Every mode draws opaque colours into a colour pixmap without anti-aliasing, by the one
+//! coverage rule of `per_pixel` (flat fills its covered spans with one colour, the others shade
+//! them per pixel), so neighbouring triangles can neither leave a crack nor blend twice along
+//! their shared edge, and every mode colours the same pixels for the same triangle. The silhouette is
 //! anti-aliased once, at the end, by compositing that pixmap over the background through a
 //! coverage mask of the outline ([`silhouette_mask`], [`disc_mask`]), drawn by tiny-skia.
 //!
@@ -13,7 +14,6 @@
 //! from the centre, so they tile the fringe without overlapping each other.
 
 pub mod depth;
-mod flat;
 pub mod modes;
 pub(crate) mod per_pixel;
 mod rows;
@@ -222,9 +222,8 @@ fn float_image(camera: Camera) -> Result<Vec<Vec3>, Error> {
     Ok(out)
 }
 
-/// Flat shading: one colour per triangle (unclamped, as [`Shader::shade`] gives it), the
-/// triangles and skirts filled as tiny-skia paths, one fill per colour (a mesh seen from the
-/// front has no overlapping triangles, so the order of fills does not matter).
+/// Flat shading: one colour per triangle (unclamped, as [`Shader::shade`] gives it), encoded
+/// once, the covered spans of the triangles and skirts filled with it.
 pub fn draw_flat(
     pixmap: &mut Pixmap,
     camera: Camera,
@@ -232,29 +231,23 @@ pub fn draw_flat(
     colours: &[Vec3],
     shader: &Shader,
 ) {
-    let program = FlatProgram::new(colours, shader);
-    let colour_of = |region: &Region| program.pixel(&region.triangle, 0, 0);
-    flat::fill_regions(
+    draw(
         pixmap,
         &regions(camera, mesh),
-        colour_of,
-        255,
-        flat::Order::Any,
+        &FlatProgram::new(colours, shader),
     );
 }
 
-/// Flat shading of given regions, each filled as a tiny-skia path in the order given (later
-/// regions cover earlier ones where they overlap, as the oblique view's back-to-front order
-/// needs), with its triangle's colour from `colours`.
+/// Flat shading of given regions, filled in the order given (later regions cover earlier ones
+/// where they overlap, as the oblique view's back-to-front order needs), with its triangle's
+/// colour from `colours`.
 pub fn draw_flat_regions(
     pixmap: &mut Pixmap,
     regions: &[Region],
     colours: &[Vec3],
     shader: &Shader,
 ) {
-    let program = FlatProgram::new(colours, shader);
-    let colour_of = |region: &Region| program.pixel(&region.triangle, 0, 0);
-    flat::fill_regions(pixmap, regions, colour_of, 255, flat::Order::AsGiven);
+    draw(pixmap, regions, &FlatProgram::new(colours, shader));
 }
 
 /// Gouraud shading: colours computed at the vertices (before clamping) and interpolated across
@@ -335,43 +328,101 @@ fn mask_of(camera: Camera, builder: PathBuilder) -> Result<Mask, Error> {
 
 /// Puts the opaque shaded colours over the background through the silhouette's coverage, in
 /// place: out = background·(1 − coverage) + colour·coverage (premultiplied for transparency).
+///
+/// Each byte is round((c·m + b·(255 − m)) / 255) with m the coverage, computed exactly without a
+/// division as (t + (t >> 8)) >> 8 for t = c·m + b·(255 − m) + 128 (equal to ⌊(x + 127)/255⌋ for
+/// every x ≤ 255², checked in the tests). The alpha byte is the same mix of 255 over the
+/// background's alpha (255 opaque, 0 transparent): 255, or m. One formula for every pixel, so
+/// fully covered (c stands) and uncovered (b) pixels need no branch and the loop vectorises.
 pub fn composite(pixmap: &mut Pixmap, mask: &Mask, background: Background) {
-    let bg = background.rgb8().unwrap_or_default().map(u32::from);
-    let opaque = background.rgb8().is_some();
+    let [r, g, b] = background.rgb8().unwrap_or_default();
+    let under = [r, g, b, if background.rgb8().is_some() { 255 } else { 0 }].map(u16::from);
     let row_bytes = 4 * pixmap.width() as usize;
     pixmap
         .data_mut()
         .par_chunks_mut(row_bytes)
         .zip(mask.data().par_chunks(row_bytes / 4))
         .for_each(|(row, coverage)| {
-            for (pixel, &m) in row.chunks_exact_mut(4).zip(coverage) {
-                if m == 255 {
-                    pixel[3] = 255; // fully inside: the shaded colour stands
-                    continue;
-                }
-                if m == 0 {
-                    // Fully outside: the background, as the mix below gives it ((255·b + 127)/255 = b).
-                    let alpha = if opaque { 255 } else { 0 };
-                    pixel.copy_from_slice(&[bg[0] as u8, bg[1] as u8, bg[2] as u8, alpha]);
-                    continue;
-                }
-                let m = m as u32;
-                let mix = |c: u8, b: u32| ((c as u32 * m + b * (255 - m) + 127) / 255) as u8;
-                let alpha = if opaque { 255 } else { m as u8 };
-                let out = [
-                    mix(pixel[0], bg[0]),
-                    mix(pixel[1], bg[1]),
-                    mix(pixel[2], bg[2]),
-                    alpha,
-                ];
-                pixel.copy_from_slice(&out);
-            }
+            // Compiled for the machine's widest instruction set (pulp's dispatch), where the
+            // compiler turns the loop into vector instructions.
+            pulp::Arch::new().dispatch(
+                #[inline(always)]
+                || {
+                    for (pixel, &m) in row.chunks_exact_mut(4).zip(coverage) {
+                        let over = [pixel[0], pixel[1], pixel[2], 255];
+                        for k in 0..4 {
+                            pixel[k] = coverage_mix(over[k], under[k], u16::from(m));
+                        }
+                    }
+                },
+            );
         });
+}
+
+/// round((c·m + b·(255 − m)) / 255), exactly, in 16 bits.
+#[inline(always)]
+fn coverage_mix(c: u8, b: u16, m: u16) -> u8 {
+    let t = u16::from(c) * m + b * (255 - m) + 128;
+    ((t + (t >> 8)) >> 8) as u8
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_coverage_mix_is_the_rounded_quotient_for_every_colour_background_and_coverage() {
+        for m in 0..=255u16 {
+            for c in 0..=255u8 {
+                for b in 0..=255u16 {
+                    let x = u32::from(c) * u32::from(m) + u32::from(b) * (255 - u32::from(m));
+                    assert_eq!(
+                        u32::from(coverage_mix(c, b, m)),
+                        (x + 127) / 255,
+                        "{c} {b} {m}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_sphere_mesh_covers_each_pixel_once_across_triangles_skirts_and_bands() {
+        // Every mode (flat included) colours the pixels `covered_pixels` gives each region:
+        // over a whole mesh with its skirts, none twice and no hole well inside the polygon.
+        for (size, vertices) in [(256, 2000), (200, 400), (97, 60), (1024, 6400)] {
+            let camera = crate::scene::Scene {
+                size,
+                ..Default::default()
+            }
+            .camera();
+            let mesh = crate::geometry::sphere_mesh(vertices).unwrap();
+            let mut counts = vec![0u8; (size * size) as usize];
+            for region in regions(camera, &mesh) {
+                per_pixel::covered_pixels(region.corners, size, 0..size, |i, j| {
+                    counts[(j * size + i) as usize] += 1;
+                });
+            }
+            assert!(counts.iter().all(|&c| c <= 1), "{size} px: a pixel twice");
+            // Well inside the polygon of the n silhouette vertices on the unit circle.
+            let n = mesh.silhouette.len() as f32;
+            let inradius = (std::f32::consts::PI / n).cos() - 2.0 / camera.scale();
+            let mut inside = 0;
+            for j in 0..size {
+                for i in 0..size {
+                    if camera.pixel_centre(i, j).length() < inradius {
+                        assert_eq!(
+                            counts[(j * size + i) as usize],
+                            1,
+                            "{size} px: hole at ({i}, {j})"
+                        );
+                        inside += 1;
+                    }
+                }
+            }
+            assert!(inside > size * size / 2, "{size} px: only {inside} inside");
+        }
+    }
 
     #[test]
     fn a_failed_allocation_is_an_error() {
