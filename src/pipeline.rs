@@ -1,7 +1,7 @@
 //! The one pipeline of every frame: a scene to pixels, for the top-down map (sphere, ellipsoid,
 //! terrain from straight above), the oblique terrain view, the solids (cube, cylinder) and the
-//! measuring float pass (every mode, the analytic reference included). The facade (`lib.rs`) re-exports [`render`], [`render_frame`] and the
-//! rest.
+//! measuring float pass (every mode, the analytic reference included). The facade (`lib.rs`)
+//! re-exports [`render`], [`render_frame`] and the rest.
 
 use std::time::Instant;
 
@@ -381,7 +381,7 @@ pub fn draw_mesh(
 /// its centre misses the surface), one per pixel, through [`render_frame`]'s own stages (mesh,
 /// normals, the view's rasteriser and its pixel programs, in every shading mode) with the float
 /// pass as target: for measuring any view and mode, the analytic reference included. Rounded by
-/// [`Shader::encode`] they are the render's pixels before the outline is composited (and, in
+/// the shader's encode they are the render's pixels before the outline is composited (and, in
 /// the oblique and solid views, the undrawn fringe filled).
 pub fn frame_float_colours(scene: &Scene) -> Result<Vec<glam::Vec3>, Error> {
     scene.validate()?;

@@ -148,9 +148,10 @@ impl pulp::WithSimd for SphereRow<'_> {
 }
 
 /// The analytic mode: at every pixel the mask touches, `surface(x, y)` gives the exact surface
-/// point and unit normal the pixel centre sees, lit ([`Shader::shade`]) and encoded; a pixel whose
-/// centre misses the surface (`None`) is left transparent, for [`super::depth::fill_fringe`].
-/// The pixel centre is given in the camera's framing units (view space for an oblique camera).
+/// point and unit normal the pixel centre sees, lit ([`Shader::shade`]) and encoded; a pixel
+/// whose centre misses the surface (`None`) is left transparent, for
+/// [`super::depth::fill_fringe`]. The pixel centre is given in the camera's framing units (view
+/// space for an oblique camera).
 pub fn draw_seen(
     pixmap: &mut tiny_skia::Pixmap,
     camera: Camera,

@@ -191,8 +191,9 @@ impl Shader {
         self.levels(colour).to_array().map(round_to_level)
     }
 
-    /// [`Shader::encode`] before the rounding, 255·c (c the [`output_value`](Shader::output_value)),
-    /// for one colour (`Vec3`) or several at once ([`lanes`]; [`Lane::levels`] rounds them).
+    /// [`Shader::encode`] before the rounding, 255·c with c the
+    /// [`output_value`](Shader::output_value), for one colour (`Vec3`) or several at once
+    /// ([`lanes`]; [`Lane::levels`] rounds them).
     #[inline(always)]
     pub fn levels<V: Vector>(&self, colour: V) -> V {
         self.output_value(colour) * colour.any_lane().splat(255.0)
