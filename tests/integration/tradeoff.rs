@@ -205,3 +205,29 @@ fn a_terrains_measurement_is_against_the_terrains_own_analytic_render() {
         );
     }
 }
+
+#[test]
+fn the_top_down_ellipsoids_error_before_rounding_converges() {
+    // The float error is taken where both the mesh and the analytic render draw: the interior
+    // disc r ≤ 0.9 reaches beyond the ellipse (semi-axes 1 and 0.5), where it used to compare
+    // pixels no triangle covers (their NaN turned black by the tone map) with the exact surface
+    // extrapolated past its rim: a floor of about 52 levels and a fitted order of 0.01 for
+    // every mode. Measured here: flat 0.98, Gouraud 1.21, Phong 1.15.
+    use glam::Vec3;
+    use phong_figures::Object;
+    let scene = Scene {
+        size: 128,
+        object: Object::Ellipsoid {
+            scale: Vec3::new(2.0, 1.0, 0.5),
+            normals: Default::default(),
+        },
+        ..Scene::default()
+    };
+    let rows = tradeoff::measure(&scene, &MODES, &[100, 400, 1600], 1, Default::default()).unwrap();
+    for mode in MODES {
+        let mine = of(&rows, mode);
+        let order = convergence_order(&mine, |r| r.rmse_float).unwrap();
+        assert!(order > 0.8, "{mode:?} p = {order}");
+        assert!(mine[2].rmse_float < 2.0, "{mode:?}: {:?}", mine[2]);
+    }
+}
