@@ -367,31 +367,3 @@ pub fn mesh_report(scene: &Scene) -> Result<String, Error> {
     }
     Ok(out)
 }
-
-/// The exact surface point and world normal at each pixel centre (row-major), `None` where the
-/// ray misses the solid: the analytic reference, for measurements.
-pub fn exact_surfaces(scene: &Scene) -> Result<Vec<Option<(Vec3, Vec3)>>, Error> {
-    let scene = &seen_scene(scene);
-    let shape = Shape::of(scene)?;
-    let transform = shape.transform(scene.view());
-    let (camera, d, n) = (scene.camera(), scene.view().to_camera(), scene.size);
-    Ok((0..n * n)
-        .map(|k| shape.hit(&transform, d, camera.pixel_centre(k % n, k / n)))
-        .collect())
-}
-
-/// The pixels (row-major) where errors are measured: the solid is seen at the pixel centre and at
-/// the centres two pixels away in all eight directions, so the outline, where a mesh's polygon
-/// and the exact rim differ by construction, is left out.
-pub fn interior(scene: &Scene) -> Result<Vec<bool>, Error> {
-    let hits = exact_surfaces(scene)?;
-    let n = scene.size as i64;
-    let hit =
-        |i: i64, j: i64| i >= 0 && j >= 0 && i < n && j < n && hits[(j * n + i) as usize].is_some();
-    Ok((0..n * n)
-        .map(|k| {
-            let (i, j) = (k % n, k / n);
-            (-1..=1).all(|dj| (-1..=1).all(|di| hit(i + 2 * di, j + 2 * dj)))
-        })
-        .collect())
-}

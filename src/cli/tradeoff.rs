@@ -35,8 +35,10 @@ pub struct TradeoffArgs {
     /// Write the measurements as CSV, one row per mode × mesh size after a header row:
     /// mode, vertices, triangles, edge_length (mean, sphere radius 1), ms_triangulate,
     /// ms_normals, ms_shade, ms_encode, ms_total (milliseconds, medians), rmse, max_error,
-    /// rmse_highlight (8-bit levels over the interior r ≤ 0.9, and over its pixels where the
-    /// analytic specular term > 0.1; empty if none), rmse_float (levels, before rounding).
+    /// rmse_highlight (8-bit levels over the interior: the pixels within r ≤ 0.9 where the
+    /// exact surface is seen two pixels around, all of a solid's such pixels; and over its
+    /// pixels where the analytic specular term > 0.1; empty if none), rmse_float (levels,
+    /// before rounding).
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
     /// Write a log–log chart of error against time per frame (.png, .svg or .pdf).

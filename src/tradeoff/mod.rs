@@ -177,6 +177,28 @@ fn frame_colours(scene: &Scene) -> Result<Vec<Vec3>, Error> {
         .collect())
 }
 
+/// The pixels (row-major) where errors are measured: those where the exact surface is seen at
+/// the pixel centre and at the centres two pixels away in all eight directions (`reference`
+/// finite there), so the outline, where a mesh's polygon and the exact rim differ by
+/// construction, and the background are left out; for the top-down views also only those within
+/// [`measure::INTERIOR_RADIUS`] of the centre, the sphere's documented interior (from 64 px up its
+/// disc lies more than two pixels inside the rim, so for the sphere the disc alone decides; below
+/// that the rim's pixels are left out too). A solid, framed by its own camera, is measured over
+/// all of it.
+fn interior(camera: crate::Camera, reference: &[Vec3], solid: bool) -> Vec<bool> {
+    let n = camera.size as i64;
+    let seen = |i: i64, j: i64| {
+        i >= 0 && j >= 0 && i < n && j < n && reference[(j * n + i) as usize].is_finite()
+    };
+    (0..n * n)
+        .map(|k| {
+            let (i, j) = (k % n, k / n);
+            (solid || measure::in_interior(camera, i as u32, j as u32))
+                && (-1..=1).all(|dj| (-1..=1).all(|di| seen(i + 2 * di, j + 2 * dj)))
+        })
+        .collect()
+}
+
 /// RMSE in levels between two float images over the pixels `keep` selects (pixels either image
 /// leaves undrawn, NaN, are skipped).
 fn float_rmse(a: &[Vec3], b: &[Vec3], keep: impl Fn(usize) -> bool) -> f64 {
@@ -210,11 +232,8 @@ pub fn measure(
     let camera = scene.camera();
     let reference = reference(scene)?;
     let size = camera.size as usize;
-    let solid_interior = solid.then(|| crate::solid::interior(scene)).transpose()?;
-    let interior = |index: usize| match &solid_interior {
-        Some(inside) => inside[index],
-        None => measure::in_interior(camera, (index % size) as u32, (index / size) as u32),
-    };
+    let interior = interior(camera, &reference.colours, solid);
+    let interior = |index: usize| interior[index];
     let mut rows = Vec::new();
     for &mode in modes {
         for &requested in ladder {

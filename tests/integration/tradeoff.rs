@@ -212,7 +212,10 @@ fn the_top_down_ellipsoids_error_before_rounding_converges() {
     // disc r ≤ 0.9 reaches beyond the ellipse (semi-axes 1 and 0.5), where it used to compare
     // pixels no triangle covers (their NaN turned black by the tone map) with the exact surface
     // extrapolated past its rim: a floor of about 52 levels and a fitted order of 0.01 for
-    // every mode. Measured here: flat 0.98, Gouraud 1.21, Phong 1.15.
+    // every mode. Measured here: flat 0.98, Gouraud 1.21, Phong 1.15. Likewise the 8-bit error
+    // is taken only where the ellipse is seen two pixels around (not the disc's background and
+    // outline): it used to rise from 2.68 to 3.25 levels (Gouraud, 400 → 1600 vertices); measured
+    // here it falls, Gouraud 2.90 → 0.98 → 0.36, Phong 2.10 → 0.56 → 0.25.
     use glam::Vec3;
     use phong_figures::Object;
     let scene = Scene {
@@ -229,5 +232,13 @@ fn the_top_down_ellipsoids_error_before_rounding_converges() {
         let order = convergence_order(&mine, |r| r.rmse_float).unwrap();
         assert!(order > 0.8, "{mode:?} p = {order}");
         assert!(mine[2].rmse_float < 2.0, "{mode:?}: {:?}", mine[2]);
+        assert!(
+            mine.windows(2).all(|w| w[1].rmse < w[0].rmse),
+            "{mode:?}: the 8-bit error must fall with the mesh: {:?}",
+            mine.iter().map(|r| r.rmse).collect::<Vec<_>>()
+        );
+        if mode != ShadingMode::Flat {
+            assert!(mine[2].rmse < 0.5, "{mode:?}: {:?}", mine[2]);
+        }
     }
 }
