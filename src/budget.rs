@@ -63,20 +63,45 @@ pub fn scene_bytes(scene: &Scene, overlays: Overlays) -> u64 {
 }
 
 /// A scene's mesh while it renders, at `--vertices` (the analytic mode needs none, but its
-/// overlays may still draw the mesh, so it is counted), with the overlay's paths if `drawn`.
+/// overlays may still draw the mesh, so it is counted; the analytic oblique view also meshes about
+/// one vertex per 2 × 2 pixels for its depth test, counted beside it), with the overlay's paths
+/// if `drawn` (the overlays draw the scene's own mesh).
 fn mesh_bytes(scene: &Scene, drawn: bool) -> u64 {
-    let per_vertex = BYTES_PER_VERTEX + if drawn { OVERLAY_BYTES_PER_VERTEX } else { 0 };
-    scene.vertices as u64 * per_vertex
+    let overlay = if drawn { OVERLAY_BYTES_PER_VERTEX } else { 0 };
+    scene.vertices as u64 * (BYTES_PER_VERTEX + overlay) + dense_mesh_bytes(scene)
+}
+
+/// Bytes per vertex of the analytic oblique view's dense depth mesh (its sample grid, the
+/// triangulation, the lifted mesh and its regions): the heap's peak measured 1.13 KB a vertex
+/// at 256 px (16,384 vertices, `tests/memory_peak.rs`), the process's peak RSS about 0.8 KB at
+/// 2048 px (1,048,576 vertices, 900 MB).
+pub const DENSE_BYTES_PER_VERTEX: u64 = 1536;
+
+/// The analytic oblique view's dense depth mesh, if `scene` draws one.
+fn dense_mesh_bytes(scene: &Scene) -> u64 {
+    if scene.shading == crate::ShadingMode::Analytic && crate::oblique::is_oblique(scene) {
+        crate::oblique::analytic_depth_vertices(scene.size) as u64 * DENSE_BYTES_PER_VERTEX
+    } else {
+        0
+    }
 }
 
 /// Bytes per pixel of a `tradeoff` run: the frames, the float colours of the reference and of
 /// each mode (12 B each) and the masks. Its peak RSS measured 36 B per pixel at 1024 px.
 pub const TRADEOFF_BYTES_PER_PIXEL: u64 = 64;
 
-/// A `tradeoff` measurement of `scene` (one frame at a time, the reference kept).
+/// A `tradeoff` measurement of `scene` (one frame at a time, the reference kept; the reference
+/// is the analytic render, whose oblique view meshes densely).
 pub fn tradeoff_bytes(scene: &Scene, largest_mesh: u32) -> u64 {
     let pixels = scene.size as u64 * scene.size as u64;
-    BASE_BYTES + pixels * TRADEOFF_BYTES_PER_PIXEL + largest_mesh as u64 * BYTES_PER_VERTEX
+    let reference = dense_mesh_bytes(&Scene {
+        shading: crate::ShadingMode::Analytic,
+        ..scene.clone()
+    });
+    BASE_BYTES
+        + pixels * TRADEOFF_BYTES_PER_PIXEL
+        + largest_mesh as u64 * BYTES_PER_VERTEX
+        + reference
 }
 
 /// How much memory this process may still use, and which limit that is.

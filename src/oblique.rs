@@ -34,6 +34,12 @@ use crate::{Error, Scene, ShadingMode, object};
 /// The fewest vertices of the analytic mode's dense depth mesh.
 pub const MIN_ANALYTIC_VERTICES: u32 = 4096;
 
+/// The vertices of the analytic mode's dense depth mesh at `size` px: about one per 2 × 2
+/// pixels.
+pub(crate) fn analytic_depth_vertices(size: u32) -> u32 {
+    (size * size / 4).max(MIN_ANALYTIC_VERTICES)
+}
+
 /// The mesh a scene's oblique view draws, in world space, with face and (unless flat) vertex
 /// normals: the scene's own mesh, or for the analytic mode the dense depth mesh.
 #[cfg(test)]
@@ -51,7 +57,7 @@ pub(crate) fn timed_oblique_mesh(
     if scene.shading == ShadingMode::Analytic {
         let start = Instant::now();
         let t = terrain_of(scene)?;
-        let n = (scene.size * scene.size / 4).max(MIN_ANALYTIC_VERTICES);
+        let n = analytic_depth_vertices(scene.size);
         let mesh = triangulate::triangulate(&terrain::grid_samples(n), |p| t.point(p))?;
         times.triangulate = start.elapsed();
         return Ok((mesh, Vec::new(), Vec::new()));

@@ -110,8 +110,30 @@ fn scene(size: u32, vertices: u32, object: u8, shading: ShadingMode) -> Scene {
                 seed: 1,
             },
         },
+        // 3: the terrain from 35° up, whose analytic mode meshes densely for its depth test.
+        view: (object == 3).then_some(phong_figures::View {
+            elevation: 35.0,
+            azimuth: 180.0,
+        }),
         ..Scene::default()
     }
+}
+
+#[test]
+fn the_estimate_bounds_the_oblique_analytic_views_dense_mesh() {
+    // About one vertex per 2 × 2 pixels, whatever --vertices says: 16,384 at 256 px.
+    let s = scene(256, 25, 3, ShadingMode::Analytic);
+    s.validate().unwrap();
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let estimate = budget::scene_bytes(&s, Overlays::default());
+    let peak = peak_of(|| {
+        let pixmap = figure::render_panel(&s, Overlays::default()).unwrap();
+        encode_png(&pixmap, 300.0, PngCompression::Fast).unwrap();
+    });
+    assert!(
+        peak as u64 <= tight(estimate),
+        "peak {peak} B above the estimate {estimate} B"
+    );
 }
 
 fn check_figure(fig: &figure::Figure) {
@@ -137,7 +159,7 @@ proptest! {
     fn the_estimate_bounds_the_peak_of_every_figure_kind(
         size in 16u32..160,
         vertices in 5u32..3000,
-        object in 0u8..3,
+        object in 0u8..4,
         kind in 0u8..3,
         count in 1usize..6,
     ) {
@@ -161,7 +183,7 @@ proptest! {
     fn the_estimate_bounds_the_peak_of_one_image(
         size in 16u32..256,
         vertices in 5u32..5000,
-        object in 0u8..3,
+        object in 0u8..4,
         mode in 0usize..4,
     ) {
         let s = scene(size, vertices, object, ShadingMode::ALL[mode]);
