@@ -234,8 +234,21 @@ impl PixelProgram for FlatProgram<'_> {
     #[inline]
     fn fill_span(&self, &triangle: &usize, _: u32, _: Range<u32>, pixels: &mut [u8]) {
         let [r, g, b] = self.encoded[triangle];
-        for pixel in pixels.chunks_exact_mut(4) {
-            pixel.copy_from_slice(&[r, g, b, 255]);
+        fill_words(pixels, u32::from_le_bytes([r, g, b, 255]));
+    }
+}
+
+/// Fills RGBA `pixels` with one pixel's four bytes, `word` in little-endian order: as 32-bit
+/// stores where the bytes are aligned for them (a pixmap's always are), not four byte stores a
+/// pixel, which is what the compiler made of a byte-array copy.
+#[inline]
+fn fill_words(pixels: &mut [u8], word: u32) {
+    match pulp::bytemuck::try_cast_slice_mut::<u8, u32>(pixels) {
+        Ok(words) => words.fill(u32::from_ne_bytes(word.to_le_bytes())),
+        Err(_) => {
+            for pixel in pixels.as_chunks_mut::<4>().0 {
+                *pixel = word.to_le_bytes();
+            }
         }
     }
 }

@@ -153,19 +153,20 @@ pub fn covered_pixels(
 
 /// Visits, top to bottom, each row j in `rows` with the columns i < `width` whose pixel centres
 /// lie inside the triangle `region` (any winding), by the top-left rule: one span per row.
+///
+/// Every pixel is decided by the three integer edge functions, but a row needs only two of
+/// them: above the middle vertex (by height) the two edges from the top vertex bound the row
+/// (one on the left, one on the right), below it the two edges to the bottom vertex, and the
+/// third edge is then strictly satisfied (its line meets that part of the triangle's wedge
+/// nowhere). Only a row whose centres lie exactly at the middle vertex's height is tested
+/// against all three.
 pub fn covered_spans(
     region: [Vec2; 3],
     width: u32,
     rows: Range<u32>,
     mut visit: impl FnMut(u32, Range<u32>),
 ) {
-    let snap = |p: Vec2| {
-        [
-            (p.x * SUBPIXEL).round() as i64,
-            (p.y * SUBPIXEL).round() as i64,
-        ]
-    };
-    let mut v = region.map(snap);
+    let mut v = [snap(region[0]), snap(region[1]), snap(region[2])];
     let area = edge_function(v[0], v[1], v[2]);
     if area == 0 {
         return;
@@ -174,8 +175,8 @@ pub fn covered_spans(
         v.swap(1, 2);
     }
     // Pixel bounding box, clipped to the image width and the requested rows.
-    let lo = |k: usize| v.iter().map(|p| p[k]).min().unwrap_or(0);
-    let hi = |k: usize| v.iter().map(|p| p[k]).max().unwrap_or(0);
+    let lo = |k: usize| v[0][k].min(v[1][k]).min(v[2][k]);
+    let hi = |k: usize| v[0][k].max(v[1][k]).max(v[2][k]);
     let s = SUBPIXEL as i64;
     let i0 = (lo(0).div_euclid(s)).max(0) as u32;
     let i1 = ((hi(0).div_euclid(s)) + 1).min(width as i64).max(0) as u32;
@@ -187,123 +188,156 @@ pub fn covered_spans(
     // Edge k runs from v[k] to v[k+1]; inside is E ≥ 0. On an edge (E = 0) a pixel is kept only
     // for top or left edges, so neighbours sharing the edge never both take it. E is affine in
     // the pixel position: along a row it changes by step_x per pixel, down a column by step_y.
-    // Where each edge lets a row in or out is an integer quotient, kept exactly from row to row
-    // by a quotient and remainder stepped like Bresenham's line (no division per row).
-    let edges: [([i64; 2], [i64; 2]); 3] = [(v[0], v[1]), (v[1], v[2]), (v[2], v[0])];
     let half = s / 2;
-    let corner = [i0 as i64 * s + half, j0 as i64 * s + half];
-    let mut walks = edges.map(|(a, b)| {
+    let edge_at_row = |k: usize, j: u32| {
+        let (a, b) = (v[k], v[(k + 1) % 3]);
         let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
         let top_left = dy < 0 || (dy == 0 && dx > 0);
+        let corner = [i0 as i64 * s + half, j as i64 * s + half];
         let e = edge_function(a, b, corner) + if top_left { 0 } else { -1 };
-        EdgeWalk::new(e, -dy * s, dx * s)
-    });
+        (e, -dy * s, dx * s)
+    };
     let columns = (i1 - i0) as i64;
-    for j in j0..j1 {
-        // The pixels n = 0, 1, … from i0 inside every edge: E_k + n·step_x[k] ≥ 0 for all k.
+    // The vertices by height, and the edge joining two of them (edge k joins k and k + 1).
+    let mut order = [0usize, 1, 2];
+    order.sort_by_key(|&k| v[k][1]);
+    let [top, mid, bottom] = order;
+    let joining = |a: usize, b: usize| if (a + 1) % 3 == b { a } else { b };
+    let (long, upper, lower) = (
+        joining(top, bottom),
+        joining(top, mid),
+        joining(mid, bottom),
+    );
+    // Row j's centres lie at height j·s + s/2 (y grows downwards): the upper rows are those
+    // whose centres lie between the top vertex and the middle one, the lower rows those between
+    // the middle vertex and the bottom one. `first_row_from(y)` is the first row whose centre
+    // is at height y or below it, ⌈(y − s/2)/s⌉, within the box.
+    let first_row_from = |y: i64| (-(half - y).div_euclid(s)).clamp(j0 as i64, j1 as i64) as u32;
+    let mid_y = v[mid][1];
+    let (start, split) = (first_row_from(v[top][1]), first_row_from(mid_y));
+    let below = first_row_from(v[bottom][1] + 1);
+    let at_mid = split < below && split as i64 * s + half == mid_y;
+    // Two edges bound the rows of each part: walk them row by row from its first row. One lets
+    // in the pixels right of it (E grows along the row), the other those left of it; neither is
+    // level (a level edge bounds no such part).
+    let walks = |edges: [usize; 2], row: u32| {
+        let [(e0, x0, y0), (e1, x1, y1)] = edges.map(|k| edge_at_row(k, row));
+        if x0 > 0 {
+            (EdgeWalk::new(e0, x0, y0), EdgeWalk::new(e1, -x1, y1))
+        } else {
+            (EdgeWalk::new(e1, x1, y1), EdgeWalk::new(e0, -x0, y0))
+        }
+    };
+    if start < split {
+        let (left, right) = walks([long, upper], start);
+        walk_part(left, right, start..split, i0, columns, &mut visit);
+    }
+    if at_mid {
+        // The row through the middle vertex: all three edges, evaluated there.
         let (mut first, mut end) = (0, columns);
-        for walk in &walks {
-            match walk.kind {
-                Side::Left => first = first.max(walk.quotient),
-                Side::Right => end = end.min(walk.quotient + 1),
-                Side::Level if walk.remainder < 0 => end = 0,
-                Side::Level => {}
+        for k in 0..3 {
+            let (e, step_x, _) = edge_at_row(k, split);
+            if step_x == 0 {
+                if e < 0 {
+                    end = 0;
+                }
+            } else {
+                let q = e.div_euclid(step_x.abs());
+                if step_x > 0 {
+                    first = first.max(-q);
+                } else {
+                    end = end.min(q + 1);
+                }
             }
         }
         if first < end {
-            visit(j, i0 + first as u32..i0 + end as u32);
+            visit(split, i0 + first as u32..i0 + end as u32);
         }
-        for walk in &mut walks {
-            walk.next_row();
-        }
+    }
+    let lower_rows = split + u32::from(at_mid)..below;
+    if !lower_rows.is_empty() {
+        let (left, right) = walks([long, lower], lower_rows.start);
+        walk_part(left, right, lower_rows, i0, columns, &mut visit);
     }
 }
 
-/// Which way an edge bounds a row: the pixels right of it (E grows along the row), left of it
-/// (E falls), or all or none (E is the same along the row).
-#[derive(Clone, Copy)]
-enum Side {
-    Left,
-    Right,
-    Level,
+/// Visits the rows of one part of a triangle, bounded by a `left` and a `right` edge walked from
+/// the first of `rows`: the pixels n = 0, 1, … from column `i0` (of `columns`) inside both.
+#[inline(always)]
+fn walk_part(
+    mut left: EdgeWalk,
+    mut right: EdgeWalk,
+    rows: Range<u32>,
+    i0: u32,
+    columns: i64,
+    visit: &mut impl FnMut(u32, Range<u32>),
+) {
+    for j in rows {
+        let first = (-left.quotient).max(0);
+        let end = (right.quotient + 1).min(columns);
+        if first < end {
+            visit(j, i0 + first as u32..i0 + end as u32);
+        }
+        left.next_row();
+        right.next_row();
+    }
 }
 
-/// One edge's bound on the rows of a triangle, row after row. With E the edge function at the
-/// row's first pixel and s = |step_x| its change per pixel: a left edge lets in the pixels
-/// n ≥ ⌈−E/s⌉, a right edge the pixels n ≤ ⌊E/s⌋. The quotient q and the remainder r, with
-/// E = r − q·s (left) or E = q·s + r (right) and 0 ≤ r < s, step exactly as E grows by step_y
-/// each row. A level edge (s = 0) keeps E itself in `remainder`.
+/// A point in screen pixels snapped to 1/[`SUBPIXEL`] pixel: round(p · 256) per coordinate, as
+/// `f32::round` rounds (halves away from zero) and `as i64` saturates, without `roundf`'s library
+/// call (x86-64's baseline has no rounding instruction). The fraction v − trunc(v) of a float is
+/// exact, so comparing it with ½ decides as `round` does.
+#[inline(always)]
+fn snap(p: Vec2) -> [i64; 2] {
+    let round = |v: f32| {
+        let whole = v as i64; // truncates towards zero, saturates; NaN gives 0
+        let fraction = v - whole as f32; // exact where |v| < 2^24; 0 or ±∞ beyond (whole then saturates)
+        if fraction >= 0.5 {
+            whole.saturating_add(1)
+        } else if fraction <= -0.5 {
+            whole.saturating_sub(1)
+        } else {
+            whole
+        }
+    };
+    [round(p.x * SUBPIXEL), round(p.y * SUBPIXEL)]
+}
+
+/// One edge's bound on the pixels of a row, row after row. With E the edge function at the row's
+/// first pixel and s = |step_x| its change per pixel, a left edge (E = E₀ + n·s along the row)
+/// lets in the pixels n ≥ ⌈−E/s⌉ = −⌊E/s⌋, a right edge (E = E₀ − n·s) the pixels n ≤ ⌊E/s⌋:
+/// both need q = ⌊E/s⌋. It is kept exactly, with the remainder r = E − q·s (0 ≤ r < s), as E
+/// grows by step_y each row, like Bresenham's line: no division per row, no branch.
 #[derive(Clone, Copy)]
 struct EdgeWalk {
-    kind: Side,
     quotient: i64,
     remainder: i64,
-    /// |step_x|.
+    /// s = |step_x| > 0.
     step: i64,
-    /// step_y = a·s + b with 0 ≤ b < s: the quotient's and the remainder's change per row
-    /// (for a level edge, b = step_y).
+    /// step_y = a·s + b with 0 ≤ b < s: the quotient's and the remainder's change per row.
     per_row: (i64, i64),
 }
 
 impl EdgeWalk {
-    fn new(e: i64, step_x: i64, step_y: i64) -> Self {
-        if step_x == 0 {
-            return EdgeWalk {
-                kind: Side::Level,
-                quotient: 0,
-                remainder: e,
-                step: 0,
-                per_row: (0, step_y),
-            };
-        }
-        let s = step_x.abs();
-        let per_row = (step_y.div_euclid(s), step_y.rem_euclid(s));
-        if step_x > 0 {
-            // q = ⌈−E/s⌉, r = q·s + E.
-            let quotient = -(e.div_euclid(s));
-            EdgeWalk {
-                kind: Side::Left,
-                quotient,
-                remainder: quotient * s + e,
-                step: s,
-                per_row,
-            }
-        } else {
-            // q = ⌊E/s⌋, r = E − q·s.
-            EdgeWalk {
-                kind: Side::Right,
-                quotient: e.div_euclid(s),
-                remainder: e.rem_euclid(s),
-                step: s,
-                per_row,
-            }
+    /// The walk of E = `e` at the first row, changing by `step_y` a row, by ±`step` a pixel
+    /// (`step` > 0).
+    fn new(e: i64, step: i64, step_y: i64) -> Self {
+        EdgeWalk {
+            quotient: e.div_euclid(step),
+            remainder: e.rem_euclid(step),
+            step,
+            per_row: (step_y.div_euclid(step), step_y.rem_euclid(step)),
         }
     }
 
-    /// E grows by step_y.
+    /// E grows by step_y: r + b, q + a, and one more if the remainder reached s.
     #[inline(always)]
     fn next_row(&mut self) {
         let (a, b) = self.per_row;
-        match self.kind {
-            Side::Level => self.remainder += b,
-            Side::Left => {
-                // r + step_y = (r + b) + a·s: q falls by a, and by one more if r + b ≥ s.
-                self.remainder += b;
-                self.quotient -= a;
-                if self.remainder >= self.step {
-                    self.remainder -= self.step;
-                    self.quotient -= 1;
-                }
-            }
-            Side::Right => {
-                self.remainder += b;
-                self.quotient += a;
-                if self.remainder >= self.step {
-                    self.remainder -= self.step;
-                    self.quotient += 1;
-                }
-            }
-        }
+        let remainder = self.remainder + b;
+        let carry = i64::from(remainder >= self.step);
+        self.remainder = remainder - carry * self.step;
+        self.quotient += a + carry;
     }
 }
 
@@ -381,13 +415,21 @@ mod tests {
                 .wrapping_add(1442695040888963407);
             (seed >> 40) as f32 / (1u64 << 24) as f32
         };
-        for case in 0..3000 {
+        for case in 0..10_000 {
             let mut tri = [0; 3].map(|_| Vec2::new(40.0 * next() - 4.0, 40.0 * next() - 4.0));
             if case % 3 == 0 {
                 tri[1].y = tri[0].y + 0.01 * next(); // near-horizontal edge
             }
             if case % 5 == 0 {
                 tri[2].x = tri[1].x; // vertical edge
+            }
+            if case % 2 == 1 {
+                // Vertices at whole and half pixels: on rows of pixel centres (where the pass
+                // tests all three edges), with level edges through centres and corners.
+                tri = tri.map(|p| (p * 2.0).round() / 2.0);
+                if case % 4 == 1 {
+                    tri[2].y = tri[(case / 4) % 2].y;
+                }
             }
             let mut spans = vec![];
             covered_pixels(tri, 32, 0..32, |i, j| spans.push((i, j)));
@@ -413,6 +455,36 @@ mod tests {
                 }
             }
             assert_eq!(spans, brute, "triangle {tri:?}");
+        }
+    }
+
+    #[test]
+    fn snapping_rounds_as_f32_round_does() {
+        // Every half-step and its neighbours over the range a panel uses, both signs, and the
+        // extremes: huge values, infinities and NaN, which `as i64` saturates.
+        let mut values = vec![0.0f32, -0.0, f32::NAN, f32::INFINITY, f32::NEG_INFINITY];
+        values.extend([
+            1e10f32,
+            -1e10,
+            9.3e18,
+            -9.3e18,
+            f32::MAX,
+            f32::MIN,
+            16_777_215.5,
+        ]);
+        for k in -600_000..600_000 {
+            let v = k as f32 * 0.5;
+            values.extend([v, v.next_up(), v.next_down()]);
+        }
+        for v in values {
+            let want = [v.round() as i64, (-v).round() as i64];
+            let got = snap(Vec2::new(v, -v) / SUBPIXEL);
+            let scaled = Vec2::new(v, -v) / SUBPIXEL * SUBPIXEL;
+            let want_scaled = [scaled.x.round() as i64, scaled.y.round() as i64];
+            assert_eq!(got, want_scaled, "{v}");
+            if scaled.x == v {
+                assert_eq!(got, want, "{v}");
+            }
         }
     }
 

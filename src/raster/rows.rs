@@ -125,20 +125,29 @@ impl<A: Attributes> pulp::WithSimd for ShadeBand<'_, '_, A> {
     fn with_simd<S: Simd>(self, simd: S) {
         let lanes = S::F32_LANES;
         let (band, shader) = (self.band, self.program.shader());
-        // The attributes of every span at its pixel centres, in groups of lanes (the planes
-        // evaluated as the span-by-span pass does, at `i + 0.5`), stored up to the span's end.
+        // The attributes of every span at its pixel centres (the planes evaluated as the
+        // span-by-span pass does, at `i + 0.5`): whole groups of lanes stored as vectors, the last
+        // few pixels (most spans are shorter than a group) one at a time by the same operations
+        // (the centres are integers plus ½, exact either way).
         let one = Wide::splat_in(simd, 1.0);
         for span in &band.spans {
-            let mut n = 0;
-            while n < span.len {
-                let (at, count) = ((span.at + n) as usize, (span.len - n).min(lanes as u32));
-                let end = at + count as usize;
-                let x = lanes::centres(simd, span.first + n);
+            let (at, len) = (span.at as usize, span.len as usize);
+            let whole = len - len % lanes;
+            for n in (0..whole).step_by(lanes) {
+                let x = lanes::centres(simd, span.first + n as u32);
                 for (k, values) in band.values.iter_mut().enumerate() {
-                    span.row.at_one(k, x).store(&mut values[at..end]);
+                    span.row
+                        .at_one(k, x)
+                        .store(&mut values[at + n..at + n + lanes]);
                 }
-                one.store(&mut band.covered[at..end]);
-                n += lanes as u32;
+                one.store(&mut band.covered[at + n..at + n + lanes]);
+            }
+            for n in whole..len {
+                let x = (span.first + n as u32) as f32 + 0.5;
+                for (k, values) in band.values.iter_mut().enumerate() {
+                    values[at + n] = span.row.at_one(k, x);
+                }
+                band.covered[at + n] = 1.0;
             }
         }
         // Each row from its first covered pixel to its last, a group of lanes at a time.

@@ -175,10 +175,19 @@ impl<S: Simd> Wide<S> {
         }
     }
 
-    /// Stores the first `out.len()` lanes (at most [`Lane::LANES`]) into `out`.
+    /// Stores the first `out.len()` lanes (at most [`Lane::LANES`]) into `out`: one vector store
+    /// when all lanes fit, else a copy of the first few. (`pulp`'s `partial_store_f32s` calls
+    /// through a table of masked-store functions, which cost the span pass more: measured
+    /// against a blend into the values already there, which stalls on the overlapping store
+    /// just before it, and against the last few pixels computed one at a time.)
     #[inline(always)]
     pub fn store(self, out: &mut [f32]) {
-        self.simd.partial_store_f32s(out, self.v);
+        let lanes = S::F32_LANES;
+        if let Some(all) = out.get_mut(..lanes) {
+            all.copy_from_slice(self.lanes());
+        } else {
+            out.copy_from_slice(&self.lanes()[..out.len()]);
+        }
     }
 
     #[inline(always)]
