@@ -176,10 +176,12 @@ impl<S: Simd> Wide<S> {
     }
 
     /// Stores the first `out.len()` lanes (at most [`Lane::LANES`]) into `out`: one vector store
-    /// when all lanes fit, else a copy of the first few. (`pulp`'s `partial_store_f32s` calls
-    /// through a table of masked-store functions, which cost the span pass more: measured
-    /// against a blend into the values already there, which stalls on the overlapping store
-    /// just before it, and against the last few pixels computed one at a time.)
+    /// when all lanes fit, else a copy of the first few (a `memmove` call). Not `pulp`'s
+    /// `partial_store_f32s`, which calls through a table of masked-store functions even for a
+    /// whole group; the span buffer ([`crate::raster`]'s rows pass) stores whole groups only and
+    /// writes a span's last few pixels one at a time, which measured as fast as either partial
+    /// store (a blend into the values already there was slower: it stalls on the overlapping
+    /// store just before it).
     #[inline(always)]
     pub fn store(self, out: &mut [f32]) {
         let lanes = S::F32_LANES;
