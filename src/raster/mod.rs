@@ -30,8 +30,8 @@ use crate::triangulate::Mesh;
 pub use modes::{
     FlatProgram, GouraudProgram, PhongProgram, PixelProgram, flat_colours, gouraud_colours,
 };
+use per_pixel::Target;
 pub use per_pixel::covered_pixels;
-use per_pixel::{Target, fill_spans};
 
 /// How far the skirts reach beyond the silhouette, in pixels: more than the anti-aliasing fringe.
 pub const SKIRT_PIXELS: f32 = 1.5;
@@ -175,18 +175,88 @@ fn for_each_band(
 
 /// Fills every region with the 8-bit colours a mode's [`PixelProgram`] gives, band by band in
 /// parallel.
+///
+/// The instruction set is chosen once per band ([`crate::shading::lanes::arch`]), not per span:
+/// entering code compiled for it is a call that cannot be inlined, and most spans are a few
+/// pixels long.
 pub fn draw<P: PixelProgram>(pixmap: &mut Pixmap, regions: &[Region], program: &P) {
     let bins = bin_by_band(regions, pixmap.height(), BAND_ROWS);
+    let arch = crate::shading::lanes::arch();
     for_each_band(pixmap, BAND_ROWS, |band, target| {
-        for &index in &bins[band] {
-            let region = &regions[index as usize];
-            if let Some(setup) = program.setup(region) {
-                fill_spans(target, region.corners, |j, columns, pixels| {
-                    program.fill_span(&setup, j, columns, pixels)
-                });
-            }
+        let pass = BandPass {
+            regions,
+            bin: &bins[band],
+            program,
+            target,
+        };
+        match arch {
+            Some(arch) => arch.dispatch(pass),
+            None => pass.run(None::<pulp::Scalar>),
         }
     });
+}
+
+/// One band of [`draw`]: its regions' spans filled, on one instruction set (`None`: the plain
+/// per-pixel path, SIMD switched off).
+struct BandPass<'a, 'b, P> {
+    regions: &'a [Region],
+    bin: &'a [u32],
+    program: &'a P,
+    target: &'a mut Target<'b>,
+}
+
+impl<P: PixelProgram> BandPass<'_, '_, P> {
+    #[inline(always)]
+    fn run<S: pulp::Simd>(self, simd: Option<S>) {
+        let (width, rows) = (self.target.width, self.target.rows.clone());
+        for &index in self.bin {
+            let region = &self.regions[index as usize];
+            if let Some(setup) = self.program.setup(region) {
+                let mut fill = FillSpans {
+                    program: self.program,
+                    setup: &setup,
+                    simd,
+                    data: &mut *self.target.data,
+                    width,
+                    first_row: rows.start,
+                };
+                per_pixel::visit_spans(region.corners, width, rows.clone(), &mut fill);
+            }
+        }
+    }
+}
+
+/// Fills one region's spans with a program's colours, on one instruction set (`None`: the plain
+/// per-pixel path).
+struct FillSpans<'a, P: PixelProgram, S> {
+    program: &'a P,
+    setup: &'a P::Setup,
+    simd: Option<S>,
+    data: &'a mut [u8],
+    width: u32,
+    first_row: u32,
+}
+
+impl<P: PixelProgram, S: pulp::Simd> per_pixel::Spans for FillSpans<'_, P, S> {
+    #[inline(always)]
+    fn span(&mut self, j: u32, columns: std::ops::Range<u32>) {
+        let start = 4 * ((j - self.first_row) * self.width + columns.start) as usize;
+        let pixels = &mut self.data[start..start + 4 * columns.len()];
+        match self.simd {
+            Some(simd) => self
+                .program
+                .fill_span_in(simd, self.setup, j, columns, pixels),
+            None => self.program.fill_span(self.setup, j, columns, pixels),
+        }
+    }
+}
+
+impl<P: PixelProgram> pulp::WithSimd for BandPass<'_, '_, P> {
+    type Output = ();
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, simd: S) {
+        self.run(Some(simd))
+    }
 }
 
 /// The colours a [`PixelProgram`] gives before clamping and quantisation, one per pixel, row-major

@@ -32,6 +32,22 @@ pub trait PixelProgram: Sync {
             pixel.copy_from_slice(&[r, g, b, 255]);
         }
     }
+    /// [`PixelProgram::fill_span`] on the instruction set `simd`, for a pass that chose it once
+    /// for a whole band ([`super::draw`]): the same bytes. By default the plain span fill; a
+    /// program that shades several pixels at once runs them on `simd` here rather than choosing
+    /// the instruction set again for every span.
+    #[inline(always)]
+    fn fill_span_in<S: pulp::Simd>(
+        &self,
+        simd: S,
+        setup: &Self::Setup,
+        j: u32,
+        columns: Range<u32>,
+        pixels: &mut [u8],
+    ) {
+        let _ = simd;
+        self.fill_span(setup, j, columns, pixels)
+    }
 }
 
 /// Writes `colour(x)` for each pixel of a span, x the pixel centre's column coordinate, encoded
@@ -282,6 +298,26 @@ impl PixelProgram for GouraudProgram<'_> {
     fn fill_span(&self, planes: &Planes<3>, j: u32, columns: Range<u32>, pixels: &mut [u8]) {
         let row = GouraudRow(planes.row(j as f32 + 0.5));
         write_row(self.shader, columns, pixels, &row);
+    }
+    #[inline(always)]
+    fn fill_span_in<S: pulp::Simd>(
+        &self,
+        simd: S,
+        planes: &Planes<3>,
+        j: u32,
+        columns: Range<u32>,
+        pixels: &mut [u8],
+    ) {
+        let row = GouraudRow(planes.row(j as f32 + 0.5));
+        pulp::WithSimd::with_simd(
+            RowPass {
+                shader: self.shader,
+                row: &row,
+                start: columns.start,
+                pixels,
+            },
+            simd,
+        );
     }
 }
 

@@ -105,34 +105,22 @@ pub struct Target<'a> {
 
 /// Calls `shade` for every pixel of the band whose centre lies inside the triangle `region`
 /// (screen pixels, any winding), and writes the opaque colour it returns. `shade` gets the
-/// pixel's column and row in the whole image. (For the tests: the passes write spans.)
+/// pixel's column and row in the whole image. (For the tests: the passes write spans,
+/// [`super::draw`].)
 #[cfg(test)]
 pub fn fill_triangle(
     target: &mut Target<'_>,
     region: [Vec2; 3],
     mut shade: impl FnMut(u32, u32) -> [u8; 3],
 ) {
-    fill_spans(target, region, |j, columns, pixels| {
+    let (width, first_row) = (target.width, target.rows.start);
+    covered_spans(region, width, target.rows.clone(), |j, columns| {
+        let start = 4 * ((j - first_row) * width + columns.start) as usize;
+        let pixels = &mut target.data[start..start + 4 * columns.len()];
         for (i, pixel) in columns.zip(pixels.chunks_exact_mut(4)) {
             let [r, g, b] = shade(i, j);
             pixel.copy_from_slice(&[r, g, b, 255]);
         }
-    });
-}
-
-/// Calls `fill` for each row j of the band the triangle `region` covers, with the covered
-/// columns and their RGBA bytes (4 per pixel) to write.
-pub fn fill_spans(
-    target: &mut Target<'_>,
-    region: [Vec2; 3],
-    mut fill: impl FnMut(u32, Range<u32>, &mut [u8]),
-) {
-    let (width, first_row) = (target.width, target.rows.start);
-    let data = &mut *target.data;
-    covered_spans(region, width, target.rows.clone(), |j, columns| {
-        let start = 4 * ((j - first_row) * width + columns.start) as usize;
-        let pixels = &mut data[start..start + 4 * columns.len()];
-        fill(j, columns, pixels);
     });
 }
 
@@ -160,12 +148,38 @@ pub fn covered_pixels(
 /// third edge is then strictly satisfied (its line meets that part of the triangle's wedge
 /// nowhere). Only a row whose centres lie exactly at the middle vertex's height is tested
 /// against all three.
+#[inline(always)]
 pub fn covered_spans(
     region: [Vec2; 3],
     width: u32,
     rows: Range<u32>,
-    mut visit: impl FnMut(u32, Range<u32>),
+    visit: impl FnMut(u32, Range<u32>),
 ) {
+    visit_spans(region, width, rows, &mut SpansOf(visit));
+}
+
+/// What receives a triangle's spans: row j and its covered columns. A closure is one
+/// ([`covered_spans`]); a pass that runs on one instruction set implements it on a struct, whose
+/// always-inlined method is compiled for that instruction set, as a closure is not (a closure is
+/// a function of its own, without the target features of the code it is inlined into).
+pub trait Spans {
+    /// One row's covered columns.
+    fn span(&mut self, j: u32, columns: Range<u32>);
+}
+
+/// A closure as [`Spans`].
+struct SpansOf<F>(F);
+
+impl<F: FnMut(u32, Range<u32>)> Spans for SpansOf<F> {
+    #[inline(always)]
+    fn span(&mut self, j: u32, columns: Range<u32>) {
+        (self.0)(j, columns)
+    }
+}
+
+/// [`covered_spans`] into any [`Spans`].
+#[inline(always)]
+pub fn visit_spans(region: [Vec2; 3], width: u32, rows: Range<u32>, visit: &mut impl Spans) {
     let mut v = [snap(region[0]), snap(region[1]), snap(region[2])];
     let area = edge_function(v[0], v[1], v[2]);
     if area == 0 {
@@ -230,7 +244,7 @@ pub fn covered_spans(
     };
     if start < split {
         let (left, right) = walks([long, upper], start);
-        walk_part(left, right, start..split, i0, columns, &mut visit);
+        walk_part(left, right, start..split, i0, columns, visit);
     }
     if at_mid {
         // The row through the middle vertex: all three edges, evaluated there.
@@ -251,13 +265,13 @@ pub fn covered_spans(
             }
         }
         if first < end {
-            visit(split, i0 + first as u32..i0 + end as u32);
+            visit.span(split, i0 + first as u32..i0 + end as u32);
         }
     }
     let lower_rows = split + u32::from(at_mid)..below;
     if !lower_rows.is_empty() {
         let (left, right) = walks([long, lower], lower_rows.start);
-        walk_part(left, right, lower_rows, i0, columns, &mut visit);
+        walk_part(left, right, lower_rows, i0, columns, visit);
     }
 }
 
@@ -270,13 +284,13 @@ fn walk_part(
     rows: Range<u32>,
     i0: u32,
     columns: i64,
-    visit: &mut impl FnMut(u32, Range<u32>),
+    visit: &mut impl Spans,
 ) {
     for j in rows {
         let first = (-left.quotient).max(0);
         let end = (right.quotient + 1).min(columns);
         if first < end {
-            visit(j, i0 + first as u32..i0 + end as u32);
+            visit.span(j, i0 + first as u32..i0 + end as u32);
         }
         left.next_row();
         right.next_row();
