@@ -22,6 +22,11 @@ pub const SHEET_BYTES_PER_PIXEL: u64 = 12;
 /// Bytes per mesh vertex while a panel renders (positions, normals, the triangulation, the
 /// regions and their bins), generously.
 pub const BYTES_PER_VERTEX: u64 = 1024;
+/// Bytes per mesh vertex of the oblique view (the mesh lifted into 3D, its triangles ordered by
+/// depth or its depth planes, the outline's union): the heap's peak measured 1.0–1.3 KB a
+/// vertex at 64 px (1,000 to 5,000 vertices, `tests/memory_peak.rs`), against about 0.2–0.35 KB
+/// for the top-down views.
+pub const OBLIQUE_BYTES_PER_VERTEX: u64 = 2048;
 /// Bytes per mesh vertex more when the mesh is drawn over the panel (`--wireframe`,
 /// `--normals`): tiny-skia's stroked paths of every edge. Measured at about 6.6 KB per vertex
 /// (`tests/memory_peak.rs`).
@@ -68,7 +73,16 @@ pub fn scene_bytes(scene: &Scene, overlays: Overlays) -> u64 {
 /// if `drawn` (the overlays draw the scene's own mesh).
 fn mesh_bytes(scene: &Scene, drawn: bool) -> u64 {
     let overlay = if drawn { OVERLAY_BYTES_PER_VERTEX } else { 0 };
-    scene.vertices as u64 * (BYTES_PER_VERTEX + overlay) + dense_mesh_bytes(scene)
+    scene.vertices as u64 * (bytes_per_vertex(scene) + overlay) + dense_mesh_bytes(scene)
+}
+
+/// Bytes per vertex of a scene's own mesh while it renders: more for the oblique view.
+fn bytes_per_vertex(scene: &Scene) -> u64 {
+    if crate::oblique::is_oblique(scene) {
+        OBLIQUE_BYTES_PER_VERTEX
+    } else {
+        BYTES_PER_VERTEX
+    }
 }
 
 /// Bytes per vertex of the analytic oblique view's dense depth mesh (its sample grid, the
@@ -100,7 +114,7 @@ pub fn tradeoff_bytes(scene: &Scene, largest_mesh: u32) -> u64 {
     });
     BASE_BYTES
         + pixels * TRADEOFF_BYTES_PER_PIXEL
-        + largest_mesh as u64 * BYTES_PER_VERTEX
+        + largest_mesh as u64 * bytes_per_vertex(scene)
         + reference
 }
 

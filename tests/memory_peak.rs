@@ -70,8 +70,18 @@ static ALLOCATOR: Counting = Counting;
 
 static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
 
-/// The heap's peak above what was in use when `work` started.
+/// The heap's peak above what was in use when `work` started. The first call first renders a
+/// small captioned figure, so that what a process loads once (the caption fonts, the thread
+/// pool: [`budget::BASE_BYTES`], which [`tight`] leaves out) is not counted against whichever
+/// case happens to run first.
 fn peak_of(work: impl FnOnce()) -> usize {
+    static WARM: std::sync::Once = std::sync::Once::new();
+    WARM.call_once(|| {
+        let s = scene(32, 50, 0, ShadingMode::Phong);
+        let fig = figure::terms(&s, layout(32), Overlays::default());
+        let sheet = fig.render(&Default::default()).unwrap();
+        encode_png(&sheet, 300.0, PngCompression::Fast).unwrap();
+    });
     let base = NOW.load(Ordering::SeqCst);
     PEAK.store(base, Ordering::SeqCst);
     work();
