@@ -74,3 +74,80 @@ fn simd_and_scalar_passes_give_the_same_bytes_in_every_mode_at_the_extremes() {
         }
     }
 }
+
+/// The PNG `render ARGS` writes with glibc told not to use its FMA and AVX2 variants of the
+/// maths functions (`GLIBC_TUNABLES`; glibc picks `__expf_fma` on this machine type and
+/// `__expf_sse2` on a CPU without FMA). A C library that is not glibc ignores the variable.
+fn render_without_fma_libm(args: &[&str]) -> Vec<u8> {
+    let assert = phong_figures()
+        .env(
+            "GLIBC_TUNABLES",
+            "glibc.cpu.hwcaps=-AVX2_Usable,-FMA_Usable,-AVX2,-FMA,-FMA4",
+        )
+        .arg("render")
+        .args(args)
+        .args(["-o", "-"])
+        .assert()
+        .success();
+    assert.get_output().stdout.clone()
+}
+
+#[test]
+fn the_maths_librarys_cpu_variants_give_the_same_bytes() {
+    // The highlight's exp and ln_1p (every shininess regime of docs/stability.md), sRGB's powf
+    // (linear mode), Blinn-Phong's lobe and a point light's normalisation: the calls to the C
+    // library whose variant depends on the CPU.
+    let scenes: &[&[&str]] = &[
+        &["--size", "257", "--shading", "phong"],
+        &[
+            "--size",
+            "257",
+            "--shading",
+            "analytic",
+            "--shininess",
+            "0.5",
+        ],
+        &["--size", "131", "--shading", "phong", "--shininess", "1e6"],
+        &[
+            "--size",
+            "131",
+            "--shading",
+            "analytic",
+            "--shininess",
+            "1e7",
+        ],
+        &[
+            "--size",
+            "131",
+            "--shading",
+            "gouraud",
+            "--shininess",
+            "256",
+        ],
+        &["--size", "131", "--shading", "phong", "--linear"],
+        &[
+            "--size",
+            "131",
+            "--shading",
+            "phong",
+            "--specular-model",
+            "blinn",
+        ],
+        &[
+            "--size",
+            "131",
+            "--shading",
+            "phong",
+            "--light",
+            "point:pos=1,1,2",
+        ],
+    ];
+    for args in scenes {
+        let (here, other) = (render(args, true), render_without_fma_libm(args));
+        assert!(!here.is_empty());
+        assert!(
+            here == other,
+            "{args:?}: the C library's FMA and plain variants give different bytes"
+        );
+    }
+}
