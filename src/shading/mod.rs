@@ -118,12 +118,13 @@ impl Shader {
     /// x = 1 − V·R (as |V − R|²/2) is small enough that (1 − x)^shininess could exceed the
     /// [`NEGLIGIBLE_SPECULAR_LEVELS`]. A cheap test that spares the power where it cannot matter.
     /// For one point (`Vec3`, a `bool`) or several at once ([`lanes`], one truth value a lane).
+    /// Also gives the x and the R it computed, which the specular factor goes on with.
     #[inline(always)]
     pub fn highlight_may_show<V: Vector>(
         &self,
         normal: V,
         to_viewer: V,
-    ) -> <V::Lane as Lane>::Mask {
+    ) -> (<V::Lane as Lane>::Mask, V::Lane, V) {
         let to_light = self.lighting.to_light;
         let lane = normal.any_lane();
         let lit = normal
@@ -132,7 +133,27 @@ impl Shader {
         let reflection = phong::reflect(normal.splat(-to_light), normal);
         let off = to_viewer - reflection;
         let x = lane.splat(0.5) * off.dot(off);
-        lane.and(lit, x.less_than(lane.splat(self.highlight_cutoff)))
+        let shows = lane.and(lit, x.less_than(lane.splat(self.highlight_cutoff)));
+        (shows, x, reflection)
+    }
+
+    /// The specular factor max(V·R, 0)^shininess of the one light where
+    /// [`Shader::highlight_may_show`] says it can show, 0 elsewhere: [`phong::specular_factor`]'s
+    /// steps in the same order, the tests and x computed for all lanes at once and only the lobe,
+    /// [`phong::lobe`], per lane (so every path has the same `exp` and `ln_1p`).
+    #[inline(always)]
+    fn specular_where_it_shows<V: Vector>(&self, normal: V, to_viewer: V) -> V::Lane {
+        let (shows, x, reflection) = self.highlight_may_show(normal, to_viewer);
+        let lane = x;
+        let shininess = self.lighting.shininess;
+        if shininess == 0.0 {
+            // (1 − x)⁰ = 1 wherever lit, before the V·R test, as specular_factor has it.
+            return lane.select(shows, lane.splat(1.0), lane.splat(0.0));
+        }
+        let facing = to_viewer.dot(reflection).greater_than(lane.splat(0.0));
+        lane.where_true(lane.and(shows, facing), |k| {
+            phong::lobe(x.get(k), shininess)
+        })
     }
 
     /// Whether the frame is lit by the lecture's one directional light with Phong's specular
@@ -169,15 +190,12 @@ impl Shader {
     /// fragColour under the lecture's one directional light, at one point (`Vec3`) or at several
     /// at once ([`lanes`]): [`TermColours::terms`]'s sum with the per-frame colours hoisted and
     /// the specular power computed only where [`Shader::highlight_may_show`] says it can show
-    /// (per lane, by the scalar [`phong::specular_factor`], so every path has the same `exp`
-    /// and `ln_1p`).
+    /// (the lobe per lane, by the scalar [`phong::lobe`], so every path has the same `exp` and
+    /// `ln_1p`).
     #[inline(always)]
     pub fn lit_by_one_light<V: Vector>(&self, normal: V, to_viewer: V) -> V {
         let l = self.lighting.to_light;
-        let shows = self.highlight_may_show(normal, to_viewer);
-        let specular = normal.any_lane().where_true(shows, |k| {
-            phong::specular_factor(normal.get(k), l, to_viewer.get(k), self.lighting.shininess)
-        });
+        let specular = self.specular_where_it_shows(normal, to_viewer);
         let diffuse = phong::diffuse_factor(normal, normal.splat(l));
         self.colours
             .terms_at(normal, diffuse, specular)
@@ -313,7 +331,7 @@ mod tests {
                 let full = shader.lighting.frag_colour(normal, Vec3::Z);
                 let fast = shader.shade(normal, normal);
                 let gap = 255.0 * (full - fast).abs().max_element();
-                let shows = shader.highlight_may_show(normal, Vec3::Z);
+                let shows = shader.highlight_may_show(normal, Vec3::Z).0;
                 // Where the highlight is computed, the sum is the lecture's, to rounding.
                 let allowed = if shows {
                     1e-3
@@ -324,6 +342,45 @@ mod tests {
                 skipped += usize::from(!shows);
             }
             assert!(skipped > 0, "shininess {shininess}: nothing was skipped");
+        }
+    }
+
+    #[test]
+    fn the_specular_where_it_shows_is_specular_factor_bit_for_bit() {
+        // Over normals of the whole sphere (lit and unlit, V·R of both signs), viewers along +z
+        // and oblique, every shininess regime: 0 where the highlight cannot show, else exactly
+        // phong::specular_factor.
+        for shininess in [0.0, 0.5, 1.0, 32.0, 256.0, 1e6, 1e7] {
+            for light in [
+                Vec3::new(-1.0, 1.0, -1.0),
+                Vec3::new(0.0, 0.0, -1.0),
+                Vec3::X,
+            ] {
+                let mut scene = Scene::default();
+                scene.material.shininess = shininess;
+                scene.light.direction = light;
+                let shader = Shader::new(&scene);
+                for k in 0..8000 {
+                    let (a, b) = (k as f32 * 0.618_034, 2.0 * k as f32 / 8000.0 - 1.0);
+                    let r = (1.0 - b * b).sqrt();
+                    let normal = Vec3::new(a.cos() * r, a.sin() * r, b);
+                    for to_viewer in [Vec3::Z, Vec3::new(0.0, -0.6, 0.8)] {
+                        let shows = shader.highlight_may_show(normal, to_viewer).0;
+                        let want = if shows {
+                            phong::specular_factor(
+                                normal,
+                                shader.lighting.to_light,
+                                to_viewer,
+                                shininess,
+                            )
+                        } else {
+                            0.0
+                        };
+                        let got = shader.specular_where_it_shows(normal, to_viewer);
+                        assert_eq!(got.to_bits(), want.to_bits(), "{shininess} {normal}");
+                    }
+                }
+            }
         }
     }
 
