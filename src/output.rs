@@ -138,9 +138,10 @@ fn encode_png_in_strips(pixmap: &Pixmap, dpi: f32, level: u32) -> Result<Vec<u8>
             if rows.start > 0 {
                 unpack_row(pixmap, rows.start - 1, opaque, &mut previous);
             }
-            // Compiled for the machine's widest instruction set (pulp's dispatch), where the
-            // unpacking and the filter vectorise; the bytes are the same on any CPU.
-            pulp::Arch::new().dispatch(
+            // Compiled for the machine's widest instruction set (pulp's dispatch, chosen by
+            // `lanes::arch`), where the unpacking and the filter vectorise; the bytes are the
+            // same on any CPU.
+            crate::shading::lanes::integer_arch().dispatch(
                 #[inline(always)]
                 || {
                     for y in rows {

@@ -413,9 +413,9 @@ pub fn composite(pixmap: &mut Pixmap, mask: &Mask, background: Background) {
         .par_chunks_mut(row_bytes)
         .zip(mask.data().par_chunks(row_bytes / 4))
         .for_each(|(row, coverage)| {
-            // Compiled for the machine's widest instruction set (pulp's dispatch), where the
-            // compiler turns the loop into vector instructions.
-            pulp::Arch::new().dispatch(
+            // Compiled for the machine's widest instruction set (pulp's dispatch, chosen by
+            // `lanes::arch`), where the compiler turns the loop into vector instructions.
+            crate::shading::lanes::integer_arch().dispatch(
                 #[inline(always)]
                 || {
                     for (pixel, &m) in row.chunks_exact_mut(4).zip(coverage) {

@@ -8,8 +8,8 @@
 //! same scalar function — so a SIMD render and a scalar render give the same bytes on any CPU.
 //!
 //! Which instruction set runs is chosen at run time ([`arch`]): AVX2 (8 lanes) where the CPU has
-//! it, otherwise `pulp`'s one-lane scalar backend. `PHONG_FIGURES_SIMD=off` forces the scalar
-//! per-pixel path, for comparing the two.
+//! it, otherwise `pulp`'s one-lane scalar backend. `PHONG_FIGURES_SIMD` forces either, or (`off`)
+//! the plain per-pixel path, for comparing them on one machine.
 
 use std::ops::{Add, Div, Mul, Sub};
 use std::sync::OnceLock;
@@ -18,7 +18,7 @@ use glam::Vec3;
 use pulp::Simd;
 use pulp::bytemuck;
 
-/// The most lanes any backend has (AVX-512 would have 16).
+/// The most lanes any backend could have (AVX-512's 16; this build's widest is AVX2's 8).
 pub const MAX_LANES: usize = 16;
 
 /// One value per lane: `f32` for one pixel, [`Wide`] for several.
@@ -486,14 +486,40 @@ impl<L: Lane> Vector for V3<L> {
     }
 }
 
-/// The instruction set the SIMD passes run on, detected once: AVX2 where the CPU has it, else
-/// `pulp`'s scalar backend; `PHONG_FIGURES_SIMD=off` gives `None`, the plain per-pixel path.
+/// The instruction set the SIMD passes run on, chosen once: the widest this build has that the
+/// CPU runs — AVX2 (8 lanes), else `pulp`'s one-lane scalar backend — unless
+/// `PHONG_FIGURES_SIMD` asks for one: `off` gives `None`, the plain per-pixel path; `scalar`
+/// the one-lane backend, the path of a CPU without AVX2; `avx2` AVX2 (the one-lane backend on a
+/// CPU without it). Any other value is the default. All give the same bytes; the switch is for
+/// comparing them on one machine. (AVX-512 is pulp's `x86-v4` feature, not enabled: see
+/// docs/design.md.)
 pub fn arch() -> Option<pulp::Arch> {
     static ARCH: OnceLock<Option<pulp::Arch>> = OnceLock::new();
-    *ARCH.get_or_init(|| match std::env::var("PHONG_FIGURES_SIMD").as_deref() {
-        Ok("off") => None,
+    *ARCH.get_or_init(|| requested(std::env::var("PHONG_FIGURES_SIMD").ok().as_deref()))
+}
+
+/// The instruction set the integer loops (the composite, the PNG filter) are compiled for:
+/// [`arch`]'s, or the one-lane backend when SIMD is off.
+pub fn integer_arch() -> pulp::Arch {
+    arch().unwrap_or(pulp::Arch::Scalar)
+}
+
+/// What a value of `PHONG_FIGURES_SIMD` selects on this CPU (see [`arch`]).
+fn requested(value: Option<&str>) -> Option<pulp::Arch> {
+    match value {
+        Some("off") => None,
+        Some("scalar") => Some(pulp::Arch::Scalar),
+        Some("avx2") => Some(avx2().unwrap_or(pulp::Arch::Scalar)),
         _ => Some(pulp::Arch::new()),
-    })
+    }
+}
+
+/// AVX2 with FMA (pulp's x86-64-v3 level), where the CPU has it.
+fn avx2() -> Option<pulp::Arch> {
+    #[cfg(target_arch = "x86_64")]
+    return pulp::x86::V3::try_new().map(pulp::Arch::V3);
+    #[cfg(not(target_arch = "x86_64"))]
+    return None;
 }
 
 /// The column coordinates i + 0.5 of the pixel centres `start`, `start` + 1, … in lanes, exactly
@@ -520,11 +546,26 @@ mod tests {
     use crate::shading::Shader;
 
     #[test]
-    fn this_cpu_gets_avx2_when_it_has_it() {
+    fn this_cpu_gets_its_widest_instruction_set_and_each_can_be_asked_for() {
         #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-            assert!(matches!(pulp::Arch::new(), pulp::Arch::V3(_)));
+        {
+            let avx2 =
+                std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma");
+            assert_eq!(avx2, matches!(requested(None), Some(pulp::Arch::V3(_))));
+            assert_eq!(
+                avx2,
+                matches!(requested(Some("auto")), Some(pulp::Arch::V3(_)))
+            );
+            assert_eq!(
+                avx2,
+                matches!(requested(Some("avx2")), Some(pulp::Arch::V3(_)))
+            );
         }
+        assert!(matches!(
+            requested(Some("scalar")),
+            Some(pulp::Arch::Scalar)
+        ));
+        assert!(requested(Some("off")).is_none());
     }
 
     #[test]
@@ -591,6 +632,9 @@ mod tests {
                 }
             }
         }
-        pulp::Arch::new().dispatch(Check);
+        // Every instruction set this CPU has, the one-lane backend of other CPUs included.
+        for value in ["scalar", "avx2", "auto"] {
+            requested(Some(value)).unwrap().dispatch(Check);
+        }
     }
 }

@@ -1,15 +1,15 @@
-//! The SIMD per-pixel passes (several pixels at once, `src/shading/lanes.rs`) against the plain
-//! per-pixel path (`PHONG_FIGURES_SIMD=off`): the same bytes for every mode, on the extremes of
-//! docs/stability.md.
+//! The SIMD per-pixel passes (several pixels at once, `src/shading/lanes.rs`) on every
+//! instruction set against the plain per-pixel path (`PHONG_FIGURES_SIMD=off`): the same bytes
+//! for every mode, on the extremes of docs/stability.md.
 
 use super::support::phong_figures;
 
-/// The PNG `render ARGS` writes, with the SIMD passes on or off.
-fn render(args: &[&str], simd: bool) -> Vec<u8> {
+/// The PNG `render ARGS` writes on the instruction set `simd` asks for (`PHONG_FIGURES_SIMD`:
+/// `auto`, the CPU's widest; `avx2`; `scalar`, the one-lane backend of a CPU without AVX2;
+/// `off`, the plain per-pixel path).
+fn render(args: &[&str], simd: &str) -> Vec<u8> {
     let mut command = phong_figures();
-    if !simd {
-        command.env("PHONG_FIGURES_SIMD", "off");
-    }
+    command.env("PHONG_FIGURES_SIMD", simd);
     let assert = command
         .arg("render")
         .args(args)
@@ -20,7 +20,7 @@ fn render(args: &[&str], simd: bool) -> Vec<u8> {
 }
 
 #[test]
-fn simd_and_scalar_passes_give_the_same_bytes_in_every_mode_at_the_extremes() {
+fn every_instruction_set_and_the_scalar_pass_give_the_same_bytes_in_every_mode_at_the_extremes() {
     // Odd sizes, so spans end inside a chunk of lanes; the stability table's extremes.
     let scenes: &[&[&str]] = &[
         &["--size", "97"],
@@ -68,9 +68,14 @@ fn simd_and_scalar_passes_give_the_same_bytes_in_every_mode_at_the_extremes() {
         for mode in ["flat", "gouraud", "phong", "analytic"] {
             let mut args = scene.to_vec();
             args.extend(["--shading", mode]);
-            let (wide, one) = (render(&args, true), render(&args, false));
-            assert!(!wide.is_empty());
-            assert!(wide == one, "{args:?}: the SIMD and scalar passes differ");
+            let one = render(&args, "off");
+            assert!(!one.is_empty());
+            // `auto` is what this CPU gets by default (AVX2 where it has it), `scalar` what a CPU
+            // without AVX2 runs.
+            for simd in ["auto", "scalar"] {
+                let wide = render(&args, simd);
+                assert!(wide == one, "{args:?}: {simd} and the scalar pass differ");
+            }
         }
     }
 }
@@ -143,7 +148,7 @@ fn the_maths_librarys_cpu_variants_give_the_same_bytes() {
         ],
     ];
     for args in scenes {
-        let (here, other) = (render(args, true), render_without_fma_libm(args));
+        let (here, other) = (render(args, "auto"), render_without_fma_libm(args));
         assert!(!here.is_empty());
         assert!(
             here == other,
