@@ -176,12 +176,12 @@ fn for_each_band(
 /// Fills every region with the 8-bit colours a mode's [`PixelProgram`] gives, band by band in
 /// parallel.
 ///
-/// The instruction set is chosen once per band ([`crate::shading::lanes::arch`]), not per span:
-/// entering code compiled for it is a call that cannot be inlined, and most spans are a few
-/// pixels long.
+/// The instruction set is chosen once per band ([`crate::shading::lanes::several_lanes`]: the
+/// plain per-pixel path where only one lane would run), not per span: entering code compiled for
+/// it is a call that cannot be inlined, and most spans are a few pixels long.
 pub fn draw<P: PixelProgram>(pixmap: &mut Pixmap, regions: &[Region], program: &P) {
     let bins = bin_by_band(regions, pixmap.height(), BAND_ROWS);
-    let arch = crate::shading::lanes::arch();
+    let arch = crate::shading::lanes::several_lanes();
     for_each_band(pixmap, BAND_ROWS, |band, target| {
         let pass = BandPass {
             regions,
@@ -356,7 +356,7 @@ pub fn draw_phong(
         shader,
     };
     let regions = regions(camera, mesh);
-    match crate::shading::lanes::arch() {
+    match crate::shading::lanes::several_lanes() {
         Some(arch) if shader.one_light_from_afar() => {
             rows::draw_rows(pixmap, &regions, &modes::PhongFromAfar(&program), arch)
         }

@@ -72,23 +72,15 @@ trait RowColour: Sync {
     fn colour<V: Vector>(&self, x: V::Lane) -> V;
 }
 
-/// Writes a row's colours for each pixel of a span, encoded by `shader`: several pixels at once
-/// on the instruction set [`lanes::arch`] detected, one at a time if it is switched off. Both
-/// give the same bytes.
+/// Writes a row's colours for each pixel of a span, encoded by `shader`, one pixel at a time:
+/// the plain per-pixel path. The passes that shade several pixels at once run [`RowPass`] (or
+/// the buffered rows pass) on the instruction set their band chose instead.
 #[inline(always)]
 fn write_row<C: RowColour>(shader: &Shader, columns: Range<u32>, pixels: &mut [u8], row: &C) {
-    match lanes::arch() {
-        Some(arch) => arch.dispatch(RowPass {
-            shader,
-            row,
-            start: columns.start,
-            pixels,
-        }),
-        None => write_span(shader, columns, pixels, |_, x| row.colour::<Vec3>(x)),
-    }
+    write_span(shader, columns, pixels, |_, x| row.colour::<Vec3>(x))
 }
 
-/// [`write_row`] on one instruction set: the span in chunks of as many pixels as it has lanes
+/// A span on one instruction set: in chunks of as many pixels as it has lanes
 /// (the last chunk's spare lanes are computed and not written).
 struct RowPass<'a, C> {
     shader: &'a Shader,

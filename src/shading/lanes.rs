@@ -498,6 +498,20 @@ pub fn arch() -> Option<pulp::Arch> {
     *ARCH.get_or_init(|| requested(std::env::var("PHONG_FIGURES_SIMD").ok().as_deref()))
 }
 
+/// [`arch`] where it has several lanes, else `None`: for the span passes (Gouraud, and Phong's
+/// buffered rows), which on `pulp`'s one-lane backend measured slower than the plain per-pixel
+/// path (1024 px, 6,400 vertices, one thread: Phong 1.2–1.35×, Gouraud 1.14×; docs/design.md).
+/// The sphere's analytic rows pass, which gains from walking whole rows even one lane at a time
+/// (1.3–1.4× faster than the plain path), takes [`arch`] itself.
+pub fn several_lanes() -> Option<pulp::Arch> {
+    with_several_lanes(arch())
+}
+
+/// `arch` unless it is the one-lane backend.
+fn with_several_lanes(arch: Option<pulp::Arch>) -> Option<pulp::Arch> {
+    arch.filter(|arch| !matches!(arch, pulp::Arch::Scalar))
+}
+
 /// The instruction set the integer loops (the composite, the PNG filter) are compiled for:
 /// [`arch`]'s, or the one-lane backend when SIMD is off.
 pub fn integer_arch() -> pulp::Arch {
@@ -566,6 +580,16 @@ mod tests {
             Some(pulp::Arch::Scalar)
         ));
         assert!(requested(Some("off")).is_none());
+        // The span passes take the plain path where only one lane would run.
+        assert!(with_several_lanes(requested(Some("scalar"))).is_none());
+        assert!(with_several_lanes(requested(Some("off"))).is_none());
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            assert!(matches!(
+                with_several_lanes(requested(None)),
+                Some(pulp::Arch::V3(_))
+            ));
+        }
     }
 
     #[test]
