@@ -1,7 +1,7 @@
 //! Rendering a [`Figure`]: every panel (in parallel), then one sheet with captions and signs.
 
 use rayon::prelude::*;
-use tiny_skia::{Color, Pixmap, PixmapPaint, Transform};
+use tiny_skia::{Color, Pixmap};
 
 use crate::figure::layout::{CAPTION_LEADING, GAP, Grid, SIGN_GAP, TITLE_SCALE};
 use crate::figure::{Figure, overlay};
@@ -156,20 +156,9 @@ impl Figure {
         if let Some([r, g, b]) = background.rgb8() {
             sheet.fill(Color::from_rgba8(r, g, b, 255));
         }
-        let paint = PixmapPaint {
-            blend_mode: tiny_skia::BlendMode::Source,
-            ..PixmapPaint::default()
-        };
         for (k, panel) in panels.iter().enumerate() {
             let (x, y) = grid.panel_origin(k as u32);
-            sheet.draw_pixmap(
-                x as i32,
-                y as i32,
-                panel.as_ref(),
-                &paint,
-                Transform::identity(),
-                None,
-            );
+            copy_pixels(&mut sheet, panel, x, y);
         }
         let ink = text_colour(background);
         for label in self.labels(&grid) {
@@ -242,6 +231,30 @@ pub(crate) struct Label<'a> {
 }
 
 /// The rows `top .. top + height` of `pixmap` (all of it when that is every row).
+/// Copies `panel`'s pixels into `sheet` with its top-left corner at (x, y), row by row, clipped
+/// to the sheet: what tiny-skia's `draw_pixmap` with `BlendMode::Source` at an integer offset
+/// gives, byte for byte, without its per-pixel pipeline (which took two thirds of a 16-panel
+/// sweep's composition, all of it on one thread).
+fn copy_pixels(sheet: &mut Pixmap, panel: &Pixmap, x: u32, y: u32) {
+    let (sheet_width, sheet_height) = (sheet.width(), sheet.height());
+    if x >= sheet_width || y >= sheet_height {
+        return;
+    }
+    let columns = panel.width().min(sheet_width - x) as usize;
+    let rows = panel.height().min(sheet_height - y) as usize;
+    let (from_stride, to_stride) = (4 * panel.width() as usize, 4 * sheet_width as usize);
+    let data = sheet.data_mut();
+    for (r, from) in panel
+        .data()
+        .chunks_exact(from_stride)
+        .take(rows)
+        .enumerate()
+    {
+        let at = (y as usize + r) * to_stride + 4 * x as usize;
+        data[at..at + 4 * columns].copy_from_slice(&from[..4 * columns]);
+    }
+}
+
 fn crop_rows(pixmap: Pixmap, top: u32, height: u32) -> Result<Pixmap, Error> {
     if top == 0 && height == pixmap.height() {
         return Ok(pixmap);
@@ -273,5 +286,56 @@ pub(crate) fn text_colour(background: Background) -> Color {
         Color::from_rgba8(26, 26, 26, 255)
     } else {
         Color::from_rgba8(240, 240, 240, 255)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use tiny_skia::{PixmapPaint, Transform};
+
+    use super::*;
+
+    /// A pixmap of `width` × `height` whose premultiplied pixels are all different, some of
+    /// them transparent or partly so.
+    fn pattern(width: u32, height: u32, seed: u32) -> Pixmap {
+        let mut pixmap = Pixmap::new(width, height).unwrap();
+        for (k, pixel) in pixmap.data_mut().chunks_exact_mut(4).enumerate() {
+            let v = (k as u32).wrapping_mul(2_654_435_761).wrapping_add(seed);
+            let alpha = [0, 1, 128, 254, 255][(v >> 29) as usize % 5];
+            let channel = |shift: u32| ((v >> shift) & 0xff).min(alpha) as u8;
+            pixel.copy_from_slice(&[channel(0), channel(8), channel(16), alpha as u8]);
+        }
+        pixmap
+    }
+
+    #[test]
+    fn copying_a_panel_gives_what_tiny_skias_source_draw_gives_clipped_to_the_sheet() {
+        let panel = pattern(37, 23, 7);
+        // Inside, touching the corner, and hanging over the right and bottom edges.
+        for (x, y) in [
+            (0, 0),
+            (5, 9),
+            (63 - 37, 40 - 23),
+            (50, 30),
+            (62, 39),
+            (63, 40),
+        ] {
+            let mut ours = pattern(63, 40, 1);
+            let mut theirs = ours.clone();
+            copy_pixels(&mut ours, &panel, x, y);
+            let paint = PixmapPaint {
+                blend_mode: tiny_skia::BlendMode::Source,
+                ..PixmapPaint::default()
+            };
+            theirs.draw_pixmap(
+                x as i32,
+                y as i32,
+                panel.as_ref(),
+                &paint,
+                Transform::identity(),
+                None,
+            );
+            assert!(ours.data() == theirs.data(), "panel at ({x}, {y})");
+        }
     }
 }
