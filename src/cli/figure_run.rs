@@ -119,10 +119,12 @@ pub fn check(config: &Config, figure: &Figure, path: &Path) -> Result<(), Error>
     output::check_writable(path)
 }
 
-/// Renders every panel and composes them into the sheet; returns both.
+/// Renders every panel and composes them into the sheet; returns both. The blank sheet is made
+/// while the panels render.
 pub fn render(figure: &Figure) -> Result<(Vec<Pixmap>, Pixmap), Error> {
-    let panels = render_panels(figure)?;
-    let sheet = figure.compose(&panels)?;
+    let (panels, sheet) = rayon::join(|| render_panels(figure), || figure.blank_sheet());
+    let panels = panels?;
+    let sheet = figure.compose_onto(sheet?, &panels)?;
     Ok((panels, sheet))
 }
 

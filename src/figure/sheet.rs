@@ -125,10 +125,15 @@ impl Figure {
         }
     }
 
-    /// Renders the whole figure.
+    /// Renders the whole figure. The blank sheet is made while the panels render (its pages are
+    /// touched for the first time there, which costs as much as the panel copies).
     pub fn render(&self, options: &RenderOptions) -> Result<Pixmap, Error> {
-        let panels = self.render_panels(options)?;
-        self.compose(&panels)
+        let (panels, sheet) = if options.serial {
+            (self.render_panels(options), self.blank_sheet())
+        } else {
+            rayon::join(|| self.render_panels(options), || self.blank_sheet())
+        };
+        self.compose_onto(sheet?, &panels?)
     }
 
     /// Renders the whole figure and writes it to `path` as a PNG at the layout's dpi, atomically
@@ -146,16 +151,31 @@ impl Figure {
 
     /// Lays rendered panels out on a sheet and sets the captions and signs.
     pub fn compose(&self, panels: &[Pixmap]) -> Result<Pixmap, Error> {
+        self.compose_onto(self.blank_sheet()?, panels)
+    }
+
+    /// The figure's sheet in its background colour, before any panel or caption.
+    pub fn blank_sheet(&self) -> Result<Pixmap, Error> {
         let grid = self.grid()?;
         let mut sheet = crate::raster::try_pixmap(grid.width, grid.height, "figure")?;
-        let background = self
-            .panels
-            .first()
-            .map(|p| p.scene.background)
-            .unwrap_or_default();
-        if let Some([r, g, b]) = background.rgb8() {
+        if let Some([r, g, b]) = self.background().rgb8() {
             sheet.fill(Color::from_rgba8(r, g, b, 255));
         }
+        Ok(sheet)
+    }
+
+    /// The background of the sheet: the first panel's.
+    fn background(&self) -> Background {
+        self.panels
+            .first()
+            .map(|p| p.scene.background)
+            .unwrap_or_default()
+    }
+
+    /// [`Figure::compose`] onto a sheet from [`Figure::blank_sheet`].
+    pub fn compose_onto(&self, mut sheet: Pixmap, panels: &[Pixmap]) -> Result<Pixmap, Error> {
+        let grid = self.grid()?;
+        let background = self.background();
         for (k, panel) in panels.iter().enumerate() {
             let (x, y) = grid.panel_origin(k as u32);
             copy_pixels(&mut sheet, panel, x, y);
