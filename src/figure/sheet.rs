@@ -250,7 +250,6 @@ pub(crate) struct Label<'a> {
     pub centre: (f32, f32),
 }
 
-/// The rows `top .. top + height` of `pixmap` (all of it when that is every row).
 /// Copies `panel`'s pixels into `sheet` with its top-left corner at (x, y), row by row, clipped
 /// to the sheet: what tiny-skia's `draw_pixmap` with `BlendMode::Source` at an integer offset
 /// gives, byte for byte, without its per-pixel pipeline (which took two thirds of a 16-panel
@@ -275,6 +274,7 @@ fn copy_pixels(sheet: &mut Pixmap, panel: &Pixmap, x: u32, y: u32) {
     }
 }
 
+/// The rows `top .. top + height` of `pixmap` (all of it when that is every row).
 fn crop_rows(pixmap: Pixmap, top: u32, height: u32) -> Result<Pixmap, Error> {
     if top == 0 && height == pixmap.height() {
         return Ok(pixmap);
