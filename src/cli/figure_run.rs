@@ -46,8 +46,9 @@ pub fn format_of(path: &Path, given: Option<Format>, allowed: &[Format]) -> Resu
     Format::for_path("output", path, given, allowed)
 }
 
-/// Renders every panel of `figure`, with a progress bar on stderr only when it is a terminal.
-pub fn render_panels(figure: &Figure) -> Result<Vec<Pixmap>, Error> {
+/// Renders every panel of `figure` and composes them into the sheet; returns both. A progress
+/// bar counts the panels on stderr, only when it is a terminal.
+pub fn render(figure: &Figure) -> Result<(Vec<Pixmap>, Pixmap), Error> {
     let count = figure.panels.len() as u64;
     let bar = if std::io::stderr().is_terminal() && count > 1 {
         indicatif::ProgressBar::new(count)
@@ -60,9 +61,9 @@ pub fn render_panels(figure: &Figure) -> Result<Vec<Pixmap>, Error> {
         progress: Some(&tick),
     };
     // The panels share the pool `--threads` set up for the whole command.
-    let panels = figure.render_panels(&options);
+    let rendered = figure.render_with_panels(&options);
     bar.finish_and_clear();
-    panels
+    rendered
 }
 
 /// Renders the figure and writes it to `path` as a PNG, SVG or PDF.
@@ -117,15 +118,6 @@ pub fn check(config: &Config, figure: &Figure, path: &Path) -> Result<(), Error>
     let threads = rayon::current_num_threads();
     phong_figures::budget::check_figure(figure, threads, flag, value)?;
     output::check_writable(path)
-}
-
-/// Renders every panel and composes them into the sheet; returns both. The blank sheet is made
-/// while the panels render.
-pub fn render(figure: &Figure) -> Result<(Vec<Pixmap>, Pixmap), Error> {
-    let (panels, sheet) = rayon::join(|| render_panels(figure), || figure.blank_sheet());
-    let panels = panels?;
-    let sheet = figure.compose_onto(sheet?, &panels)?;
-    Ok((panels, sheet))
 }
 
 /// The PNG bytes of `pixmap` at the figure's resolution and PNG setting.

@@ -53,8 +53,7 @@ pub fn render(frames: &[Figure]) -> Result<Vec<Frame>, Error> {
     frames
         .par_iter()
         .map(|f| {
-            let mut panels = f.render_panels(&options)?;
-            let frame = f.compose(&panels)?;
+            let (mut panels, frame) = f.render_with_panels(&options)?;
             let panel = panels
                 .pop()
                 .ok_or_else(|| Error::invalid("panels", 0, "a frame needs a panel"))?;

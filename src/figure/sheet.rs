@@ -125,15 +125,26 @@ impl Figure {
         }
     }
 
-    /// Renders the whole figure. The blank sheet is made while the panels render (its pages are
-    /// touched for the first time there, which costs as much as the panel copies).
+    /// Renders the whole figure.
     pub fn render(&self, options: &RenderOptions) -> Result<Pixmap, Error> {
+        self.render_with_panels(options).map(|(_, sheet)| sheet)
+    }
+
+    /// Renders every panel and the whole figure from them; returns both. The blank sheet is made
+    /// while the panels render (unless `options.serial`): its pages are touched for the first
+    /// time there, which costs as much as the panel copies.
+    pub fn render_with_panels(
+        &self,
+        options: &RenderOptions,
+    ) -> Result<(Vec<Pixmap>, Pixmap), Error> {
         let (panels, sheet) = if options.serial {
             (self.render_panels(options), self.blank_sheet())
         } else {
             rayon::join(|| self.render_panels(options), || self.blank_sheet())
         };
-        self.compose_onto(sheet?, &panels?)
+        let panels = panels?;
+        let sheet = self.compose_onto(sheet?, &panels)?;
+        Ok((panels, sheet))
     }
 
     /// Renders the whole figure and writes it to `path` as a PNG at the layout's dpi, atomically
@@ -155,7 +166,7 @@ impl Figure {
     }
 
     /// The figure's sheet in its background colour, before any panel or caption.
-    pub fn blank_sheet(&self) -> Result<Pixmap, Error> {
+    fn blank_sheet(&self) -> Result<Pixmap, Error> {
         let grid = self.grid()?;
         let mut sheet = crate::raster::try_pixmap(grid.width, grid.height, "figure")?;
         if let Some([r, g, b]) = self.background().rgb8() {
@@ -173,7 +184,7 @@ impl Figure {
     }
 
     /// [`Figure::compose`] onto a sheet from [`Figure::blank_sheet`].
-    pub fn compose_onto(&self, mut sheet: Pixmap, panels: &[Pixmap]) -> Result<Pixmap, Error> {
+    fn compose_onto(&self, mut sheet: Pixmap, panels: &[Pixmap]) -> Result<Pixmap, Error> {
         let grid = self.grid()?;
         let background = self.background();
         for (k, panel) in panels.iter().enumerate() {
