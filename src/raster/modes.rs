@@ -72,16 +72,9 @@ trait RowColour: Sync {
     fn colour<V: Vector>(&self, x: V::Lane) -> V;
 }
 
-/// Writes a row's colours for each pixel of a span, encoded by `shader`, one pixel at a time:
-/// the plain per-pixel path. The passes that shade several pixels at once run [`RowPass`] (or
-/// the buffered rows pass) on the instruction set their band chose instead.
-#[inline(always)]
-fn write_row<C: RowColour>(shader: &Shader, columns: Range<u32>, pixels: &mut [u8], row: &C) {
-    write_span(shader, columns, pixels, |_, x| row.colour::<Vec3>(x))
-}
-
-/// A span on one instruction set: in chunks of as many pixels as it has lanes
-/// (the last chunk's spare lanes are computed and not written).
+/// A span's [`RowColour`] on one instruction set, in chunks of as many pixels as it has lanes
+/// (the last chunk's spare lanes are computed and not written); the plain per-pixel path is
+/// [`write_span`] of the row's `Vec3` colour.
 struct RowPass<'a, C> {
     shader: &'a Shader,
     row: &'a C,
@@ -289,7 +282,7 @@ impl PixelProgram for GouraudProgram<'_> {
     #[inline]
     fn fill_span(&self, planes: &Planes<3>, j: u32, columns: Range<u32>, pixels: &mut [u8]) {
         let row = GouraudRow(planes.row(j as f32 + 0.5));
-        write_row(self.shader, columns, pixels, &row);
+        write_span(self.shader, columns, pixels, |_, x| row.colour::<Vec3>(x));
     }
     #[inline(always)]
     fn fill_span_in<S: pulp::Simd>(
@@ -356,7 +349,7 @@ impl PixelProgram for PhongProgram<'_> {
                 shader,
                 planes: row,
             };
-            write_row(shader, columns, pixels, &row);
+            write_span(shader, columns, pixels, |_, x| row.colour::<Vec3>(x));
         } else {
             write_span(shader, columns, pixels, |_, x| {
                 let [nx, ny, nz, _] = row.at(x);
