@@ -7,7 +7,7 @@ use std::time::Duration;
 
 use crate::support::phong_figures;
 
-/// A running `phong-figures serve --port 0`, stopped with Ctrl-C (SIGINT) when dropped.
+/// A running `phong-figures serve` (on `--port 0` unless a test says), stopped with Ctrl-C (SIGINT) when dropped.
 struct Server {
     child: Option<Child>,
     /// `127.0.0.1:PORT`.
@@ -16,10 +16,15 @@ struct Server {
 
 impl Server {
     fn start(extra: &[&str]) -> Server {
+        Server::spawn(&[&["--port", "0"], extra].concat())
+    }
+
+    /// `phong-figures serve ARGS`, once it has printed its address.
+    fn spawn(args: &[&str]) -> Server {
         let binary = assert_cmd::cargo::cargo_bin("phong-figures");
         let mut child = Command::new(binary)
-            .args(["serve", "--port", "0"])
-            .args(extra)
+            .arg("serve")
+            .args(args)
             .stdout(Stdio::piped())
             .stderr(Stdio::null())
             .spawn()
@@ -422,4 +427,26 @@ fn the_page_works_in_a_real_browser() {
     );
     assert!(stdout.contains("slider_to_screen_ms"), "{stdout}");
     eprintln!("browser test: {stdout}");
+}
+
+#[test]
+fn without_port_it_listens_on_a_free_port_when_8080_is_taken_and_a_named_port_is_refused() {
+    // 8080 held here; if another program holds it already, it is taken all the same.
+    let _held = std::net::TcpListener::bind("127.0.0.1:8080");
+    let server = Server::spawn(&[]);
+    assert!(!server.addr.ends_with(":8080"), "{}", server.addr);
+    assert_eq!(server.get("/").status, 200);
+    let output = server.stop();
+    assert!(output.status.success(), "{output:?}");
+
+    let named = phong_figures()
+        .args(["serve", "--port", "8080"])
+        .output()
+        .unwrap();
+    assert_eq!(named.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&named.stderr);
+    assert!(
+        stderr.contains("--port") && stderr.contains("8080") && stderr.lines().count() == 1,
+        "{stderr}"
+    );
 }

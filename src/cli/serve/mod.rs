@@ -32,9 +32,10 @@ const QUEUE: usize = 64;
 /// `phong-figures serve`.
 #[derive(Args, Debug, Clone)]
 pub struct ServeArgs {
-    /// The TCP port (0: any free port; the address is printed).
-    #[arg(long, default_value_t = 8080)]
-    pub port: u16,
+    /// The TCP port (0: any free port; the address is printed) [default: 8080, or a free port
+    /// when 8080 is taken]
+    #[arg(long)]
+    pub port: Option<u16>,
     /// The address to listen on; requests must name it (or localhost) in their Host header.
     #[arg(long, value_name = "ADDR", default_value = "127.0.0.1")]
     pub bind: IpAddr,
@@ -60,15 +61,12 @@ pub struct Limits {
     pub hosts: Vec<String>,
 }
 
+/// The port `serve` listens on when `--port` is not given.
+const DEFAULT_PORT: u16 = 8080;
+
 /// Binds, prints the address, serves until Ctrl-C.
 pub fn run(args: &ServeArgs) -> Result<(), Error> {
-    let listener = TcpListener::bind((args.bind, args.port)).map_err(|e| {
-        Error::invalid(
-            "port",
-            args.port,
-            format!("cannot listen on {}:{}: {e}", args.bind, args.port),
-        )
-    })?;
+    let listener = listen(args.bind, args.port)?;
     let addr = listener
         .local_addr()
         .map_err(|e| Error::Encode(e.to_string()))?;
@@ -101,6 +99,25 @@ pub fn run(args: &ServeArgs) -> Result<(), Error> {
     serve(listener, limits, &stop);
     println!("Stopped.");
     Ok(())
+}
+
+/// Listens on `port` at `bind`. Without `--port`, on [`DEFAULT_PORT`], or on any free port when
+/// another program has that one (a lecturer who did not ask for a port does not care which);
+/// a port the user named is taken or refused.
+fn listen(bind: IpAddr, port: Option<u16>) -> Result<TcpListener, Error> {
+    let refused = |port: u16, e: std::io::Error| {
+        Error::invalid("port", port, format!("cannot listen on {bind}:{port}: {e}"))
+    };
+    match port {
+        Some(port) => TcpListener::bind((bind, port)).map_err(|e| refused(port, e)),
+        None => match TcpListener::bind((bind, DEFAULT_PORT)) {
+            Err(e) if e.kind() == std::io::ErrorKind::AddrInUse => {
+                eprintln!("Port {DEFAULT_PORT} is in use; listening on a free port instead.");
+                TcpListener::bind((bind, 0)).map_err(|e| refused(0, e))
+            }
+            bound => bound.map_err(|e| refused(DEFAULT_PORT, e)),
+        },
+    }
 }
 
 /// Accepts connections and hands them to the workers until `stop` is set.
