@@ -32,7 +32,7 @@ fn main() -> Result<(), Error> {
         start.elapsed().as_secs_f64() * 1e3
     );
     let start = Instant::now();
-    let apng = output::encode_apng(&frames, 300.0, 8)?;
+    let apng = output::encode_apng(&frames, 300.0, 8, output::PngCompression::default())?;
     println!(
         "APNG: {:.0} ms, {} KB, lossless",
         start.elapsed().as_secs_f64() * 1e3,

@@ -601,17 +601,34 @@ pub fn encode_gif_with(frames: &[Pixmap], fps: u16, speed: i32) -> Result<Vec<u8
     Ok(bytes)
 }
 
-/// Encodes frames as a looping animated PNG at `fps` frames per second, `dpi` in its pHYs chunk.
-/// Frames are lossless: each decodes to the pixels [`encode_png`] would write for it.
-pub fn encode_apng(frames: &[Pixmap], dpi: f32, fps: u16) -> Result<Vec<u8>, Error> {
+/// Encodes frames as a looping animated PNG at `fps` frames per second, `dpi` in its pHYs chunk,
+/// each frame deflated as `compression` says: fast and best as for [`encode_png`], balanced zlib
+/// level 3 with the adaptive filter (the png crate writes frames one after another, so
+/// `encode_png`'s Paeth strips, which are for cores, measured no faster here and 5 % larger:
+/// 60 frames of 512 px, 0.69 s against 0.70). Frames are lossless: each decodes to the pixels
+/// [`encode_png`] would write for it.
+pub fn encode_apng(
+    frames: &[Pixmap],
+    dpi: f32,
+    fps: u16,
+    compression: PngCompression,
+) -> Result<Vec<u8>, Error> {
     let (width, height) = frame_size(frames, fps)?;
     let encode_error = |e: png::EncodingError| Error::Encode(format!("APNG: {e}"));
     let mut bytes = Vec::new();
     let mut encoder = png::Encoder::new(&mut bytes, width, height);
     encoder.set_color(png::ColorType::Rgba);
     encoder.set_depth(png::BitDepth::Eight);
-    encoder.set_deflate_compression(png::DeflateCompression::Level(3));
-    encoder.set_filter(png::Filter::Adaptive);
+    let (deflate, filter) = match compression {
+        PngCompression::Fast => (
+            png::DeflateCompression::FdeflateUltraFast,
+            png::Filter::Adaptive,
+        ),
+        PngCompression::Balanced => (png::DeflateCompression::Level(3), png::Filter::Adaptive),
+        PngCompression::Best => (png::DeflateCompression::Level(9), png::Filter::Adaptive),
+    };
+    encoder.set_deflate_compression(deflate);
+    encoder.set_filter(filter);
     let per_metre = (dpi as f64 / 0.0254).round() as u32;
     encoder.set_pixel_dims(Some(png::PixelDimensions {
         xppu: per_metre,

@@ -1,5 +1,6 @@
 //! SVG output: any [`Drawing`] (a diagram, or a figure laid out by [`crate::figure::vector`]) as
-//! vector shapes, per-pixel panels as embedded PNGs.
+//! vector shapes, per-pixel panels as embedded PNGs, encoded at the figure's PNG setting
+//! (`--png`) and on every core, one image a task.
 //!
 //! Text is written as glyph outline paths (from `crate::text`, the same outlines the
 //! PNG fills), not as `<text>` elements: an SVG with `<text font-family="DejaVu Sans">` looks
@@ -18,6 +19,7 @@ use tiny_skia::{Path, PathSegment};
 
 use crate::diagram::{Drawing, Item, Rgba, Shape};
 use crate::figure::{Figure, Overlays, vector};
+use crate::output::PngCompression;
 use crate::scene::{Background, Scene};
 use crate::{Error, output};
 
@@ -115,8 +117,14 @@ fn style(item: &Item) -> String {
 }
 
 /// One item as SVG elements, appended to `out`; `clips` counts the clip paths written so far
-/// (their ids).
-fn element(out: &mut String, item: &Item, clips: &mut usize) -> Result<(), Error> {
+/// (their ids), `images` holds the `<image>` elements of the drawing's images, in the order
+/// they are met.
+fn element(
+    out: &mut String,
+    item: &Item,
+    clips: &mut usize,
+    images: &mut impl Iterator<Item = String>,
+) -> Result<(), Error> {
     if let Shape::Clip { clip, items } = &item.shape {
         *clips += 1;
         let id = format!("clip{clips}");
@@ -126,7 +134,7 @@ fn element(out: &mut String, item: &Item, clips: &mut usize) -> Result<(), Error
             path_data(clip)
         );
         for item in items {
-            element(out, item, clips)?;
+            element(out, item, clips, images)?;
         }
         out.push_str("</g>\n");
         return Ok(());
@@ -164,7 +172,9 @@ fn element(out: &mut String, item: &Item, clips: &mut usize) -> Result<(), Error
             path_data(outline)
         ),
         Shape::Path(path) => format!("<path d=\"{}\"{style}/>", path_data(path)),
-        Shape::Image { pixmap, origin } => image(pixmap, *origin)?,
+        Shape::Image { .. } => images
+            .next()
+            .ok_or_else(|| Error::Encode("SVG: an image was not encoded".into()))?,
         Shape::Clip { .. } => unreachable!("handled above"),
     };
     out.push_str(&text);
@@ -172,9 +182,21 @@ fn element(out: &mut String, item: &Item, clips: &mut usize) -> Result<(), Error
     Ok(())
 }
 
-/// An `<image>` holding `pixmap` as a base64 PNG, one image pixel per SVG unit.
-fn image(pixmap: &tiny_skia::Pixmap, origin: Vec2) -> Result<String, Error> {
-    let png = output::encode_png(pixmap, 96.0, output::PngCompression::Best)?;
+/// Every image of `items` (inside clips too), in the order [`element`] meets them.
+fn images_of<'a>(items: &'a [Item], out: &mut Vec<(&'a tiny_skia::Pixmap, Vec2)>) {
+    for item in items {
+        match &item.shape {
+            Shape::Clip { items, .. } => images_of(items, out),
+            Shape::Image { pixmap, origin } => out.push((pixmap, *origin)),
+            _ => {}
+        }
+    }
+}
+
+/// An `<image>` holding `pixmap` as a base64 PNG at `png`'s setting, one image pixel per SVG
+/// unit.
+fn image(pixmap: &tiny_skia::Pixmap, origin: Vec2, png: PngCompression) -> Result<String, Error> {
+    let png = output::encode_png(pixmap, 96.0, png)?;
     let data = base64::engine::general_purpose::STANDARD.encode(png);
     Ok(format!(
         "<image x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" xlink:href=\"data:image/png;base64,{data}\"/>",
@@ -185,8 +207,19 @@ fn image(pixmap: &tiny_skia::Pixmap, origin: Vec2) -> Result<String, Error> {
     ))
 }
 
-/// A drawing (a diagram, or a figure's shapes) as an SVG document.
-pub fn drawing(drawing: &Drawing) -> Result<String, Error> {
+/// A drawing (a diagram, or a figure's shapes) as an SVG document, its images embedded as PNGs
+/// at `png`'s setting. The images are encoded first, in parallel (a sweep's sheet holds one a
+/// panel); the document is the same on any number of threads.
+pub fn drawing(drawing: &Drawing, png: PngCompression) -> Result<String, Error> {
+    use rayon::prelude::*;
+
+    let mut images = Vec::new();
+    images_of(&drawing.items, &mut images);
+    let images: Vec<String> = images
+        .par_iter()
+        .map(|&(pixmap, origin)| image(pixmap, origin, png))
+        .collect::<Result<_, _>>()?;
+    let mut images = images.into_iter();
     let mut out = header(
         drawing.width,
         drawing.height,
@@ -195,26 +228,31 @@ pub fn drawing(drawing: &Drawing) -> Result<String, Error> {
     );
     let mut clips = 0;
     for item in &drawing.items {
-        element(&mut out, item, &mut clips)?;
+        element(&mut out, item, &mut clips, &mut images)?;
     }
     out += "</svg>\n";
     Ok(out)
 }
 
-/// A figure as an SVG document, laid out as its PNG.
-pub fn figure(figure: &Figure) -> Result<String, Error> {
-    drawing(&vector::figure(figure)?)
+/// A figure as an SVG document, laid out as its PNG, its per-pixel panels at `png`'s setting.
+pub fn figure(figure: &Figure, png: PngCompression) -> Result<String, Error> {
+    drawing(&vector::figure(figure)?, png)
 }
 
 /// One scene with its overlays as an SVG document of the scene's size: flat shading as one
-/// polygon per triangle clipped to the silhouette, the per-pixel modes as their PNG raster.
-pub fn render_with(scene: &Scene, overlays: Overlays) -> Result<String, Error> {
-    drawing(&vector::render(scene, overlays)?)
+/// polygon per triangle clipped to the silhouette, the per-pixel modes as their PNG raster at
+/// `png`'s setting.
+pub fn render_with(
+    scene: &Scene,
+    overlays: Overlays,
+    png: PngCompression,
+) -> Result<String, Error> {
+    drawing(&vector::render(scene, overlays)?, png)
 }
 
-/// [`render_with`] without overlays.
+/// [`render_with`] without overlays, at the default PNG setting.
 pub fn render(scene: &Scene) -> Result<String, Error> {
-    render_with(scene, Overlays::default())
+    render_with(scene, Overlays::default(), PngCompression::default())
 }
 
 #[cfg(test)]

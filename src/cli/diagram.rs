@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use phong_figures::diagram::{self, Drawing, Options};
-use phong_figures::output::Format;
+use phong_figures::output::{Format, PngCompression};
 use phong_figures::scene::Background;
 use phong_figures::{Error, output};
 
@@ -146,12 +146,12 @@ pub fn run(args: &DiagramArgs) -> Result<(), Error> {
     output::check_writable(&args.output)?;
     let drawing = build(args)?;
     let bytes = match format {
-        Format::Svg => phong_figures::svg::drawing(&drawing)?.into_bytes(),
+        // Line art is small and quick to encode: always the smallest file.
+        Format::Svg => phong_figures::svg::drawing(&drawing, PngCompression::Best)?.into_bytes(),
         Format::Pdf => phong_figures::pdf::drawing(&drawing)?,
         _ => {
-            // Line art is small and quick to encode: always the smallest file.
             let pixmap = drawing.to_pixmap()?;
-            output::encode_png(&pixmap, drawing.dpi, output::PngCompression::Best)?
+            output::encode_png(&pixmap, drawing.dpi, PngCompression::Best)?
         }
     };
     output::write_atomic(&args.output, &bytes)

@@ -81,7 +81,7 @@ pub fn write_figure(
 pub fn render_bytes(config: &Config, format: Format) -> Result<Vec<u8>, Error> {
     let (scene, overlays) = (&config.scene, config.overlays);
     match format {
-        Format::Svg => Ok(svg::render_with(scene, overlays)?.into_bytes()),
+        Format::Svg => Ok(svg::render_with(scene, overlays, config.png)?.into_bytes()),
         Format::Pdf => pdf::drawing(&vector::render(scene, overlays)?),
         _ => encode_png(
             config,
@@ -97,7 +97,7 @@ pub fn figure_bytes(config: &Config, figure: &Figure, format: Format) -> Result<
             let (_, sheet) = render(figure)?;
             encode_png(config, &sheet)
         }
-        Format::Svg => Ok(svg::figure(figure)?.into_bytes()),
+        Format::Svg => Ok(svg::figure(figure, config.png)?.into_bytes()),
         Format::Pdf => pdf::drawing(&vector::figure(figure)?),
         Format::Gif | Format::Apng => Err(Error::invalid(
             "format",

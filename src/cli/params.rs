@@ -171,7 +171,9 @@ parameters! {
         /// possible value is white and nothing clips).
         #[arg(long, value_enum, default_value_t = ToneMap::Clamp)]
         tone: ToneMap, file Option<String>;
-        /// PNG compression: fast (drafts), balanced, best (smallest files).
+        /// PNG compression of a .png or .apng and of the per-pixel panels inside an .svg: fast
+        /// (drafts), balanced, best (smallest files, slowest). A .pdf deflates its images at one
+        /// level of its own and a .gif is LZW: neither reads it.
         #[arg(long, value_enum, default_value_t = PngCompression::Balanced)]
         @figure png: PngCompression, file Option<String>;
         /// A light, repeatable, contributions summed (replaces --light-dir/--light-colour):

@@ -166,7 +166,7 @@ fn animate(
     let pixmaps: Vec<tiny_skia::Pixmap> = frames.into_iter().map(|f| f.frame).collect();
     let bytes = match format {
         Format::Gif => output::encode_gif(&pixmaps, args.fps)?,
-        _ => output::encode_apng(&pixmaps, config.scene.dpi, args.fps)?,
+        _ => output::encode_apng(&pixmaps, config.scene.dpi, args.fps, config.png)?,
     };
     files.add(&args.output, &bytes)?;
     files.commit()

@@ -107,7 +107,9 @@ pub fn run(args: &TradeoffArgs, matches: &ArgMatches) -> Result<(), Error> {
         };
         let chart = tradeoff::chart::drawing(&rows, &title);
         let bytes = match plot_format {
-            Some(output::Format::Svg) => phong_figures::svg::drawing(&chart)?.into_bytes(),
+            Some(output::Format::Svg) => {
+                phong_figures::svg::drawing(&chart, output::PngCompression::Best)?.into_bytes()
+            }
             Some(output::Format::Pdf) => phong_figures::pdf::drawing(&chart)?,
             _ => output::encode_png(&chart.to_pixmap()?, chart.dpi, output::PngCompression::Best)?,
         };

@@ -125,7 +125,8 @@ fn svg_diagrams_render_like_the_png() {
         for background in [Background::default(), Background::Transparent] {
             d.background = background;
             let png = d.to_pixmap().unwrap();
-            let svg = phong_figures::svg::drawing(&d).unwrap();
+            let svg = phong_figures::svg::drawing(&d, phong_figures::output::PngCompression::Best)
+                .unwrap();
             let back = resvg_render(&svg, d.width, d.height);
             let (max, over) = difference(&png, &back);
             let blocks = block_difference(&png, &back, 4);

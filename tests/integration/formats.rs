@@ -824,6 +824,87 @@ fn a_gif_is_the_same_bytes_on_any_number_of_threads() {
     assert_eq!(bytes("3"), one);
 }
 
+/// The PNG files embedded in an SVG, decoded from their base64 data URIs, in document order.
+fn embedded_pngs(svg: &str) -> Vec<Vec<u8>> {
+    use base64::Engine;
+    svg.split("data:image/png;base64,")
+        .skip(1)
+        .map(|rest| {
+            let data = &rest[..rest.find('"').unwrap()];
+            base64::engine::general_purpose::STANDARD
+                .decode(data)
+                .unwrap()
+        })
+        .collect()
+}
+
+#[test]
+fn an_svgs_embedded_panels_follow_the_png_setting_and_are_the_same_on_any_number_of_threads() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = |png: &str, threads: &str| {
+        let out = dir.path().join(format!("{png}-{threads}.svg"));
+        phong_figures()
+            .args(SWEEP)
+            .args(["--shininess", "2,8,32,128", "--threads", threads])
+            .args(["--png", png, "-o"])
+            .arg(&out)
+            .assert()
+            .success();
+        std::fs::read_to_string(&out).unwrap()
+    };
+    let balanced = svg("balanced", "2");
+    assert_eq!(svg("balanced", "1"), balanced, "one thread, two threads");
+    let (fast, best) = (svg("fast", "2"), svg("best", "2"));
+    let [fast, balanced, best] = [&fast, &balanced, &best].map(|s| embedded_pngs(s));
+    assert_eq!(balanced.len(), VALUES.len(), "one image a panel");
+    let total = |pngs: &[Vec<u8>]| pngs.iter().map(Vec::len).sum::<usize>();
+    assert!(
+        total(&best) < total(&balanced) && total(&balanced) < total(&fast),
+        "best {} < balanced {} < fast {} bytes",
+        total(&best),
+        total(&balanced),
+        total(&fast)
+    );
+    // Lossless at every setting: the same pixels, panel by panel (that they are the PNG's
+    // panels is `svg_and_pdf_of_every_figure_kind_look_like_its_png_at_its_physical_size`).
+    for k in 0..VALUES.len() {
+        let pixels = |png: &[u8]| Pixmap::decode_png(png).unwrap();
+        let expected = pixels(&balanced[k]);
+        assert!(pixels(&fast[k]) == expected && pixels(&best[k]) == expected);
+    }
+}
+
+#[test]
+fn an_apng_follows_the_png_setting() {
+    let dir = tempfile::tempdir().unwrap();
+    let apng = |png: &str| {
+        let out = dir.path().join(format!("{png}.apng"));
+        phong_figures()
+            .args(SWEEP)
+            .args(["--shininess", "2,8,32,128", "--png", png, "-o"])
+            .arg(&out)
+            .assert()
+            .success();
+        std::fs::read(&out).unwrap()
+    };
+    let frames = |bytes: &[u8]| {
+        let mut reader = png::Decoder::new(std::io::Cursor::new(bytes))
+            .read_info()
+            .unwrap();
+        let mut buffer = vec![0; reader.output_buffer_size().unwrap()];
+        (0..VALUES.len())
+            .map(|_| {
+                let info = reader.next_frame(&mut buffer).unwrap();
+                buffer[..info.buffer_size()].to_vec()
+            })
+            .collect::<Vec<_>>()
+    };
+    let (fast, balanced, best) = (apng("fast"), apng("balanced"), apng("best"));
+    assert!(best.len() < balanced.len() && balanced.len() < fast.len());
+    let expected = frames(&balanced);
+    assert!(frames(&fast) == expected && frames(&best) == expected);
+}
+
 #[test]
 fn bad_fps_is_refused() {
     let dir = tempfile::tempdir().unwrap();
