@@ -43,18 +43,75 @@ pub fn encode_png(
     dpi: f32,
     compression: PngCompression,
 ) -> Result<Vec<u8>, Error> {
-    let (deflate, filter) = match compression {
-        PngCompression::Fast => (
-            png::DeflateCompression::FdeflateUltraFast,
-            png::Filter::Adaptive,
-        ),
-        PngCompression::Balanced => return encode_png_in_strips(pixmap, dpi, 3),
-        PngCompression::Best => (png::DeflateCompression::Level(9), png::Filter::Adaptive),
-    };
-    encode_png_with(pixmap, dpi, deflate, filter)
+    match crate_setting(compression) {
+        Some((deflate, filter)) => encode_png_with(pixmap, dpi, deflate, filter),
+        None => {
+            let opaque = is_opaque(pixmap);
+            let zlib = zlib_in_strips(pixmap, opaque, BALANCED_LEVEL)?;
+            let mut bytes = Vec::new();
+            let encoder = png_encoder(&mut bytes, pixmap, opaque, dpi);
+            let mut writer = encoder.write_header().map_err(png_error)?;
+            write_data_chunks(&mut writer, png::chunk::IDAT, None, &zlib)?;
+            writer.finish().map_err(png_error)?;
+            Ok(bytes)
+        }
+    }
 }
 
-/// Rows per independently compressed strip of [`encode_png_in_strips`]: fixed, so the bytes do
+/// The png crate's deflate and filter for `fast` and `best`; `None` for `balanced`, which is
+/// [`zlib_in_strips`] at [`BALANCED_LEVEL`].
+fn crate_setting(compression: PngCompression) -> Option<(png::DeflateCompression, png::Filter)> {
+    match compression {
+        PngCompression::Fast => Some((
+            png::DeflateCompression::FdeflateUltraFast,
+            png::Filter::Adaptive,
+        )),
+        PngCompression::Balanced => None,
+        PngCompression::Best => Some((png::DeflateCompression::Level(9), png::Filter::Adaptive)),
+    }
+}
+
+/// `balanced`'s zlib level.
+const BALANCED_LEVEL: u32 = 3;
+
+fn png_error(e: png::EncodingError) -> Error {
+    Error::Encode(e.to_string())
+}
+
+/// Whether every pixel is opaque, on every core (AND of the alphas, which vectorises).
+fn is_opaque(pixmap: &Pixmap) -> bool {
+    use rayon::prelude::*;
+    pixmap
+        .pixels()
+        .par_chunks(1 << 16)
+        .all(|chunk| chunk.iter().fold(255, |all, p| all & p.alpha()) == 255)
+}
+
+/// Writes a zlib stream as chunks of type `kind` of at most 2³¹ − 1 bytes (the PNG limit; one
+/// chunk for any figure we draw). An APNG's `fdAT` chunks (`sequence` given) begin with their
+/// sequence number, counted on from `sequence`.
+fn write_data_chunks<W: std::io::Write>(
+    writer: &mut png::Writer<W>,
+    kind: png::chunk::ChunkType,
+    mut sequence: Option<&mut u32>,
+    zlib: &[u8],
+) -> Result<(), Error> {
+    for part in zlib.chunks(i32::MAX as usize - 4) {
+        match sequence.as_deref_mut() {
+            Some(number) => {
+                let mut data = Vec::with_capacity(4 + part.len());
+                data.extend_from_slice(&number.to_be_bytes());
+                data.extend_from_slice(part);
+                *number += 1;
+                writer.write_chunk(kind, &data).map_err(png_error)?;
+            }
+            None => writer.write_chunk(kind, part).map_err(png_error)?,
+        }
+    }
+    Ok(())
+}
+
+/// Rows per independently compressed strip of [`zlib_in_strips`]: fixed, so the bytes do
 /// not depend on how many threads compress them.
 const STRIP_ROWS: usize = 64;
 
@@ -99,8 +156,9 @@ fn png_encoder<'w>(
     encoder
 }
 
-/// The balanced encoding: the Paeth filter on every row and zlib-rs deflate at `level`, with the
-/// image cut into strips of [`STRIP_ROWS`] rows that are filtered and deflated in parallel.
+/// The balanced encoding's image data: the zlib stream of `pixmap`'s rows (RGB when `opaque`,
+/// else RGBA) with the Paeth filter on every row, deflated by zlib-rs at `level`, the image cut
+/// into strips of [`STRIP_ROWS`] rows that are filtered and deflated in parallel.
 ///
 /// A PNG's image data is one zlib stream, but a deflate stream may be any sequence of blocks, so
 /// each strip is compressed on its own (a fresh window) and ended with a sync flush (an empty
@@ -108,15 +166,10 @@ fn png_encoder<'w>(
 /// concatenate into one valid stream, framed by the zlib header and the Adler-32 of all the
 /// filtered rows, combined from the strips' own. Each strip loses the window of the one before,
 /// a few hundred bytes an image.
-fn encode_png_in_strips(pixmap: &Pixmap, dpi: f32, level: u32) -> Result<Vec<u8>, Error> {
+fn zlib_in_strips(pixmap: &Pixmap, opaque: bool, level: u32) -> Result<Vec<u8>, Error> {
     use rayon::prelude::*;
 
     let (width, height) = (pixmap.width() as usize, pixmap.height() as usize);
-    // Whether every pixel is opaque, on every core (AND of the alphas, which vectorises).
-    let opaque = pixmap
-        .pixels()
-        .par_chunks(1 << 16)
-        .all(|chunk| chunk.iter().fold(255, |all, p| all & p.alpha()) == 255);
     let channels = if opaque { 3 } else { 4 };
     let row_bytes = channels * width;
     let strips = height.div_ceil(STRIP_ROWS);
@@ -171,19 +224,7 @@ fn encode_png_in_strips(pixmap: &Pixmap, dpi: f32, level: u32) -> Result<Vec<u8>
         adler = adler32_combine(adler, strip.adler, strip.length);
     }
     zlib.extend_from_slice(&adler.to_be_bytes());
-
-    let mut bytes = Vec::new();
-    let encoder = png_encoder(&mut bytes, pixmap, opaque, dpi);
-    let encode_error = |e: png::EncodingError| Error::Encode(e.to_string());
-    let mut writer = encoder.write_header().map_err(encode_error)?;
-    // IDAT chunks of at most 2³¹ − 1 bytes (the PNG limit); one chunk for any figure we draw.
-    for chunk in zlib.chunks(i32::MAX as usize) {
-        writer
-            .write_chunk(png::chunk::IDAT, chunk)
-            .map_err(encode_error)?;
-    }
-    writer.finish().map_err(encode_error)?;
-    Ok(bytes)
+    Ok(zlib)
 }
 
 /// PNG filter type 4 (Paeth) of one row against the row above, appended to `out`: each byte
@@ -304,7 +345,17 @@ pub fn encode_png_with(
     deflate: png::DeflateCompression,
     filter: png::Filter,
 ) -> Result<Vec<u8>, Error> {
-    let opaque = pixmap.pixels().iter().all(|p| p.alpha() == 255);
+    encode_png_as(pixmap, is_opaque(pixmap), dpi, deflate, filter)
+}
+
+/// [`encode_png_with`] as RGB when `opaque` (every pixel must be), else RGBA.
+fn encode_png_as(
+    pixmap: &Pixmap,
+    opaque: bool,
+    dpi: f32,
+    deflate: png::DeflateCompression,
+    filter: png::Filter,
+) -> Result<Vec<u8>, Error> {
     let mut bytes = Vec::new();
     let mut encoder = png_encoder(&mut bytes, pixmap, opaque, dpi);
     encoder.set_deflate_compression(deflate);
@@ -602,52 +653,81 @@ pub fn encode_gif_with(frames: &[Pixmap], fps: u16, speed: i32) -> Result<Vec<u8
 }
 
 /// Encodes frames as a looping animated PNG at `fps` frames per second, `dpi` in its pHYs chunk,
-/// each frame deflated as `compression` says: fast and best as for [`encode_png`], balanced zlib
-/// level 3 with the adaptive filter (the png crate writes frames one after another, so
-/// `encode_png`'s Paeth strips, which are for cores, measured no faster here and 5 % larger:
-/// 60 frames of 512 px, 0.69 s against 0.70). Frames are lossless: each decodes to the pixels
-/// [`encode_png`] would write for it.
+/// RGB when every frame is opaque, else RGBA. Each frame's image data is the zlib stream
+/// [`encode_png`] writes for it at `compression`, made for all frames in parallel (the png
+/// crate's animated writer compresses one frame after another); the frames are then framed by
+/// hand as the APNG specification says (`acTL`, then per frame an `fcTL` and its data: `IDAT`
+/// for the first, sequence-numbered `fdAT` after), since the crate takes no compressed frame.
+/// Frames are lossless: each decodes to the pixels `encode_png` would write for it; the bytes do
+/// not depend on the number of threads.
 pub fn encode_apng(
     frames: &[Pixmap],
     dpi: f32,
     fps: u16,
     compression: PngCompression,
 ) -> Result<Vec<u8>, Error> {
+    use rayon::prelude::*;
+
     let (width, height) = frame_size(frames, fps)?;
-    let encode_error = |e: png::EncodingError| Error::Encode(format!("APNG: {e}"));
+    let opaque = frames.par_iter().all(is_opaque);
+    let data: Vec<Vec<u8>> = frames
+        .par_iter()
+        .map(|frame| match crate_setting(compression) {
+            None => zlib_in_strips(frame, opaque, BALANCED_LEVEL),
+            Some((deflate, filter)) => {
+                encode_png_as(frame, opaque, dpi, deflate, filter).map(|png| idat_data(&png))
+            }
+        })
+        .collect::<Result<_, _>>()?;
+    let frames_count = u32::try_from(frames.len())
+        .map_err(|_| Error::Encode(format!("APNG: {} frames", frames.len())))?;
     let mut bytes = Vec::new();
-    let mut encoder = png::Encoder::new(&mut bytes, width, height);
-    encoder.set_color(png::ColorType::Rgba);
-    encoder.set_depth(png::BitDepth::Eight);
-    let (deflate, filter) = match compression {
-        PngCompression::Fast => (
-            png::DeflateCompression::FdeflateUltraFast,
-            png::Filter::Adaptive,
-        ),
-        PngCompression::Balanced => (png::DeflateCompression::Level(3), png::Filter::Adaptive),
-        PngCompression::Best => (png::DeflateCompression::Level(9), png::Filter::Adaptive),
-    };
-    encoder.set_deflate_compression(deflate);
-    encoder.set_filter(filter);
-    let per_metre = (dpi as f64 / 0.0254).round() as u32;
-    encoder.set_pixel_dims(Some(png::PixelDimensions {
-        xppu: per_metre,
-        yppu: per_metre,
-        unit: png::Unit::Meter,
-    }));
-    // 0 plays: loop forever.
-    encoder
-        .set_animated(frames.len() as u32, 0)
-        .map_err(encode_error)?;
-    encoder.set_frame_delay(1, fps).map_err(encode_error)?;
-    let mut writer = encoder.write_header().map_err(encode_error)?;
-    for frame in frames {
+    let encoder = png_encoder(&mut bytes, &frames[0], opaque, dpi);
+    let mut writer = encoder.write_header().map_err(png_error)?;
+    // acTL: the number of frames, and 0 plays: loop forever.
+    let mut control = frames_count.to_be_bytes().to_vec();
+    control.extend_from_slice(&0u32.to_be_bytes());
+    writer
+        .write_chunk(png::chunk::acTL, &control)
+        .map_err(png_error)?;
+    let mut sequence = 0u32;
+    for (k, zlib) in data.iter().enumerate() {
+        // fcTL: sequence number, the whole canvas at (0, 0), the delay 1/fps s, no disposal,
+        // the frame replacing the canvas (APNG_DISPOSE_OP_NONE, APNG_BLEND_OP_SOURCE).
+        let mut fctl = Vec::with_capacity(26);
+        for word in [sequence, width, height, 0, 0] {
+            fctl.extend_from_slice(&word.to_be_bytes());
+        }
+        fctl.extend_from_slice(&1u16.to_be_bytes());
+        fctl.extend_from_slice(&fps.to_be_bytes());
+        fctl.extend_from_slice(&[0, 0]);
+        sequence += 1;
         writer
-            .write_image_data(&straight_rgba(frame))
-            .map_err(encode_error)?;
+            .write_chunk(png::chunk::fcTL, &fctl)
+            .map_err(png_error)?;
+        if k == 0 {
+            write_data_chunks(&mut writer, png::chunk::IDAT, None, zlib)?;
+        } else {
+            write_data_chunks(&mut writer, png::chunk::fdAT, Some(&mut sequence), zlib)?;
+        }
     }
-    writer.finish().map_err(encode_error)?;
+    writer.finish().map_err(png_error)?;
     Ok(bytes)
+}
+
+/// The image data of a PNG the png crate wrote: its IDAT chunks' contents, in order.
+fn idat_data(png: &[u8]) -> Vec<u8> {
+    let mut data = Vec::new();
+    let mut at = 8; // after the signature: chunks of length, type, contents and CRC
+    while let Some(header) = png.get(at..at + 8) {
+        let length = u32::from_be_bytes([header[0], header[1], header[2], header[3]]) as usize;
+        let contents = &png[at + 8..at + 8 + length];
+        if &header[4..] == b"IDAT" {
+            data.extend_from_slice(contents);
+        }
+        at += 12 + length;
+    }
+    data
 }
 
 /// Checks, before any rendering, that `path` can be written: `-` (standard output), or a path

@@ -720,35 +720,60 @@ fn single_value_png(dir: &Path, args: &[&str], value: &str) -> Pixmap {
 const SWEEP: [&str; 5] = ["sweep", "--size", "96", "--vertices", "200"];
 const VALUES: [&str; 4] = ["2", "8", "32", "128"];
 
+/// A PNG file's colour type and pixels, as stored (RGB or RGBA, 8 bits).
+fn png_pixels(bytes: &[u8]) -> (png::ColorType, Vec<u8>) {
+    let mut reader = png::Decoder::new(std::io::Cursor::new(bytes))
+        .read_info()
+        .unwrap();
+    let mut buffer = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut buffer).unwrap();
+    buffer.truncate(info.buffer_size());
+    (info.color_type, buffer)
+}
+
 #[test]
 fn apng_frames_are_the_pngs_of_each_value_and_loop() {
     let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("sweep.apng");
-    phong_figures()
-        .args(SWEEP)
-        .args(["--shininess", "2,8,32,128", "--fps", "10", "-o"])
-        .arg(&out)
-        .assert()
-        .success();
-    let file = std::fs::File::open(&out).unwrap();
-    let mut reader = png::Decoder::new(std::io::BufReader::new(file))
-        .read_info()
-        .unwrap();
-    let control = reader.info().animation_control().copied().unwrap();
-    assert_eq!(control.num_frames, VALUES.len() as u32);
-    assert_eq!(control.num_plays, 0, "loops forever");
-    let mut buffer = vec![0; reader.output_buffer_size().unwrap()];
-    for value in VALUES {
-        let info = reader.next_frame(&mut buffer).unwrap();
-        let fc = reader.info().frame_control().copied().unwrap();
-        assert_eq!((fc.delay_num, fc.delay_den), (1, 10));
-        let expected = single_value_png(dir.path(), &SWEEP, value);
-        let expected = phong_figures::output::straight_rgba(&expected);
-        assert_eq!(info.buffer_size(), expected.len());
-        assert!(
-            buffer[..info.buffer_size()] == expected[..],
-            "frame {value} is not the PNG of that value"
-        );
+    // Opaque frames are stored as RGB, as the PNGs are; transparent ones as RGBA.
+    for (background, colour) in [
+        ("1,1,1", png::ColorType::Rgb),
+        ("transparent", png::ColorType::Rgba),
+    ] {
+        let args = [&SWEEP[..], &["--background", background]].concat();
+        let out = dir.path().join("sweep.apng");
+        phong_figures()
+            .args(&args)
+            .args(["--shininess", "2,8,32,128", "--fps", "10", "-o"])
+            .arg(&out)
+            .assert()
+            .success();
+        let file = std::fs::File::open(&out).unwrap();
+        let mut reader = png::Decoder::new(std::io::BufReader::new(file))
+            .read_info()
+            .unwrap();
+        let control = reader.info().animation_control().copied().unwrap();
+        assert_eq!(control.num_frames, VALUES.len() as u32);
+        assert_eq!(control.num_plays, 0, "loops forever");
+        let mut buffer = vec![0; reader.output_buffer_size().unwrap()];
+        for value in VALUES {
+            let info = reader.next_frame(&mut buffer).unwrap();
+            let fc = reader.info().frame_control().copied().unwrap();
+            assert_eq!((fc.delay_num, fc.delay_den), (1, 10));
+            assert_eq!(info.color_type, colour, "{background}");
+            let png = dir.path().join(format!("one-{value}.png"));
+            phong_figures()
+                .args(&args)
+                .args(["--shininess", value, "-o"])
+                .arg(&png)
+                .assert()
+                .success();
+            let (png_colour, expected) = png_pixels(&std::fs::read(&png).unwrap());
+            assert_eq!(png_colour, colour);
+            assert!(
+                buffer[..info.buffer_size()] == expected[..],
+                "frame {value} on {background} is not the PNG of that value"
+            );
+        }
     }
 }
 
@@ -903,6 +928,15 @@ fn an_apng_follows_the_png_setting() {
     assert!(best.len() < balanced.len() && balanced.len() < fast.len());
     let expected = frames(&balanced);
     assert!(frames(&fast) == expected && frames(&best) == expected);
+    // The frames are compressed in parallel: the same bytes on one thread.
+    let out = dir.path().join("one-thread.apng");
+    phong_figures()
+        .args(SWEEP)
+        .args(["--shininess", "2,8,32,128", "--threads", "1", "-o"])
+        .arg(&out)
+        .assert()
+        .success();
+    assert_eq!(std::fs::read(&out).unwrap(), balanced);
 }
 
 #[test]
