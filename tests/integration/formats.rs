@@ -831,18 +831,21 @@ fn gif_frames_are_within_the_stated_error_of_the_pngs() {
     }
 }
 
+/// The bytes `sweep` writes to `name` for the four VALUES with `args` added.
+fn sweep_file(dir: &Path, args: &[&str], name: &str) -> Vec<u8> {
+    let all = [&SWEEP[..], &["--shininess", "2,8,32,128"], args].concat();
+    crate::support::written_by(&all, dir, name)
+}
+
 #[test]
 fn a_gif_is_the_same_bytes_on_any_number_of_threads() {
     let dir = tempfile::tempdir().unwrap();
     let bytes = |threads: &str| {
-        let out = dir.path().join(format!("t{threads}.gif"));
-        phong_figures()
-            .args(SWEEP)
-            .args(["--shininess", "2,8,32,128", "--threads", threads, "-o"])
-            .arg(&out)
-            .assert()
-            .success();
-        std::fs::read(&out).unwrap()
+        sweep_file(
+            dir.path(),
+            &["--threads", threads],
+            &format!("t{threads}.gif"),
+        )
     };
     let one = bytes("1");
     assert_eq!(bytes("2"), one);
@@ -867,15 +870,13 @@ fn embedded_pngs(svg: &str) -> Vec<Vec<u8>> {
 fn an_svgs_embedded_panels_follow_the_png_setting_and_are_the_same_on_any_number_of_threads() {
     let dir = tempfile::tempdir().unwrap();
     let svg = |png: &str, threads: &str| {
-        let out = dir.path().join(format!("{png}-{threads}.svg"));
-        phong_figures()
-            .args(SWEEP)
-            .args(["--shininess", "2,8,32,128", "--threads", threads])
-            .args(["--png", png, "-o"])
-            .arg(&out)
-            .assert()
-            .success();
-        std::fs::read_to_string(&out).unwrap()
+        let args = ["--threads", threads, "--png", png];
+        String::from_utf8(sweep_file(
+            dir.path(),
+            &args,
+            &format!("{png}-{threads}.svg"),
+        ))
+        .unwrap()
     };
     let balanced = svg("balanced", "2");
     assert_eq!(svg("balanced", "1"), balanced, "one thread, two threads");
@@ -902,16 +903,7 @@ fn an_svgs_embedded_panels_follow_the_png_setting_and_are_the_same_on_any_number
 #[test]
 fn an_apng_follows_the_png_setting() {
     let dir = tempfile::tempdir().unwrap();
-    let apng = |png: &str| {
-        let out = dir.path().join(format!("{png}.apng"));
-        phong_figures()
-            .args(SWEEP)
-            .args(["--shininess", "2,8,32,128", "--png", png, "-o"])
-            .arg(&out)
-            .assert()
-            .success();
-        std::fs::read(&out).unwrap()
-    };
+    let apng = |png: &str| sweep_file(dir.path(), &["--png", png], &format!("{png}.apng"));
     let frames = |bytes: &[u8]| {
         let mut reader = png::Decoder::new(std::io::Cursor::new(bytes))
             .read_info()
@@ -929,14 +921,8 @@ fn an_apng_follows_the_png_setting() {
     let expected = frames(&balanced);
     assert!(frames(&fast) == expected && frames(&best) == expected);
     // The frames are compressed in parallel: the same bytes on one thread.
-    let out = dir.path().join("one-thread.apng");
-    phong_figures()
-        .args(SWEEP)
-        .args(["--shininess", "2,8,32,128", "--threads", "1", "-o"])
-        .arg(&out)
-        .assert()
-        .success();
-    assert_eq!(std::fs::read(&out).unwrap(), balanced);
+    let one_thread = sweep_file(dir.path(), &["--threads", "1"], "one-thread.apng");
+    assert_eq!(one_thread, balanced);
 }
 
 #[test]

@@ -10,8 +10,6 @@ use std::path::{Path, PathBuf};
 
 use image::{Rgba, RgbaImage};
 
-use crate::support::phong_figures;
-
 /// Each case: a name and the command that draws it (`-o FILE` is added).
 const CASES: &[(&str, &[&str])] = &[
     ("render_phong", &["render", "--size", "64"]),
@@ -163,14 +161,8 @@ fn root() -> PathBuf {
 /// The image a case draws now.
 fn draw(args: &[&str]) -> RgbaImage {
     let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("actual.png");
-    phong_figures()
-        .args(args)
-        .arg("-o")
-        .arg(&out)
-        .assert()
-        .success();
-    image::open(&out).unwrap().to_rgba8()
+    let bytes = crate::support::written_by(args, dir.path(), "actual.png");
+    image::load_from_memory(&bytes).unwrap().to_rgba8()
 }
 
 /// Whether two pixels are within one level per channel.

@@ -8,14 +8,8 @@ use crate::support::phong_figures;
 
 /// Runs the binary with `args -o DIR/name`, expects success, returns the image.
 fn draw(dir: &Path, name: &str, args: &[&str]) -> RgbaImage {
-    let out = dir.join(name);
-    phong_figures()
-        .args(args)
-        .arg("-o")
-        .arg(&out)
-        .assert()
-        .success();
-    image::open(&out).unwrap().to_rgba8()
+    let bytes = crate::support::written_by(args, dir, name);
+    image::load_from_memory(&bytes).unwrap().to_rgba8()
 }
 
 /// The light arrow's ink: the warm yellow of `figure::overlay` (255, 214, 10), anti-aliased

@@ -214,15 +214,8 @@ fn blinn_uses_the_halfway_vector() {
 fn the_shorthand_light_and_one_directional_light_give_the_same_bytes() {
     let dir = tempfile::tempdir().unwrap();
     let render = |name: &str, args: &[&str]| {
-        let out = dir.path().join(name);
-        crate::support::phong_figures()
-            .args(["render", "--size", "128"])
-            .args(args)
-            .arg("-o")
-            .arg(&out)
-            .assert()
-            .success();
-        std::fs::read(&out).unwrap()
+        let all = [&["render", "--size", "128"][..], args].concat();
+        crate::support::written_by(&all, dir.path(), name)
     };
     for shading in ["flat", "gouraud", "phong", "analytic"] {
         for (d, colour) in [("1,-1,-1", "1,1,1"), ("-0.3,0.8,-1", "0.9,0.6,1.2")] {

@@ -13,14 +13,7 @@ const NORMALS_SLIDE: [&str; 4] = [
 ];
 
 fn bytes(dir: &Path, name: &str, args: &[&str]) -> Vec<u8> {
-    let out = dir.join(name);
-    phong_figures()
-        .args(args)
-        .arg("-o")
-        .arg(&out)
-        .assert()
-        .success();
-    std::fs::read(out).unwrap()
+    crate::support::written_by(args, dir, name)
 }
 
 #[test]

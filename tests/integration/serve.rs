@@ -118,14 +118,7 @@ fn run_command(command: &str, dir: &std::path::Path, name: &str) -> Vec<u8> {
     assert_eq!(words[0], "phong-figures", "{command}");
     let (args, output) = words[1..].split_at(words.len() - 3);
     assert_eq!(output, ["-o", "figure.png"], "{command}");
-    let out = dir.join(name);
-    phong_figures()
-        .args(args)
-        .arg("-o")
-        .arg(&out)
-        .assert()
-        .success();
-    std::fs::read(out).unwrap()
+    crate::support::written_by(args, dir, name)
 }
 
 #[test]

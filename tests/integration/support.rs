@@ -7,6 +7,18 @@ pub fn phong_figures() -> Command {
     Command::cargo_bin("phong-figures").unwrap()
 }
 
+/// The bytes the command `args` writes with `-o dir/name` (it must succeed).
+pub fn written_by(args: &[&str], dir: &std::path::Path, name: &str) -> Vec<u8> {
+    let out = dir.join(name);
+    phong_figures()
+        .args(args)
+        .arg("-o")
+        .arg(&out)
+        .assert()
+        .success();
+    std::fs::read(&out).unwrap()
+}
+
 /// The line that must name the flag: the whole message of a refusal by the program, or the
 /// first line of clap's usage error (clap goes on with the possible values or a tip, then its
 /// pointer to `--help`, as users know it).

@@ -9,19 +9,11 @@ use phong_figures::Object;
 use phong_figures::View;
 use phong_figures::{Background, DirectionalLight, Scene, ShadingMode, render};
 
-use crate::support::{max_difference, phong_figures};
+use crate::support::max_difference;
 
 fn cli_png(dir: &Path, name: &str, args: &[&str]) -> Vec<u8> {
-    let out = dir.join(name);
-    phong_figures()
-        .arg("render")
-        .args(["--size", "96"])
-        .args(args)
-        .arg("-o")
-        .arg(&out)
-        .assert()
-        .success();
-    std::fs::read(&out).unwrap()
+    let all = [&["render", "--size", "96"][..], args].concat();
+    crate::support::written_by(&all, dir, name)
 }
 
 #[test]
