@@ -185,7 +185,7 @@ fn pass_group<M: Measurement>(c: &mut Criterion<M>, name: &str, all_threads: boo
         .map(|(p, n)| shader.shade(*p, *n))
         .collect();
     let mut group = c.benchmark_group(name);
-    for size in [512, 1024] {
+    for size in [512, 1024, 2048] {
         let camera = Scene {
             size,
             ..Scene::default()
@@ -240,6 +240,14 @@ fn pass_group<M: Measurement>(c: &mut Criterion<M>, name: &str, all_threads: boo
         });
         group.bench_function(BenchmarkId::new("flat-all-threads", size), |b| {
             b.iter(|| raster::draw_flat(&mut pixmap, camera, &mesh, &flat, &shader))
+        });
+        group.bench_function(BenchmarkId::new("gouraud-all-threads", size), |b| {
+            b.iter(|| raster::draw_gouraud(&mut pixmap, camera, &mesh, &gouraud, &shader))
+        });
+        group.bench_function(BenchmarkId::new("analytic-all-threads", size), |b| {
+            b.iter(|| {
+                raster::surface::draw_analytic(&mut pixmap, camera, &mask, &shader, &Object::Sphere)
+            })
         });
     }
     group.finish();

@@ -4,7 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 for example in examples/*.rs; do
   name=$(basename "$example" .rs)
-  case "$name" in stage_table|adaptive_tradeoff|gif_palette) continue ;; esac   # print tables, write no figure
+  case "$name" in stage_table|adaptive_tradeoff|gif_palette|thread_scaling) continue ;; esac   # print tables, write no figure
   cargo run --release --quiet --example "$name"
 done
 # The chart is redrawn from the saved rows; pass --measure to measure them again (on a quiet

@@ -150,7 +150,14 @@ fn bin_by_band(regions: &[Region], height: u32, band_rows: u32) -> Vec<Vec<u32>>
 }
 
 /// Runs `draw` on every band of `band_rows` rows of the pixmap, in parallel on the current rayon
-/// pool.
+/// pool, one band a task.
+///
+/// Bands cost unequally (the highlight's bands take the specular lobe's `exp` and `ln_1p`; the
+/// top and bottom bands of a sphere are nearly empty), and rayon's adaptive split of an indexed
+/// iterator gives each of two threads a few large runs of bands: timed band by band at 2048 px
+/// (Phong, 6,400 vertices, two threads) one thread finished 4.5 ms before the other, a fifth of
+/// the pass. One band a task (`with_max_len(1)`) keeps both busy to the end; a band's work
+/// (0.1–1 ms) dwarfs a task's cost.
 fn for_each_band(
     pixmap: &mut Pixmap,
     band_rows: u32,
@@ -162,6 +169,7 @@ fn for_each_band(
         .data_mut()
         .par_chunks_mut(band_bytes)
         .enumerate()
+        .with_max_len(1)
         .for_each(|(band, data)| {
             let first = band as u32 * band_rows;
             let mut target = Target {
