@@ -99,11 +99,13 @@ pub struct Region {
 /// corners copy their edge vertex, so attributes run radially outward unchanged (extrapolating a
 /// sliver's gradient would overshoot).
 pub fn regions(camera: Camera, mesh: &Mesh) -> Vec<Region> {
-    let triangles = (0..mesh.num_triangles()).map(|t| Region {
+    // Projected on every core (in order): before the first band, this runs alone.
+    let mut regions = Vec::with_capacity(mesh.num_triangles() + 2 * mesh.silhouette.len());
+    regions.par_extend((0..mesh.num_triangles()).into_par_iter().map(|t| Region {
         corners: mesh.corners(t).map(|p| camera.project(p)),
         triangle: t,
         carriers: mesh.triangles[t],
-    });
+    }));
     let reach = 1.0 + SKIRT_PIXELS / camera.scale();
     let skirts = mesh.silhouette.iter().flat_map(|edge| {
         let [va, vb] = edge.vertices;
@@ -120,29 +122,39 @@ pub fn regions(camera: Camera, mesh: &Mesh) -> Vec<Region> {
             carriers,
         })
     });
-    triangles.chain(skirts).collect()
+    regions.extend(skirts);
+    regions
 }
 
 /// For each band of `band_rows` rows, the regions that reach into it, in region order.
 fn bin_by_band(regions: &[Region], height: u32, band_rows: u32) -> Vec<Vec<u32>> {
     let bands = height.div_ceil(band_rows) as usize;
+    // Each region's bands on every core, then the bins filled in region order.
+    let reach: Vec<(usize, usize)> = regions
+        .par_iter()
+        .map(|region| {
+            let ys = region.corners.map(|c| c.y);
+            let top = ys
+                .iter()
+                .copied()
+                .fold(f32::INFINITY, f32::min)
+                .floor()
+                .max(0.0) as usize;
+            let bottom = ys
+                .iter()
+                .copied()
+                .fold(f32::NEG_INFINITY, f32::max)
+                .ceil()
+                .max(0.0) as usize;
+            (
+                (top / band_rows as usize).min(bands),
+                (bottom / band_rows as usize + 1).min(bands),
+            )
+        })
+        .collect();
     let mut bins = vec![Vec::new(); bands];
-    for (index, region) in regions.iter().enumerate() {
-        let ys = region.corners.map(|c| c.y);
-        let top = ys
-            .iter()
-            .copied()
-            .fold(f32::INFINITY, f32::min)
-            .floor()
-            .max(0.0) as usize;
-        let bottom = ys
-            .iter()
-            .copied()
-            .fold(f32::NEG_INFINITY, f32::max)
-            .ceil()
-            .max(0.0) as usize;
-        let (first, last) = (top / band_rows as usize, bottom / band_rows as usize);
-        for bin in &mut bins[first.min(bands)..(last + 1).min(bands)] {
+    for (index, &(first, end)) in reach.iter().enumerate() {
+        for bin in &mut bins[first..end.max(first)] {
             bin.push(index as u32);
         }
     }
