@@ -172,18 +172,8 @@ fn pass_group<M: Measurement>(c: &mut Criterion<M>, name: &str, all_threads: boo
     let vertex_normals = normals::vertex_normals(&mesh, &faces);
     let scene = Scene::default();
     let shader = Shader::new(&scene);
-    let flat: Vec<_> = (0..mesh.num_triangles())
-        .map(|t| {
-            let [a, b, c] = mesh.corners(t);
-            shader.shade((a + b + c) / 3.0, faces[t])
-        })
-        .collect();
-    let gouraud: Vec<_> = mesh
-        .positions
-        .iter()
-        .zip(&vertex_normals)
-        .map(|(p, n)| shader.shade(*p, *n))
-        .collect();
+    let flat = raster::flat_colours(&mesh, &faces, &shader);
+    let gouraud = raster::gouraud_colours(&mesh, &vertex_normals, &shader);
     let mut group = c.benchmark_group(name);
     for size in [512, 1024, 2048] {
         let camera = Scene {

@@ -30,18 +30,8 @@ fn main() {
     };
     let shader = Shader::new(&scene);
     let camera = scene.camera();
-    let flat: Vec<_> = (0..mesh.num_triangles())
-        .map(|t| {
-            let [a, b, c] = mesh.corners(t);
-            shader.shade((a + b + c) / 3.0, faces[t])
-        })
-        .collect();
-    let gouraud: Vec<_> = mesh
-        .positions
-        .iter()
-        .zip(&vertex_normals)
-        .map(|(p, n)| shader.shade(*p, *n))
-        .collect();
+    let flat = raster::flat_colours(&mesh, &faces, &shader);
+    let gouraud = raster::gouraud_colours(&mesh, &vertex_normals, &shader);
     let mask = raster::disc_mask(camera).expect("the disc's mask");
     let mut pixmap = raster::new_pixmap(camera).expect("the image");
     let pools = [1, 2].map(|n| {
