@@ -670,9 +670,10 @@ pub fn encode_apng(
 
     let (width, height) = frame_size(frames, fps)?;
     let opaque = frames.par_iter().all(is_opaque);
+    let setting = crate_setting(compression);
     let data: Vec<Vec<u8>> = frames
         .par_iter()
-        .map(|frame| match crate_setting(compression) {
+        .map(|frame| match setting {
             None => zlib_in_strips(frame, opaque, BALANCED_LEVEL),
             Some((deflate, filter)) => {
                 encode_png_as(frame, opaque, dpi, deflate, filter).map(|png| idat_data(&png))

@@ -133,19 +133,16 @@ fn bin_by_band(regions: &[Region], height: u32, band_rows: u32) -> Vec<Vec<u32>>
     let reach: Vec<(usize, usize)> = regions
         .par_iter()
         .map(|region| {
-            let ys = region.corners.map(|c| c.y);
-            let top = ys
+            let (top, bottom) = region
+                .corners
                 .iter()
-                .copied()
-                .fold(f32::INFINITY, f32::min)
-                .floor()
-                .max(0.0) as usize;
-            let bottom = ys
-                .iter()
-                .copied()
-                .fold(f32::NEG_INFINITY, f32::max)
-                .ceil()
-                .max(0.0) as usize;
+                .fold((f32::INFINITY, f32::NEG_INFINITY), |(top, bottom), c| {
+                    (top.min(c.y), bottom.max(c.y))
+                });
+            let (top, bottom) = (
+                top.floor().max(0.0) as usize,
+                bottom.ceil().max(0.0) as usize,
+            );
             (
                 (top / band_rows as usize).min(bands),
                 (bottom / band_rows as usize + 1).min(bands),
