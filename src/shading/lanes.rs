@@ -3,9 +3,10 @@
 //! the lecture's formulas ([`phong`](super::phong)) are written once, generic over the lane type.
 //!
 //! Both kinds do the same IEEE operations in the same order — `max`/`min` as x86's `maxps`/`minps`
-//! and glam's `max`/`min` (`a > b ? a : b`), no fused multiply-add anywhere, and whatever has no
-//! vector form (the specular lobe's `exp`/`ln_1p`, sRGB's `powf`) computed per lane by the very
-//! same scalar function — so a SIMD render and a scalar render give the same bytes on any CPU.
+//! and glam's `max`/`min` (`a > b ? a : b`), no fused multiply-add anywhere, the specular lobe's
+//! `exp` and `ln` our own ([`exp_ln`](super::exp_ln), written against this trait), and what has
+//! no vector form here (linear mode's sRGB `powf`) computed per lane by the very same scalar
+//! function — so a SIMD render and a scalar render give the same bytes on any CPU.
 //!
 //! Which instruction set runs is chosen at run time ([`arch`]): AVX2 (8 lanes) where the CPU has
 //! it, otherwise `pulp`'s one-lane scalar backend. `PHONG_FIGURES_SIMD` forces either, or (`off`)
@@ -45,9 +46,16 @@ pub trait Lane:
     fn and(self, a: Self::Mask, b: Self::Mask) -> Self::Mask;
     /// Per lane, `yes` where `mask` holds, else `no`.
     fn select(self, mask: Self::Mask, yes: Self, no: Self) -> Self;
-    /// `f(k)` in each lane k where `mask` holds, 0 elsewhere; `f` is not called when no lane
-    /// holds.
-    fn where_true(self, mask: Self::Mask, f: impl FnMut(usize) -> f32) -> Self;
+    /// Whether `mask` holds in any lane.
+    fn any(self, mask: Self::Mask) -> bool;
+    /// 2^k for an integer-valued `self` = k in [−126, 127], exactly, from its exponent bits: the
+    /// low bits of k + 127 + 2²³ are k + 127, shifted into the exponent field. (Other values give
+    /// some finite or infinite float, never a panic.)
+    fn exp2_integer(self) -> Self;
+    /// For a positive normal `self` = u: (f, k) with u = (1 + f)·2^k, 1 + f in [√½, √2) and k an
+    /// integer, from u's bits as musl's `log1pf` splits them (other values give some float, never
+    /// a panic).
+    fn split_log(self) -> (Self, Self);
     /// `f` of each lane's value.
     fn map(self, f: impl Fn(f32) -> f32) -> Self;
     /// Lane k's value.
@@ -96,8 +104,20 @@ impl Lane for f32 {
         if mask { yes } else { no }
     }
     #[inline(always)]
-    fn where_true(self, mask: bool, mut f: impl FnMut(usize) -> f32) -> f32 {
-        if mask { f(0) } else { 0.0 }
+    fn any(self, mask: bool) -> bool {
+        mask
+    }
+    #[inline(always)]
+    fn exp2_integer(self) -> f32 {
+        let biased = (self + EXP2_BIAS).to_bits() & MANTISSA;
+        f32::from_bits(biased.wrapping_mul(1 << 23))
+    }
+    #[inline(always)]
+    fn split_log(self) -> (f32, f32) {
+        let shifted = self.to_bits().wrapping_add(ONE_BITS - HALF_SQRT2_BITS);
+        let k = f32::from_bits((shifted >> 23) | INTEGER_BITS) - LOG2_BIAS;
+        let reduced = f32::from_bits((shifted & MANTISSA).wrapping_add(HALF_SQRT2_BITS));
+        (reduced - 1.0, k)
     }
     #[inline(always)]
     fn map(self, f: impl Fn(f32) -> f32) -> f32 {
@@ -147,6 +167,19 @@ pub fn round_to_level(v: f32) -> u8 {
 
 /// 2²³: at this size one unit in the last place is 1.
 const SHIFT: f32 = 8_388_608.0;
+
+/// [`Lane::exp2_integer`]'s 2²³ + 127: k + 127 in the low mantissa bits of k + this.
+const EXP2_BIAS: f32 = 8_388_735.0;
+/// The 23 mantissa bits of an f32.
+const MANTISSA: u32 = 0x007F_FFFF;
+/// The bits of 1.0 and of √½ (0x3f3504f3 = 0.70710677): [`Lane::split_log`] adds their
+/// difference so that the exponent field turns over at √½ instead of 1.
+const ONE_BITS: u32 = 0x3F80_0000;
+const HALF_SQRT2_BITS: u32 = 0x3F35_04F3;
+/// The bits of 2²³: or-ed with an integer n < 2²³ they give the float 2²³ + n.
+const INTEGER_BITS: u32 = 0x4B00_0000;
+/// 2²³ + 127: subtracted from 2²³ + the biased exponent, it leaves the exponent.
+const LOG2_BIAS: f32 = 8_388_735.0;
 
 /// Several pixels' values at once, in the registers of the instruction set `S`.
 #[derive(Clone, Copy, Debug)]
@@ -255,22 +288,42 @@ impl<S: Simd> Lane for Wide<S> {
         self.with(self.simd.select_f32s(mask, yes.v, no.v))
     }
     #[inline(always)]
-    fn where_true(self, mask: S::m32s, mut f: impl FnMut(usize) -> f32) -> Self {
+    fn any(self, mask: S::m32s) -> bool {
         let simd = self.simd;
-        let flags = Wide {
-            simd,
-            v: simd.select_f32s(mask, simd.splat_f32s(1.0), simd.splat_f32s(0.0)),
-        };
-        if simd.reduce_max_f32s(flags.v) == 0.0 {
-            return self.splat(0.0);
-        }
-        let mut out = [0.0f32; MAX_LANES];
-        for (k, (o, &flag)) in out.iter_mut().zip(flags.lanes()).enumerate() {
-            if flag != 0.0 {
-                *o = f(k);
-            }
-        }
-        Wide::load(simd, &out)
+        let flags = simd.select_f32s(mask, simd.splat_f32s(1.0), simd.splat_f32s(0.0));
+        simd.reduce_max_f32s(flags) != 0.0
+    }
+    #[inline(always)]
+    fn exp2_integer(self) -> Self {
+        let simd = self.simd;
+        let biased = simd.and_u32s(
+            simd.transmute_u32s_f32s(simd.add_f32s(self.v, simd.splat_f32s(EXP2_BIAS))),
+            simd.splat_u32s(MANTISSA),
+        );
+        let bits = simd.mul_u32s(biased, simd.splat_u32s(1 << 23));
+        self.with(simd.transmute_f32s_u32s(bits))
+    }
+    #[inline(always)]
+    fn split_log(self) -> (Self, Self) {
+        let simd = self.simd;
+        let shifted = simd.add_u32s(
+            simd.transmute_u32s_f32s(self.v),
+            simd.splat_u32s(ONE_BITS - HALF_SQRT2_BITS),
+        );
+        let exponent = simd.or_u32s(
+            simd.wrapping_dyn_shr_u32s(shifted, simd.splat_u32s(23)),
+            simd.splat_u32s(INTEGER_BITS),
+        );
+        let k = simd.sub_f32s(
+            simd.transmute_f32s_u32s(exponent),
+            simd.splat_f32s(LOG2_BIAS),
+        );
+        let reduced = simd.add_u32s(
+            simd.and_u32s(shifted, simd.splat_u32s(MANTISSA)),
+            simd.splat_u32s(HALF_SQRT2_BITS),
+        );
+        let f = simd.sub_f32s(simd.transmute_f32s_u32s(reduced), simd.splat_f32s(1.0));
+        (self.with(f), self.with(k))
     }
     #[inline(always)]
     fn map(self, f: impl Fn(f32) -> f32) -> Self {
@@ -558,6 +611,7 @@ mod tests {
     use super::*;
     use crate::scene::Scene;
     use crate::shading::Shader;
+    use crate::shading::exp_ln::{exp_non_positive, ln_one_minus};
 
     #[test]
     fn this_cpu_gets_its_widest_instruction_set_and_each_can_be_asked_for() {
@@ -617,6 +671,24 @@ mod tests {
                         let mut one = [0u8; 4];
                         v.rgba(v, v, &mut one);
                         assert_eq!(rgba[4 * k..4 * k + 4], one, "{v}");
+                    }
+                }
+                // The lobe's logarithm and exponential, bit for bit, over their domains and
+                // beyond them (any input gives the same bits in every lane kind).
+                let inputs: Vec<f32> = (0..200_000u32)
+                    .map(|k| f32::from_bits(k.wrapping_mul(2_654_435_761)))
+                    .chain([0.0, -0.0, 1.0, -1.0, 1e-9, f32::INFINITY, f32::NEG_INFINITY])
+                    .chain([f32::NAN, f32::MIN_POSITIVE, -87.5, -87.33, -103.0])
+                    .chain((0..=1000).map(|k| k as f32 / 1000.0))
+                    .chain((0..=1000).map(|k| -0.1 * k as f32))
+                    .collect();
+                for chunk in inputs.chunks_exact(n) {
+                    let w = Wide::load(simd, chunk);
+                    let (ln, exp) = (ln_one_minus(w), exp_non_positive(w));
+                    for (k, &v) in chunk.iter().enumerate() {
+                        let one = (ln_one_minus(v), exp_non_positive(v));
+                        assert_eq!(ln.get(k).to_bits(), one.0.to_bits(), "ln(1 − {v:e})");
+                        assert_eq!(exp.get(k).to_bits(), one.1.to_bits(), "e^{v:e}");
                     }
                 }
                 // The one light's colour and its encoding, over many normals and scenes.

@@ -2,6 +2,7 @@
 //! triangle ([`ShadingMode`](crate::ShadingMode)), plus the final encoding to 8-bit values.
 
 pub mod blinn;
+pub mod exp_ln;
 pub mod lanes;
 pub mod lights;
 pub mod phong;
@@ -139,8 +140,8 @@ impl Shader {
 
     /// The specular factor max(V·R, 0)^shininess of the one light where
     /// [`Shader::highlight_may_show`] says it can show, 0 elsewhere: [`phong::specular_factor`]'s
-    /// steps in the same order, the tests and x computed for all lanes at once and only the lobe,
-    /// [`phong::lobe`], per lane (so every path has the same `exp` and `ln_1p`).
+    /// steps in the same order, all lanes at once, the lobe ([`phong::lobe`]) only where some
+    /// lane's highlight shows.
     #[inline(always)]
     fn specular_where_it_shows<V: Vector>(&self, normal: V, to_viewer: V) -> V::Lane {
         let (shows, x, reflection) = self.highlight_may_show(normal, to_viewer);
@@ -151,9 +152,15 @@ impl Shader {
             return lane.select(shows, lane.splat(1.0), lane.splat(0.0));
         }
         let facing = to_viewer.dot(reflection).greater_than(lane.splat(0.0));
-        lane.where_true(lane.and(shows, facing), |k| {
-            phong::lobe(x.get(k), shininess)
-        })
+        let visible = lane.and(shows, facing);
+        if !lane.any(visible) {
+            return lane.splat(0.0);
+        }
+        lane.select(
+            visible,
+            phong::lobe(x, lane.splat(shininess)),
+            lane.splat(0.0),
+        )
     }
 
     /// Whether the frame is lit by the lecture's one directional light with Phong's specular
@@ -190,8 +197,7 @@ impl Shader {
     /// fragColour under the lecture's one directional light, at one point (`Vec3`) or at several
     /// at once ([`lanes`]): [`TermColours::terms`]'s sum with the per-frame colours hoisted and
     /// the specular power computed only where [`Shader::highlight_may_show`] says it can show
-    /// (the lobe per lane, by the scalar [`phong::lobe`], so every path has the same `exp` and
-    /// `ln_1p`).
+    /// (the lobe, [`phong::lobe`], by the same operations in every path).
     #[inline(always)]
     pub fn lit_by_one_light<V: Vector>(&self, normal: V, to_viewer: V) -> V {
         let l = self.lighting.to_light;

@@ -13,6 +13,7 @@
 
 use glam::Vec3;
 
+use super::exp_ln::{exp_non_positive, ln_one_minus};
 use super::lanes::{Lane, Vector};
 
 /// GLSL's `reflect(incident, normal)`: `incident − 2·(normal·incident)·normal`.
@@ -38,8 +39,8 @@ pub fn diffuse_factor<V: Vector>(normal: V, to_light: V) -> V::Lane {
 ///
 /// Evaluated as exp(shininess · ln(1 − x)) with x = 1 − V·R computed as |V − R|²/2. Near the
 /// highlight V·R is within f32 rounding of 1, so `powf(V·R, shininess)` would quantise the lobe
-/// to a few steps at high shininess; |V − R|²/2 keeps x's relative precision and `ln_1p` keeps
-/// it through the logarithm, so the lobe is smooth up to shininess 10⁷.
+/// to a few steps at high shininess; |V − R|²/2 keeps x's relative precision and
+/// [`ln_one_minus`] keeps it through the logarithm, so the lobe is smooth up to shininess 10⁷.
 ///
 /// Shininess 0 follows IEEE 754's pow(x, 0) = 1 for every x, 0 included: the factor is 1 at
 /// every lit point, a uniform specular brightening.
@@ -58,12 +59,13 @@ pub fn specular_factor(normal: Vec3, to_light: Vec3, to_viewer: Vec3, shininess:
     lobe(0.5 * (to_viewer - reflection).length_squared(), shininess)
 }
 
-/// (1 − x)^shininess for x = 1 − cos in [0, 1], as exp(shininess · ln(1 − x)): `ln_1p` keeps x's
-/// relative precision near the peak, where cos itself is within rounding of 1. x is clamped to 1
-/// so the logarithm stays finite (−∞ only at x = 1, where the result is 0). Shared by Phong's
-/// V·R and Blinn–Phong's N·H lobes.
-pub fn lobe(x: f32, shininess: f32) -> f32 {
-    (shininess * (-x.min(1.0)).ln_1p()).exp()
+/// (1 − x)^shininess for x = 1 − cos in [0, 1], as exp(shininess · ln(1 − x)), for one point
+/// (`f32`) or several at once ([`lanes`](super::lanes)): [`ln_one_minus`] keeps x's relative
+/// precision near the peak, where cos itself is within rounding of 1. x is clamped to 1 (−∞ only
+/// at x = 1, where the result is 0). Shared by Phong's V·R and Blinn–Phong's N·H lobes.
+#[inline(always)]
+pub fn lobe<L: Lane>(x: L, shininess: L) -> L {
+    exp_non_positive(shininess * ln_one_minus(x.min(x.splat(1.0))))
 }
 
 /// The three Phong terms at one point (`Vec3`) or at several at once ([`lanes`](super::lanes)),
