@@ -32,19 +32,34 @@ pub fn ln_one_minus<L: Lane>(x: L) -> L {
     let one = x.splat(1.0);
     let u = one - x;
     let c = ((one - u) - x) / u;
+    // u = 0 only at x = 1 (u is 0 or at least 2⁻²⁴ for x in [0, 1]).
+    x.select(
+        u.greater_than(x.splat(0.0)),
+        ln_plus(u, c),
+        x.splat(f32::NEG_INFINITY),
+    )
+}
+
+/// ln(u) for a positive normal u (for sRGB's power curve, [`super::linear_to_srgb`]); other
+/// values give some float, never a panic.
+#[inline(always)]
+pub fn ln<L: Lane>(u: L) -> L {
+    ln_plus(u, u.splat(0.0))
+}
+
+/// ln(u) + c for a positive normal u and a small correction c, summed as musl sums them (c
+/// joins the low-order terms before the large ones).
+#[inline(always)]
+fn ln_plus<L: Lane>(u: L, c: L) -> L {
     let (f, k) = u.split_log();
-    let s = f / (x.splat(2.0) + f);
+    let s = f / (u.splat(2.0) + f);
     let z = s * s;
     let w = z * z;
-    let t1 = w * (x.splat(LG2) + w * x.splat(LG4));
-    let t2 = z * (x.splat(LG1) + w * x.splat(LG3));
+    let t1 = w * (u.splat(LG2) + w * u.splat(LG4));
+    let t2 = z * (u.splat(LG1) + w * u.splat(LG3));
     let r = t2 + t1;
-    let half_f_squared = x.splat(0.5) * f * f;
-    let ln = s * (half_f_squared + r) + (k * x.splat(LN2_LO) + c) - half_f_squared
-        + f
-        + k * x.splat(LN2_HI);
-    // u = 0 only at x = 1 (u is 0 or at least 2⁻²⁴ for x in [0, 1]).
-    x.select(u.greater_than(x.splat(0.0)), ln, x.splat(f32::NEG_INFINITY))
+    let half_f_squared = u.splat(0.5) * f * f;
+    s * (half_f_squared + r) + (k * u.splat(LN2_LO) + c) - half_f_squared + f + k * u.splat(LN2_HI)
 }
 
 /// ln 2 split for the exponential's reduction (k·EXP_LN2_HI exact for |k| ≤ 2⁹), and 1/ln 2.

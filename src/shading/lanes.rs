@@ -3,10 +3,10 @@
 //! the lecture's formulas ([`phong`](super::phong)) are written once, generic over the lane type.
 //!
 //! Both kinds do the same IEEE operations in the same order — `max`/`min` as x86's `maxps`/`minps`
-//! and glam's `max`/`min` (`a > b ? a : b`), no fused multiply-add anywhere, the specular lobe's
-//! `exp` and `ln` our own ([`exp_ln`](super::exp_ln), written against this trait), and what has
-//! no vector form here (linear mode's sRGB `powf`) computed per lane by the very same scalar
-//! function — so a SIMD render and a scalar render give the same bytes on any CPU.
+//! and glam's `max`/`min` (`a > b ? a : b`), no fused multiply-add anywhere, and the specular
+//! lobe's and sRGB's `exp` and `ln` our own ([`exp_ln`](super::exp_ln), written against this
+//! trait), not the C library's — so a SIMD render and a scalar render give the same bytes on any
+//! CPU.
 //!
 //! Which instruction set runs is chosen at run time ([`arch`]): AVX2 (8 lanes) where the CPU has
 //! it, otherwise `pulp`'s one-lane scalar backend. `PHONG_FIGURES_SIMD` forces either, or (`off`)
@@ -56,8 +56,6 @@ pub trait Lane:
     /// integer, from u's bits as musl's `log1pf` splits them (other values give some float, never
     /// a panic).
     fn split_log(self) -> (Self, Self);
-    /// `f` of each lane's value.
-    fn map(self, f: impl Fn(f32) -> f32) -> Self;
     /// Lane k's value.
     fn get(self, k: usize) -> f32;
     /// The 8-bit levels round(v) of values v in [0, 255] (ties away from zero, as `f32::round`),
@@ -118,10 +116,6 @@ impl Lane for f32 {
         let k = f32::from_bits((shifted >> 23) | INTEGER_BITS) - LOG2_BIAS;
         let reduced = f32::from_bits((shifted & MANTISSA).wrapping_add(HALF_SQRT2_BITS));
         (reduced - 1.0, k)
-    }
-    #[inline(always)]
-    fn map(self, f: impl Fn(f32) -> f32) -> f32 {
-        f(self)
     }
     #[inline(always)]
     fn get(self, _: usize) -> f32 {
@@ -324,14 +318,6 @@ impl<S: Simd> Lane for Wide<S> {
         );
         let f = simd.sub_f32s(simd.transmute_f32s_u32s(reduced), simd.splat_f32s(1.0));
         (self.with(f), self.with(k))
-    }
-    #[inline(always)]
-    fn map(self, f: impl Fn(f32) -> f32) -> Self {
-        let mut out = [0.0f32; MAX_LANES];
-        for (o, &v) in out.iter_mut().zip(self.lanes()) {
-            *o = f(v);
-        }
-        Wide::load(self.simd, &out)
     }
     #[inline(always)]
     fn get(self, k: usize) -> f32 {

@@ -231,7 +231,15 @@ impl Shader {
     pub fn output_value<V: Vector>(&self, colour: V) -> V {
         let c = self.tone.apply(colour, self.white);
         if self.linear {
-            c.map(|channel| channel.map(linear_to_srgb))
+            // An always-inlined closure, not the function itself: passed by name, the function
+            // is called as a function of its own, without the caller's target features, and
+            // every vector operation in it becomes a call (1.7× the instructions of glibc's
+            // powf per lane).
+            #[allow(clippy::redundant_closure)]
+            c.map(
+                #[inline(always)]
+                |channel| linear_to_srgb(channel),
+            )
         } else {
             c
         }
@@ -264,18 +272,18 @@ pub fn srgb_to_linear(c: f32) -> f32 {
     }
 }
 
-/// The sRGB transfer function: linear light in [0, 1] to a stored value.
-///
-/// Never inlined: inlined into [`Shader::encode`], the optimiser may compute its `powf` (which
-/// it knows has no side effects) at every pixel and select the result only in linear mode; that
-/// made the Gouraud pass twice as slow in the default, non-linear mode.
-#[inline(never)]
-pub fn linear_to_srgb(c: f32) -> f32 {
-    if c <= 0.003_130_8 {
-        12.92 * c
-    } else {
-        1.055 * c.powf(1.0 / 2.4) - 0.055
-    }
+/// The sRGB transfer function: linear light in [0, 1] to a stored value, for one value (`f32`)
+/// or several at once ([`lanes`]): 12.92·c up to 0.0031308, 1.055·c^(1/2.4) − 0.055 above, the
+/// power as e^(ln(c)/2.4) by [`exp_ln`]'s functions (within 1.5·10⁻⁷ of the f64 curve).
+#[inline(always)]
+pub fn linear_to_srgb<L: Lane>(c: L) -> L {
+    let curve =
+        c.splat(1.055) * exp_ln::exp_non_positive(exp_ln::ln(c) / c.splat(2.4)) - c.splat(0.055);
+    c.select(
+        c.greater_than(c.splat(0.003_130_8)),
+        curve,
+        c.splat(12.92) * c,
+    )
 }
 
 /// The exact sphere normal seen at world (x, y), for the analytic reference. Points beyond the
@@ -309,6 +317,28 @@ pub fn sphere_normal_at<V: Vector>(x: V::Lane, y: V::Lane) -> V {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_srgb_curve_is_within_3e_7_of_the_exact_one() {
+        // Every 61st float of [0, 1], both sides of the 0.0031308 knee, and the ends.
+        let mut worst = 0.0f64;
+        for c in (0..=1.0f32.to_bits())
+            .step_by(61)
+            .map(f32::from_bits)
+            .chain([0.0, 0.003_130_8, 0.003_130_8f32.next_up(), 0.5, 1.0])
+        {
+            let c64 = c as f64;
+            let exact = if c <= 0.003_130_8 {
+                12.92 * c64
+            } else {
+                1.055 * c64.powf(1.0 / 2.4) - 0.055
+            };
+            let error = (linear_to_srgb(c) as f64 - exact).abs();
+            assert!(error < 3e-7, "sRGB({c:e}) off by {error:e}");
+            worst = worst.max(error);
+        }
+        eprintln!("sRGB curve: worst error {worst:e}");
+    }
 
     #[test]
     fn srgb_round_trips() {

@@ -99,9 +99,9 @@ fn render_without_fma_libm(args: &[&str]) -> Vec<u8> {
 
 #[test]
 fn the_maths_librarys_cpu_variants_give_the_same_bytes() {
-    // sRGB's powf (linear mode), the C library call whose variant depends on the CPU, and the
-    // scenes that called expf and log1pf before the lobe had its own (`shading::exp_ln`): every
-    // shininess regime of docs/stability.md, Blinn-Phong's lobe, a point light.
+    // The scenes that called the C library's expf, log1pf and powf, whose code glibc picks by
+    // CPU, before the lobe and the sRGB curve had their own (`shading::exp_ln`): every shininess
+    // regime of docs/stability.md, linear mode, Blinn-Phong's lobe, a point light.
     let scenes: &[&[&str]] = &[
         &["--size", "257", "--shading", "phong"],
         &[
