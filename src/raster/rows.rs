@@ -10,11 +10,12 @@
 //! regions are filled one after another.
 
 use std::cell::RefCell;
+use std::ops::Range;
 
 use pulp::Simd;
 
 use super::modes::Attributes;
-use super::per_pixel::{RowPlanes, Target, covered_spans};
+use super::per_pixel::{Planes, Spans, Target, visit_spans};
 use super::{BAND_ROWS, Region, bin_by_band, for_each_band};
 use crate::shading::lanes::{self, Lane, MAX_LANES, V3, Wide};
 
@@ -25,31 +26,29 @@ struct Band {
     stride: usize,
     /// The three attributes, row-major, `stride` per row.
     values: [Vec<f32>; 3],
-    /// 1 where a region covered the pixel, else 0.
+    /// Where a region covered the pixel in this band: the band's `stamp`; any other value
+    /// (an earlier band's stamp, or 0) where none did. Stamps, not flags, so the buffer need not
+    /// be cleared between bands (clearing it cost 1.8 M of the 72.8 M instructions of a 1024 px
+    /// Phong pass, in `memset` calls).
     covered: Vec<f32>,
+    /// This band's mark in `covered`: 1, 2, 3, … from band to band on one thread.
+    stamp: f32,
     /// Per row, the columns between the first and the last covered pixel (empty: none).
     extent: Vec<(u32, u32)>,
-    /// The covered spans, in region order, to be evaluated into `values`.
-    spans: Vec<Span>,
-}
-
-/// One region's covered pixels in one row: where they start in the band's buffers, how many,
-/// the first one's column, and the region's planes along the row.
-struct Span {
-    at: u32,
-    len: u32,
-    first: u32,
-    row: RowPlanes<3>,
 }
 
 impl Band {
     /// Readies the band for `rows` rows of `width` pixels. The attributes are left as they are
-    /// (they are read only where `covered` is set), and `covered` was cleared after the last
-    /// band (see [`ShadeBand`]), so only a larger band than before costs a fill.
+    /// (they are read only where `covered` holds the stamp), and `covered` keeps earlier bands'
+    /// stamps, which the new stamp differs from, so only a larger band than before costs a fill.
     fn prepare(&mut self, width: u32, rows: usize) {
         let stride = width as usize + MAX_LANES;
-        if stride != self.stride {
+        // The next stamp; once stamps stop being exact integers (2²⁴), start over from a
+        // cleared buffer.
+        self.stamp += 1.0;
+        if stride != self.stride || self.stamp >= STAMPS {
             self.covered.clear();
+            self.stamp = 1.0;
         }
         self.stride = stride;
         let len = self.stride * rows;
@@ -63,9 +62,11 @@ impl Band {
         }
         self.extent.clear();
         self.extent.resize(rows, (u32::MAX, 0));
-        self.spans.clear();
     }
 }
+
+/// 2²⁴: the stamps 1, 2, … below it are exact in f32.
+const STAMPS: f32 = 16_777_216.0;
 
 thread_local! {
     static BAND: RefCell<Band> = RefCell::default();
@@ -84,27 +85,11 @@ pub fn draw_rows<A: Attributes>(
     let bins = bin_by_band(regions, pixmap.height(), BAND_ROWS);
     for_each_band(pixmap, BAND_ROWS, |band_index, target| {
         BAND.with_borrow_mut(|band| {
-            let first_row = target.rows.start;
             band.prepare(width, target.rows.len());
-            for &index in &bins[band_index] {
-                let region = &regions[index as usize];
-                let Some(planes) = program.planes(region) else {
-                    continue;
-                };
-                covered_spans(region.corners, width, target.rows.clone(), |j, columns| {
-                    let r = (j - first_row) as usize;
-                    let extent = &mut band.extent[r];
-                    *extent = (extent.0.min(columns.start), extent.1.max(columns.end));
-                    band.spans.push(Span {
-                        at: (r * band.stride) as u32 + columns.start,
-                        len: columns.len() as u32,
-                        first: columns.start,
-                        row: planes.row(j as f32 + 0.5),
-                    });
-                });
-            }
             arch.dispatch(ShadeBand {
                 program,
+                regions,
+                bin: &bins[band_index],
                 band,
                 target,
             });
@@ -112,11 +97,58 @@ pub fn draw_rows<A: Attributes>(
     });
 }
 
-/// Evaluates a buffered band's spans and shades its rows on one instruction set.
+/// Buffers a band's regions and shades its rows, on one instruction set.
 struct ShadeBand<'a, 'b, A> {
     program: &'a A,
+    regions: &'a [Region],
+    bin: &'a [u32],
     band: &'a mut Band,
     target: &'a mut Target<'b>,
+}
+
+/// Writes one region's attributes at the centres of its covered pixels into the band's buffers,
+/// as the coverage walk finds each row's span (a [`Spans`], so that it is compiled for the
+/// instruction set it runs on).
+struct Evaluate<'a, S> {
+    simd: S,
+    band: &'a mut Band,
+    planes: Planes<3>,
+    first_row: u32,
+}
+
+impl<S: Simd> Spans for Evaluate<'_, S> {
+    /// The planes evaluated as the span-by-span pass does, at `i + 0.5`: whole groups of lanes
+    /// stored as vectors, the last few pixels (most spans are shorter than a group) one at a time
+    /// by the same operations (the centres are integers plus ½, exact either way).
+    #[inline(always)]
+    fn span(&mut self, j: u32, columns: Range<u32>) {
+        let (simd, band, lanes) = (self.simd, &mut *self.band, S::F32_LANES);
+        let r = (j - self.first_row) as usize;
+        let extent = &mut band.extent[r];
+        *extent = (extent.0.min(columns.start), extent.1.max(columns.end));
+        let row = self.planes.row(j as f32 + 0.5);
+        let (at, len, first) = (
+            r * band.stride + columns.start as usize,
+            columns.len(),
+            columns.start,
+        );
+        let whole = len - len % lanes;
+        let stamp = Wide::splat_in(simd, band.stamp);
+        for n in (0..whole).step_by(lanes) {
+            let x = lanes::centres(simd, first + n as u32);
+            for (k, values) in band.values.iter_mut().enumerate() {
+                row.at_one(k, x).store(&mut values[at + n..at + n + lanes]);
+            }
+            stamp.store(&mut band.covered[at + n..at + n + lanes]);
+        }
+        for n in whole..len {
+            let x = (first + n as u32) as f32 + 0.5;
+            for (k, values) in band.values.iter_mut().enumerate() {
+                values[at + n] = row.at_one(k, x);
+            }
+            band.covered[at + n] = band.stamp;
+        }
+    }
 }
 
 impl<A: Attributes> pulp::WithSimd for ShadeBand<'_, '_, A> {
@@ -125,30 +157,21 @@ impl<A: Attributes> pulp::WithSimd for ShadeBand<'_, '_, A> {
     fn with_simd<S: Simd>(self, simd: S) {
         let lanes = S::F32_LANES;
         let (band, shader) = (self.band, self.program.shader());
-        // The attributes of every span at its pixel centres (the planes evaluated as the
-        // span-by-span pass does, at `i + 0.5`): whole groups of lanes stored as vectors, the last
-        // few pixels (most spans are shorter than a group) one at a time by the same operations
-        // (the centres are integers plus ½, exact either way).
-        let one = Wide::splat_in(simd, 1.0);
-        for span in &band.spans {
-            let (at, len) = (span.at as usize, span.len as usize);
-            let whole = len - len % lanes;
-            for n in (0..whole).step_by(lanes) {
-                let x = lanes::centres(simd, span.first + n as u32);
-                for (k, values) in band.values.iter_mut().enumerate() {
-                    span.row
-                        .at_one(k, x)
-                        .store(&mut values[at + n..at + n + lanes]);
-                }
-                one.store(&mut band.covered[at + n..at + n + lanes]);
-            }
-            for n in whole..len {
-                let x = (span.first + n as u32) as f32 + 0.5;
-                for (k, values) in band.values.iter_mut().enumerate() {
-                    values[at + n] = span.row.at_one(k, x);
-                }
-                band.covered[at + n] = 1.0;
-            }
+        let (width, rows) = (self.target.width, self.target.rows.clone());
+        // Every region's covered pixels get their attributes, in region order (a later region
+        // overwrites an earlier one where they overlap, as when they are filled one by one).
+        for &index in self.bin {
+            let region = &self.regions[index as usize];
+            let Some(planes) = self.program.planes(region) else {
+                continue;
+            };
+            let mut evaluate = Evaluate {
+                simd,
+                band: &mut *band,
+                planes,
+                first_row: rows.start,
+            };
+            visit_spans(region.corners, width, rows.clone(), &mut evaluate);
         }
         // Each row from its first covered pixel to its last, a group of lanes at a time.
         let width = self.target.width as usize;
@@ -162,7 +185,7 @@ impl<A: Attributes> pulp::WithSimd for ShadeBand<'_, '_, A> {
             while start < hi as usize {
                 let at = row_values + start;
                 let covered = &band.covered[at..at + lanes];
-                let count = covered.iter().filter(|&&c| c != 0.0).count();
+                let count = covered.iter().filter(|&&c| c == band.stamp).count();
                 if count > 0 {
                     let load = |values: &Vec<f32>| Wide::load(simd, &values[at..at + lanes]);
                     let [a, b, c] = &band.values;
@@ -174,7 +197,7 @@ impl<A: Attributes> pulp::WithSimd for ShadeBand<'_, '_, A> {
                         self.target.data[out..out + 4 * lanes].copy_from_slice(&bytes[..4 * lanes]);
                     } else {
                         for (k, &c) in covered.iter().enumerate() {
-                            if c != 0.0 {
+                            if c == band.stamp {
                                 let (o, b) = (out + 4 * k, 4 * k);
                                 self.target.data[o..o + 4].copy_from_slice(&bytes[b..b + 4]);
                             }
@@ -183,8 +206,6 @@ impl<A: Attributes> pulp::WithSimd for ShadeBand<'_, '_, A> {
                 }
                 start += lanes;
             }
-            // Ready for the next band: nothing outside the extents was set.
-            band.covered[row_values + lo as usize..row_values + hi as usize].fill(0.0);
         }
     }
 }
@@ -233,5 +254,27 @@ mod tests {
         draw(&mut spans, &regions, &program);
         assert!(spans.data().iter().any(|&b| b != 0));
         assert_eq!(rows.data(), spans.data());
+        // Again with half the regions, into fresh images, on the same threads: the earlier
+        // draw's stamps in the reused buffers must not count as covered.
+        let (mut rows, mut spans) = (new_pixmap(camera).unwrap(), new_pixmap(camera).unwrap());
+        draw_rows(&mut rows, &regions[15..], &program, pulp::Arch::new());
+        draw(&mut spans, &regions[15..], &program);
+        assert_eq!(rows.data(), spans.data());
+    }
+
+    #[test]
+    fn stamps_start_over_from_a_cleared_buffer_before_they_stop_being_exact() {
+        let mut band = Band::default();
+        band.prepare(10, 4);
+        assert_eq!(band.stamp, 1.0);
+        band.covered.fill(band.stamp);
+        band.prepare(10, 4);
+        assert_eq!(band.stamp, 2.0, "the next band's stamp");
+        assert!(band.covered.iter().all(|&c| c == 1.0), "no clearing");
+        band.stamp = STAMPS - 1.0;
+        band.covered.fill(band.stamp);
+        band.prepare(10, 4);
+        assert_eq!(band.stamp, 1.0);
+        assert!(band.covered.iter().all(|&c| c == 0.0), "cleared");
     }
 }
