@@ -144,10 +144,8 @@ impl Attributes for PhongFromAfar<'_> {
     }
     #[inline]
     fn planes(&self, region: &Region) -> Option<Planes<3>> {
-        let values = region
-            .carriers
-            .map(|v| self.0.vertex_normals[v as usize].to_array());
-        Planes::new(region.corners, values)
+        let normal = |k: usize| self.0.vertex_normals[region.carriers[k] as usize].to_array();
+        Planes::new(region.corners, [normal(0), normal(1), normal(2)])
     }
     #[inline(always)]
     fn colour_of<V: Vector>(&self, normal: [V::Lane; 3]) -> V {

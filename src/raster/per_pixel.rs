@@ -235,7 +235,9 @@ pub fn visit_spans(region: [Vec2; 3], width: u32, rows: Range<u32>, visit: &mut 
     // in the pixels right of it (E grows along the row), the other those left of it; neither is
     // level (a level edge bounds no such part).
     let walks = |edges: [usize; 2], row: u32| {
-        let [(e0, x0, y0), (e1, x1, y1)] = edges.map(|k| edge_at_row(k, row));
+        // Not `edges.map(…)`: the array's map calls its closure out of line here (a call per edge
+        // and region, 3 % of the Phong pass's instructions).
+        let [(e0, x0, y0), (e1, x1, y1)] = [edge_at_row(edges[0], row), edge_at_row(edges[1], row)];
         if x0 > 0 {
             (EdgeWalk::new(e0, x0, y0), EdgeWalk::new(e1, -x1, y1))
         } else {
