@@ -203,14 +203,8 @@ pub fn visit_spans(region: [Vec2; 3], width: u32, rows: Range<u32>, visit: &mut 
     // for top or left edges, so neighbours sharing the edge never both take it. E is affine in
     // the pixel position: along a row it changes by step_x per pixel, down a column by step_y.
     let half = s / 2;
-    let edge_at_row = |k: usize, j: u32| {
-        let (a, b) = (v[k], v[(k + 1) % 3]);
-        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-        let top_left = dy < 0 || (dy == 0 && dx > 0);
-        let corner = [i0 as i64 * s + half, j as i64 * s + half];
-        let e = edge_function(a, b, corner) + if top_left { 0 } else { -1 };
-        (e, -dy * s, dx * s)
-    };
+    // The centre of row j's first pixel in the box, in subpixels.
+    let centre = |j: u32| [i0 as i64 * s + half, j as i64 * s + half];
     let columns = (i1 - i0) as i64;
     // The vertices by height, and the edge joining two of them (edge k joins k and k + 1).
     let mut order = [0usize, 1, 2];
@@ -231,28 +225,16 @@ pub fn visit_spans(region: [Vec2; 3], width: u32, rows: Range<u32>, visit: &mut 
     let (start, split) = (first_row_from(v[top][1]), first_row_from(mid_y));
     let below = first_row_from(v[bottom][1] + 1);
     let at_mid = split < below && split as i64 * s + half == mid_y;
-    // Two edges bound the rows of each part: walk them row by row from its first row. One lets
-    // in the pixels right of it (E grows along the row), the other those left of it; neither is
-    // level (a level edge bounds no such part).
-    let walks = |edges: [usize; 2], row: u32| {
-        // Not `edges.map(…)`: the array's map calls its closure out of line here (a call per edge
-        // and region, 3 % of the Phong pass's instructions).
-        let [(e0, x0, y0), (e1, x1, y1)] = [edge_at_row(edges[0], row), edge_at_row(edges[1], row)];
-        if x0 > 0 {
-            (EdgeWalk::new(e0, x0, y0), EdgeWalk::new(e1, -x1, y1))
-        } else {
-            (EdgeWalk::new(e1, x1, y1), EdgeWalk::new(e0, -x0, y0))
-        }
-    };
+    // Two edges bound the rows of each part ([`walks`]): walk them row by row from its first row.
     if start < split {
-        let (left, right) = walks([long, upper], start);
+        let (left, right) = walks(v, [long, upper], centre(start));
         walk_part(left, right, start..split, i0, columns, visit);
     }
     if at_mid {
         // The row through the middle vertex: all three edges, evaluated there.
         let (mut first, mut end) = (0, columns);
         for k in 0..3 {
-            let (e, step_x, _) = edge_at_row(k, split);
+            let (e, step_x, _) = edge_at(v, k, centre(split));
             if step_x == 0 {
                 if e < 0 {
                     end = 0;
@@ -272,7 +254,7 @@ pub fn visit_spans(region: [Vec2; 3], width: u32, rows: Range<u32>, visit: &mut 
     }
     let lower_rows = split + u32::from(at_mid)..below;
     if !lower_rows.is_empty() {
-        let (left, right) = walks([long, lower], lower_rows.start);
+        let (left, right) = walks(v, [long, lower], centre(lower_rows.start));
         walk_part(left, right, lower_rows, i0, columns, visit);
     }
 }
@@ -355,6 +337,33 @@ impl EdgeWalk {
         self.remainder = remainder - carry * self.step;
         self.quotient += a + carry;
     }
+}
+
+/// The walks of the two edges that bound the rows of one part of a triangle, from the pixel
+/// centre `corner` of its first row: one lets in the pixels right of it (E grows along the row),
+/// the other those left of it; neither is level (a level edge bounds no such part). A function,
+/// always inlined, not a closure: the compiler kept closures out of line here (a call per part
+/// and region, 6 % of the Phong pass's time), and an array's `map` too.
+#[inline(always)]
+fn walks(v: [[i64; 2]; 3], edges: [usize; 2], corner: [i64; 2]) -> (EdgeWalk, EdgeWalk) {
+    let [(e0, x0, y0), (e1, x1, y1)] = [edge_at(v, edges[0], corner), edge_at(v, edges[1], corner)];
+    if x0 > 0 {
+        (EdgeWalk::new(e0, x0, y0), EdgeWalk::new(e1, -x1, y1))
+    } else {
+        (EdgeWalk::new(e1, x1, y1), EdgeWalk::new(e0, -x0, y0))
+    }
+}
+
+/// Edge k's function at the pixel centre `corner` (in subpixels), biased by the top-left rule
+/// (inside is ≥ 0), with its change per pixel along a row and down a column.
+#[inline(always)]
+fn edge_at(v: [[i64; 2]; 3], k: usize, corner: [i64; 2]) -> (i64, i64, i64) {
+    let s = SUBPIXEL as i64;
+    let (a, b) = (v[k], v[(k + 1) % 3]);
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let top_left = dy < 0 || (dy == 0 && dx > 0);
+    let e = edge_function(a, b, corner) + if top_left { 0 } else { -1 };
+    (e, -dy * s, dx * s)
 }
 
 /// Twice the signed area of (a, b, p): positive when p lies to the left of a→b (y down).
