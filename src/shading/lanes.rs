@@ -107,13 +107,13 @@ impl Lane for f32 {
     }
     #[inline(always)]
     fn exp2_integer(self) -> f32 {
-        let biased = (self + EXP2_BIAS).to_bits() & MANTISSA;
+        let biased = (self + SHIFTED_BIAS).to_bits() & MANTISSA;
         f32::from_bits(biased.wrapping_mul(1 << 23))
     }
     #[inline(always)]
     fn split_log(self) -> (f32, f32) {
         let shifted = self.to_bits().wrapping_add(ONE_BITS - HALF_SQRT2_BITS);
-        let k = f32::from_bits((shifted >> 23) | INTEGER_BITS) - LOG2_BIAS;
+        let k = f32::from_bits((shifted >> 23) | INTEGER_BITS) - SHIFTED_BIAS;
         let reduced = f32::from_bits((shifted & MANTISSA).wrapping_add(HALF_SQRT2_BITS));
         (reduced - 1.0, k)
     }
@@ -162,8 +162,10 @@ pub fn round_to_level(v: f32) -> u8 {
 /// 2²³: at this size one unit in the last place is 1.
 const SHIFT: f32 = 8_388_608.0;
 
-/// [`Lane::exp2_integer`]'s 2²³ + 127: k + 127 in the low mantissa bits of k + this.
-const EXP2_BIAS: f32 = 8_388_735.0;
+/// 2²³ + 127, the exponent bias in the units of 2²³: for an integer k, k + this holds k + 127 in
+/// its low mantissa bits ([`Lane::exp2_integer`]); from the float 2²³ + a biased exponent, minus
+/// this leaves the exponent ([`Lane::split_log`]).
+const SHIFTED_BIAS: f32 = 8_388_735.0;
 /// The 23 mantissa bits of an f32.
 const MANTISSA: u32 = 0x007F_FFFF;
 /// The bits of 1.0 and of √½ (0x3f3504f3 = 0.70710677): [`Lane::split_log`] adds their
@@ -172,8 +174,6 @@ const ONE_BITS: u32 = 0x3F80_0000;
 const HALF_SQRT2_BITS: u32 = 0x3F35_04F3;
 /// The bits of 2²³: or-ed with an integer n < 2²³ they give the float 2²³ + n.
 const INTEGER_BITS: u32 = 0x4B00_0000;
-/// 2²³ + 127: subtracted from 2²³ + the biased exponent, it leaves the exponent.
-const LOG2_BIAS: f32 = 8_388_735.0;
 
 /// Several pixels' values at once, in the registers of the instruction set `S`.
 #[derive(Clone, Copy, Debug)]
@@ -291,7 +291,7 @@ impl<S: Simd> Lane for Wide<S> {
     fn exp2_integer(self) -> Self {
         let simd = self.simd;
         let biased = simd.and_u32s(
-            simd.transmute_u32s_f32s(simd.add_f32s(self.v, simd.splat_f32s(EXP2_BIAS))),
+            simd.transmute_u32s_f32s(simd.add_f32s(self.v, simd.splat_f32s(SHIFTED_BIAS))),
             simd.splat_u32s(MANTISSA),
         );
         let bits = simd.mul_u32s(biased, simd.splat_u32s(1 << 23));
@@ -310,7 +310,7 @@ impl<S: Simd> Lane for Wide<S> {
         );
         let k = simd.sub_f32s(
             simd.transmute_f32s_u32s(exponent),
-            simd.splat_f32s(LOG2_BIAS),
+            simd.splat_f32s(SHIFTED_BIAS),
         );
         let reduced = simd.add_u32s(
             simd.and_u32s(shifted, simd.splat_u32s(MANTISSA)),
