@@ -161,7 +161,7 @@ fn bin_by_band(regions: &[Region], height: u32, band_rows: u32) -> Vec<Vec<u32>>
 /// Runs `draw` on every band of `band_rows` rows of the pixmap, in parallel on the current rayon
 /// pool, one band a task.
 ///
-/// Bands cost unequally (the highlight's bands take the specular lobe's `exp` and `ln_1p`; the
+/// Bands cost unequally (the highlight's bands take the specular lobe's `exp` and `ln`; the
 /// top and bottom bands of a sphere are nearly empty), and rayon's adaptive split of an indexed
 /// iterator gives each of two threads a few large runs of bands: timed band by band at 2048 px
 /// (Phong, 6,400 vertices, two threads) one thread finished 4.5 ms before the other, a fifth of

@@ -340,13 +340,13 @@ impl EdgeWalk {
 }
 
 /// The walks of the two edges that bound the rows of one part of a triangle, from the pixel
-/// centre `corner` of its first row: one lets in the pixels right of it (E grows along the row),
+/// centre `centre` of its first row's first pixel: one lets in the pixels right of it (E grows along the row),
 /// the other those left of it; neither is level (a level edge bounds no such part). A function,
 /// always inlined, not a closure: the compiler kept closures out of line here (a call per part
 /// and region, 6 % of the Phong pass's time), and an array's `map` too.
 #[inline(always)]
-fn walks(v: [[i64; 2]; 3], edges: [usize; 2], corner: [i64; 2]) -> (EdgeWalk, EdgeWalk) {
-    let [(e0, x0, y0), (e1, x1, y1)] = [edge_at(v, edges[0], corner), edge_at(v, edges[1], corner)];
+fn walks(v: [[i64; 2]; 3], edges: [usize; 2], centre: [i64; 2]) -> (EdgeWalk, EdgeWalk) {
+    let [(e0, x0, y0), (e1, x1, y1)] = [edge_at(v, edges[0], centre), edge_at(v, edges[1], centre)];
     if x0 > 0 {
         (EdgeWalk::new(e0, x0, y0), EdgeWalk::new(e1, -x1, y1))
     } else {
@@ -354,15 +354,15 @@ fn walks(v: [[i64; 2]; 3], edges: [usize; 2], corner: [i64; 2]) -> (EdgeWalk, Ed
     }
 }
 
-/// Edge k's function at the pixel centre `corner` (in subpixels), biased by the top-left rule
+/// Edge k's function at the pixel centre `centre` (in subpixels), biased by the top-left rule
 /// (inside is ≥ 0), with its change per pixel along a row and down a column.
 #[inline(always)]
-fn edge_at(v: [[i64; 2]; 3], k: usize, corner: [i64; 2]) -> (i64, i64, i64) {
+fn edge_at(v: [[i64; 2]; 3], k: usize, centre: [i64; 2]) -> (i64, i64, i64) {
     let s = SUBPIXEL as i64;
     let (a, b) = (v[k], v[(k + 1) % 3]);
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let top_left = dy < 0 || (dy == 0 && dx > 0);
-    let e = edge_function(a, b, corner) + if top_left { 0 } else { -1 };
+    let e = edge_function(a, b, centre) + if top_left { 0 } else { -1 };
     (e, -dy * s, dx * s)
 }
 

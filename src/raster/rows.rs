@@ -40,7 +40,8 @@ struct Band {
 impl Band {
     /// Readies the band for `rows` rows of `width` pixels. The attributes are left as they are
     /// (they are read only where `covered` holds the stamp), and `covered` keeps earlier bands'
-    /// stamps, which the new stamp differs from, so only a larger band than before costs a fill.
+    /// stamps, which the new stamp differs from: only a band larger than before (a fill of the
+    /// new part), a new width or the stamps' running out (a clearing) cost more.
     fn prepare(&mut self, width: u32, rows: usize) {
         let stride = width as usize + MAX_LANES;
         // The next stamp; once stamps stop being exact integers (2²⁴), start over from a
@@ -254,8 +255,8 @@ mod tests {
         draw(&mut spans, &regions, &program);
         assert!(spans.data().iter().any(|&b| b != 0));
         assert_eq!(rows.data(), spans.data());
-        // Again with half the regions, into fresh images, on the same threads: the earlier
-        // draw's stamps in the reused buffers must not count as covered.
+        // Again with half the regions, into fresh images: the pool's threads keep their buffers
+        // from the first draw, whose stamps must not count as covered.
         let (mut rows, mut spans) = (new_pixmap(camera).unwrap(), new_pixmap(camera).unwrap());
         draw_rows(&mut rows, &regions[15..], &program, pulp::Arch::new());
         draw(&mut spans, &regions[15..], &program);
@@ -271,6 +272,13 @@ mod tests {
         band.prepare(10, 4);
         assert_eq!(band.stamp, 2.0, "the next band's stamp");
         assert!(band.covered.iter().all(|&c| c == 1.0), "no clearing");
+        band.prepare(12, 4);
+        assert_eq!(band.stamp, 1.0, "a new width");
+        assert!(
+            band.covered.iter().all(|&c| c == 0.0),
+            "cleared for a new width"
+        );
+        band.prepare(12, 4);
         band.stamp = STAMPS - 1.0;
         band.covered.fill(band.stamp);
         band.prepare(10, 4);

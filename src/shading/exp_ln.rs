@@ -3,15 +3,18 @@
 //! The lobe (1 − x)^shininess is exp(shininess · ln(1 − x)) ([`super::phong::lobe`]). The maths
 //! library's `log1pf` and `expf` are one call a lane, and glibc picks their code by CPU (an FMA
 //! variant here, an SSE2 one elsewhere), so the same bits on every CPU was a matter of testing.
-//! These are musl's (FreeBSD's) single-precision algorithms, written against [`Lane`] with plain
-//! IEEE operations in a fixed order and no fused multiply-add: one lane and eight give the same
+//! These follow musl's (FreeBSD's) single-precision `log1pf` and `expf` — their reductions,
+//! polynomials and constants, not bit for bit (one reduction for every x, k rounded half to even,
+//! none of musl's shortcuts for small arguments) — written against [`Lane`] with plain IEEE
+//! operations in a fixed order and no fused multiply-add: one lane and eight give the same
 //! bits on any CPU by construction, and a group of lanes takes them in a few dozen vector
 //! instructions. Both are within one unit in the last place of the exact value over the lobe's
 //! domain (tested against `f64` below).
 
 use super::lanes::Lane;
 
-/// ln 2 split in two: the high part has trailing zero bits, so k·LN2_HI is exact for |k| ≤ 2⁸.
+/// ln 2 split in two: the high part has trailing zero bits, so k·LN2_HI is exact for the
+/// |k| ≤ 127 that occur here.
 const LN2_HI: f32 = f32::from_bits(0x3F31_7180); // 0.693138122559
 const LN2_LO: f32 = f32::from_bits(0x3717_F7D1); // 9.05800061445e-6
 /// musl's minimax polynomial of (ln(1 + s) − ln(1 − s))/s − 2 in z = s², |s| ≤ 0.1716.
@@ -23,10 +26,11 @@ const LG4: f32 = f32::from_bits(0x3E78_9E26); // 0.242790788
 /// ln(1 − x) for x in [0, 1], keeping x's relative precision near 0 (where 1 − x itself has
 /// lost it), −∞ at x = 1.
 ///
-/// musl's `log1pf(−x)`: u = 1 − x rounded, its rounding error carried as the correction
+/// After musl's `log1pf(−x)`: u = 1 − x rounded, its rounding error carried as the correction
 /// c ≈ ln(1 − x) − ln(u) = ((1 − u) − x)/u (1 − u is exact, by Sterbenz's lemma), u split as
 /// (1 + f)·2^k with 1 + f in [√½, √2), and ln(1 + f) = 2·atanh(s) with s = f/(2 + f) by a
-/// degree-8 polynomial in s. For x < 2⁻²⁴, u rounds to 1 and the result is c = −x exactly.
+/// degree-8 polynomial in s. For x ≤ 2⁻²⁵, u rounds to 1 and the result is c = −x exactly (it
+/// is −x for every x < 2⁻²⁴).
 #[inline(always)]
 pub fn ln_one_minus<L: Lane>(x: L) -> L {
     let one = x.splat(1.0);
@@ -62,7 +66,7 @@ fn ln_plus<L: Lane>(u: L, c: L) -> L {
     s * (half_f_squared + r) + (k * u.splat(LN2_LO) + c) - half_f_squared + f + k * u.splat(LN2_HI)
 }
 
-/// ln 2 split for the exponential's reduction (k·EXP_LN2_HI exact for |k| ≤ 2⁹), and 1/ln 2.
+/// ln 2 split for the exponential's reduction (k·EXP_LN2_HI exact for |k| < 2⁹), and 1/ln 2.
 const EXP_LN2_HI: f32 = f32::from_bits(0x3F31_7200); // 0.693145751953
 const EXP_LN2_LO: f32 = f32::from_bits(0x35BF_BE8E); // 1.42860676533e-6
 const INV_LN2: f32 = f32::from_bits(0x3FB8_AA3B); // 1.44269502163
@@ -78,7 +82,7 @@ const ROUND: f32 = 12_582_912.0;
 /// e^y for y ≤ 0 (the lobe's exponent, shininess · ln(1 − x)): 1 at 0, 0 at −∞ and wherever
 /// e^y < 2⁻¹²⁶ (also for NaN).
 ///
-/// musl's `expf`: y = k·ln 2 + r with k = round(y/ln 2) and |r| ≤ ½ ln 2, e^r from a degree-4
+/// After musl's `expf`: y = k·ln 2 + r with k = round(y/ln 2) and |r| ≤ ½ ln 2, e^r from a degree-4
 /// rational form, e^y = e^r·2^k with 2^k built from its exponent bits.
 #[inline(always)]
 pub fn exp_non_positive<L: Lane>(y: L) -> L {
@@ -140,10 +144,25 @@ mod tests {
             assert!(u <= 1, "ln(1 − {x:e}) = {got:e}, exact {exact:e}: {u} ulps");
             worst = worst.max(u);
         }
-        assert_eq!(ln_one_minus(0.0f32), 0.0);
+        assert_eq!(ln_one_minus(0.0f32).to_bits(), 0, "ln 1 = +0");
         // Near 0 the relative precision of x survives, where 1 − x has none left.
         assert_eq!(ln_one_minus(1e-9f32), -1e-9);
         eprintln!("ln_one_minus: at most {worst} ulp off");
+    }
+
+    #[test]
+    fn ln_is_within_one_ulp_of_the_exact_logarithm() {
+        // Every 97th float of [2⁻¹²⁶, 1] (sRGB's domain), and 1.
+        for u in (f32::MIN_POSITIVE.to_bits()..=1.0f32.to_bits())
+            .step_by(97)
+            .map(f32::from_bits)
+            .chain([1.0, 0.5, 0.003_130_8])
+        {
+            let (got, exact) = (ln(u), (u as f64).ln());
+            let off = ulps(got, exact as f32);
+            assert!(off <= 1, "ln {u:e} = {got:e}, exact {exact:e}: {off} ulps");
+        }
+        assert_eq!(ln(1.0f32).to_bits(), 0, "ln 1 = +0");
     }
 
     #[test]
@@ -156,7 +175,8 @@ mod tests {
             let got = exp_non_positive(y);
             let exact = (y as f64).exp();
             if exact < f32::MIN_POSITIVE as f64 {
-                assert!(got == 0.0 || got < 1.2e-38, "e^{y} = {got:e}");
+                // Below the smallest normal float the result is +0, never a subnormal.
+                assert_eq!(got.to_bits(), 0, "e^{y} = {got:e}");
                 continue;
             }
             let u = ulps(got, exact as f32);
@@ -165,8 +185,8 @@ mod tests {
         }
         assert_eq!(exp_non_positive(0.0f32), 1.0);
         assert_eq!(exp_non_positive(-0.0f32), 1.0);
-        assert_eq!(exp_non_positive(f32::NEG_INFINITY), 0.0);
-        assert_eq!(exp_non_positive(f32::NAN), 0.0);
+        assert_eq!(exp_non_positive(f32::NEG_INFINITY).to_bits(), 0);
+        assert_eq!(exp_non_positive(f32::NAN).to_bits(), 0);
         eprintln!("exp_non_positive: at most {worst} ulp off");
     }
 }

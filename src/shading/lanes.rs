@@ -597,7 +597,7 @@ mod tests {
     use super::*;
     use crate::scene::Scene;
     use crate::shading::Shader;
-    use crate::shading::exp_ln::{exp_non_positive, ln_one_minus};
+    use crate::shading::exp_ln::{exp_non_positive, ln, ln_one_minus};
 
     #[test]
     fn this_cpu_gets_its_widest_instruction_set_and_each_can_be_asked_for() {
@@ -670,11 +670,12 @@ mod tests {
                     .collect();
                 for chunk in inputs.chunks_exact(n) {
                     let w = Wide::load(simd, chunk);
-                    let (ln, exp) = (ln_one_minus(w), exp_non_positive(w));
+                    let (ln_1m, exp, log) = (ln_one_minus(w), exp_non_positive(w), ln(w));
                     for (k, &v) in chunk.iter().enumerate() {
-                        let one = (ln_one_minus(v), exp_non_positive(v));
-                        assert_eq!(ln.get(k).to_bits(), one.0.to_bits(), "ln(1 − {v:e})");
+                        let one = (ln_one_minus(v), exp_non_positive(v), ln(v));
+                        assert_eq!(ln_1m.get(k).to_bits(), one.0.to_bits(), "ln(1 − {v:e})");
                         assert_eq!(exp.get(k).to_bits(), one.1.to_bits(), "e^{v:e}");
+                        assert_eq!(log.get(k).to_bits(), one.2.to_bits(), "ln {v:e}");
                     }
                 }
                 // The one light's colour and its encoding, over many normals and scenes.

@@ -233,8 +233,8 @@ impl Shader {
         if self.linear {
             // An always-inlined closure, not the function itself: passed by name, the function
             // is called as a function of its own, without the caller's target features, and
-            // every vector operation in it becomes a call (1.7× the instructions of glibc's
-            // powf per lane).
+            // every vector operation in it becomes a call (measured: 1.7× the instructions of
+            // the C library's powf per lane that this replaced).
             #[allow(clippy::redundant_closure)]
             c.map(
                 #[inline(always)]
@@ -274,7 +274,7 @@ pub fn srgb_to_linear(c: f32) -> f32 {
 
 /// The sRGB transfer function: linear light in [0, 1] to a stored value, for one value (`f32`)
 /// or several at once ([`lanes`]): 12.92·c up to 0.0031308, 1.055·c^(1/2.4) − 0.055 above, the
-/// power as e^(ln(c)/2.4) by [`exp_ln`]'s functions (within 1.5·10⁻⁷ of the f64 curve).
+/// power as e^(ln(c)/2.4) by [`exp_ln`]'s functions (within 1.5·10⁻⁷ of the f64 curve; the test allows 2·10⁻⁷).
 #[inline(always)]
 pub fn linear_to_srgb<L: Lane>(c: L) -> L {
     let curve =
@@ -319,7 +319,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_srgb_curve_is_within_3e_7_of_the_exact_one() {
+    fn the_srgb_curve_is_within_2e_7_of_the_exact_one() {
         // Every 61st float of [0, 1], both sides of the 0.0031308 knee, and the ends.
         let mut worst = 0.0f64;
         for c in (0..=1.0f32.to_bits())
@@ -334,7 +334,7 @@ mod tests {
                 1.055 * c64.powf(1.0 / 2.4) - 0.055
             };
             let error = (linear_to_srgb(c) as f64 - exact).abs();
-            assert!(error < 3e-7, "sRGB({c:e}) off by {error:e}");
+            assert!(error < 2e-7, "sRGB({c:e}) off by {error:e}");
             worst = worst.max(error);
         }
         eprintln!("sRGB curve: worst error {worst:e}");
