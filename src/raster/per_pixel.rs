@@ -339,11 +339,11 @@ impl EdgeWalk {
     }
 }
 
-/// The walks of the two edges that bound the rows of one part of a triangle, from the pixel
-/// centre `centre` of its first row's first pixel: one lets in the pixels right of it (E grows along the row),
-/// the other those left of it; neither is level (a level edge bounds no such part). A function,
-/// always inlined, not a closure: the compiler kept closures out of line here (a call per part
-/// and region, 6 % of the Phong pass's time), and an array's `map` too.
+/// The walks of the two edges that bound the rows of one part of a triangle, from `centre`, the
+/// centre of its first row's first pixel: one lets in the pixels right of it (E grows along the
+/// row), the other those left of it; neither is level (a level edge bounds no such part). A
+/// function, always inlined, not a closure: the compiler kept closures out of line here (a call
+/// per part and region, 6 % of the Phong pass's time), and an array's `map` too.
 #[inline(always)]
 fn walks(v: [[i64; 2]; 3], edges: [usize; 2], centre: [i64; 2]) -> (EdgeWalk, EdgeWalk) {
     let [(e0, x0, y0), (e1, x1, y1)] = [edge_at(v, edges[0], centre), edge_at(v, edges[1], centre)];

@@ -110,9 +110,11 @@ struct ShadeBand<'a, 'b, A> {
 /// Writes one region's attributes at the centres of its covered pixels into the band's buffers,
 /// as the coverage walk finds each row's span (a [`Spans`], so that it is compiled for the
 /// instruction set it runs on).
-struct Evaluate<'a, S> {
+struct Evaluate<'a, S: Simd> {
     simd: S,
     band: &'a mut Band,
+    /// The band's stamp in every lane.
+    stamp: Wide<S>,
     planes: Planes<3>,
     first_row: u32,
 }
@@ -134,13 +136,12 @@ impl<S: Simd> Spans for Evaluate<'_, S> {
             columns.start,
         );
         let whole = len - len % lanes;
-        let stamp = Wide::splat_in(simd, band.stamp);
         for n in (0..whole).step_by(lanes) {
             let x = lanes::centres(simd, first + n as u32);
             for (k, values) in band.values.iter_mut().enumerate() {
                 row.at_one(k, x).store(&mut values[at + n..at + n + lanes]);
             }
-            stamp.store(&mut band.covered[at + n..at + n + lanes]);
+            self.stamp.store(&mut band.covered[at + n..at + n + lanes]);
         }
         for n in whole..len {
             let x = (first + n as u32) as f32 + 0.5;
@@ -159,6 +160,7 @@ impl<A: Attributes> pulp::WithSimd for ShadeBand<'_, '_, A> {
         let lanes = S::F32_LANES;
         let (band, shader) = (self.band, self.program.shader());
         let (width, rows) = (self.target.width, self.target.rows.clone());
+        let stamp = Wide::splat_in(simd, band.stamp);
         // Every region's covered pixels get their attributes, in region order (a later region
         // overwrites an earlier one where they overlap, as when they are filled one by one).
         for &index in self.bin {
@@ -169,13 +171,14 @@ impl<A: Attributes> pulp::WithSimd for ShadeBand<'_, '_, A> {
             let mut evaluate = Evaluate {
                 simd,
                 band: &mut *band,
+                stamp,
                 planes,
                 first_row: rows.start,
             };
             visit_spans(region.corners, width, rows.clone(), &mut evaluate);
         }
         // Each row from its first covered pixel to its last, a group of lanes at a time.
-        let width = self.target.width as usize;
+        let width = width as usize;
         let mut bytes = [0u8; 4 * MAX_LANES];
         for (r, &(lo, hi)) in band.extent.iter().enumerate() {
             if lo >= hi {

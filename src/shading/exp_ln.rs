@@ -82,8 +82,8 @@ const ROUND: f32 = 12_582_912.0;
 /// e^y for y ≤ 0 (the lobe's exponent, shininess · ln(1 − x)): 1 at 0, 0 at −∞ and wherever
 /// e^y < 2⁻¹²⁶ (also for NaN).
 ///
-/// After musl's `expf`: y = k·ln 2 + r with k = round(y/ln 2) and |r| ≤ ½ ln 2, e^r from a degree-4
-/// rational form, e^y = e^r·2^k with 2^k built from its exponent bits.
+/// After musl's `expf`: y = k·ln 2 + r with k = round(y/ln 2) and |r| ≤ ½ ln 2, e^r from a
+/// degree-4 rational form, e^y = e^r·2^k with 2^k built from its exponent bits.
 #[inline(always)]
 pub fn exp_non_positive<L: Lane>(y: L) -> L {
     let k = (y * y.splat(INV_LN2) + y.splat(ROUND)) - y.splat(ROUND);

@@ -274,7 +274,8 @@ pub fn srgb_to_linear(c: f32) -> f32 {
 
 /// The sRGB transfer function: linear light in [0, 1] to a stored value, for one value (`f32`)
 /// or several at once ([`lanes`]): 12.92·c up to 0.0031308, 1.055·c^(1/2.4) − 0.055 above, the
-/// power as e^(ln(c)/2.4) by [`exp_ln`]'s functions (within 1.5·10⁻⁷ of the f64 curve; the test allows 2·10⁻⁷).
+/// power as e^(ln(c)/2.4) by [`exp_ln`]'s functions (within 1.5·10⁻⁷ of the f64 curve; the test
+/// allows 2·10⁻⁷).
 #[inline(always)]
 pub fn linear_to_srgb<L: Lane>(c: L) -> L {
     let curve =
