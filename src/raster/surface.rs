@@ -129,22 +129,45 @@ impl pulp::WithSimd for SphereRow<'_> {
         while start < self.columns.end {
             let end = (start + lanes).min(width);
             let covered = &self.covered[start..end];
-            if covered.iter().any(|&c| c != 0) {
+            // A whole group's slice taken at its constant length, so that the scan is unrolled.
+            let (least, most) = if end - start == lanes {
+                least_and_most(&self.covered[start..start + lanes])
+            } else {
+                least_and_most(covered)
+            };
+            if most != 0 {
                 let x = (lanes::centres(simd, start as u32) - Wide::splat_in(simd, half)) / scale;
                 let normal: V3<Wide<S>> = sphere_normal_at(x, y);
                 let colour = shader.lit_by_one_light(normal, normal.splat(shader.view_dir));
                 let levels = shader.levels(colour);
                 levels.x.rgba(levels.y, levels.z, &mut bytes);
-                for (k, &c) in covered.iter().enumerate() {
-                    if c != 0 {
-                        let o = 4 * (start + k);
-                        self.pixels[o..o + 4].copy_from_slice(&bytes[4 * k..4 * k + 4]);
+                if least != 0 && covered.len() == lanes {
+                    // Inside the disc: the whole group at once.
+                    let out = 4 * start;
+                    self.pixels[out..out + 4 * lanes].copy_from_slice(&bytes[..4 * lanes]);
+                } else {
+                    let out = &mut self.pixels[4 * start..4 * end];
+                    for ((&c, pixel), colour) in
+                        covered.iter().zip(out.chunks_exact_mut(4)).zip(bytes.chunks_exact(4))
+                    {
+                        if c != 0 {
+                            pixel.copy_from_slice(colour);
+                        }
                     }
                 }
             }
             start += lanes;
         }
     }
+}
+
+/// The least and the most coverage of a group of pixels, without an early exit (a loop the
+/// compiler can vectorise).
+#[inline(always)]
+fn least_and_most(coverage: &[u8]) -> (u8, u8) {
+    coverage
+        .iter()
+        .fold((u8::MAX, 0), |(least, most), &c| (least.min(c), most.max(c)))
 }
 
 /// The analytic mode: at every pixel the mask touches, `surface(x, y)` gives the exact surface
