@@ -139,10 +139,8 @@ fn bin_by_band(regions: &[Region], height: u32, band_rows: u32) -> Vec<Vec<u32>>
                 .fold((f32::INFINITY, f32::NEG_INFINITY), |(top, bottom), c| {
                     (top.min(c.y), bottom.max(c.y))
                 });
-            let (top, bottom) = (
-                top.floor().max(0.0) as usize,
-                bottom.ceil().max(0.0) as usize,
-            );
+            let limit = bands * band_rows as usize;
+            let (top, bottom) = rows_reached(top, bottom, limit);
             (
                 (top / band_rows as usize).min(bands),
                 (bottom / band_rows as usize + 1).min(bands),
@@ -156,6 +154,18 @@ fn bin_by_band(regions: &[Region], height: u32, band_rows: u32) -> Vec<Vec<u32>>
         }
     }
     bins
+}
+
+/// ⌊top⌋ and ⌈bottom⌉ of a region's extent in y, clamped to [0, `limit`] (NaN gives 0): by
+/// truncation, as `floor` and `ceil` are library calls on x86-64's baseline (two a region).
+#[inline]
+fn rows_reached(top: f32, bottom: f32, limit: usize) -> (usize, usize) {
+    let (top, bottom) = (
+        top.clamp(0.0, limit as f32),
+        bottom.clamp(0.0, limit as f32),
+    );
+    let below = bottom as usize; // ⌊bottom⌋, bottom ≥ 0
+    (top as usize, below + usize::from((below as f32) < bottom))
 }
 
 /// Runs `draw` on every band of `band_rows` rows of the pixmap, in parallel on the current rayon
@@ -456,6 +466,33 @@ fn coverage_mix(c: u8, b: u16, m: u16) -> u8 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn rows_reached_are_floor_and_ceil_clamped() {
+        // Against floor and ceil at and around whole rows, halves, the clamp's ends, the
+        // extremes and NaN.
+        let limit = 96;
+        let mut values = vec![
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::MAX,
+            f32::MIN,
+        ];
+        for k in -400..=800 {
+            let v = k as f32 * 0.125;
+            values.extend([v, v.next_up(), v.next_down()]);
+        }
+        let want = |v: f32, round: fn(f32) -> f32| {
+            let r = round(v).max(0.0); // NaN → 0
+            if r > limit as f32 { limit } else { r as usize }
+        };
+        for v in values {
+            let (top, bottom) = rows_reached(v, v, limit);
+            assert_eq!(top, want(v, f32::floor), "⌊{v}⌋");
+            assert_eq!(bottom, want(v, f32::ceil), "⌈{v}⌉");
+        }
+    }
 
     #[test]
     fn the_coverage_mix_is_the_rounded_quotient_for_every_colour_background_and_coverage() {

@@ -147,8 +147,10 @@ impl pulp::WithSimd for SphereRow<'_> {
                     self.pixels[out..out + 4 * lanes].copy_from_slice(&bytes[..4 * lanes]);
                 } else {
                     let out = &mut self.pixels[4 * start..4 * end];
-                    for ((&c, pixel), colour) in
-                        covered.iter().zip(out.chunks_exact_mut(4)).zip(bytes.chunks_exact(4))
+                    for ((&c, pixel), colour) in covered
+                        .iter()
+                        .zip(out.chunks_exact_mut(4))
+                        .zip(bytes.chunks_exact(4))
                     {
                         if c != 0 {
                             pixel.copy_from_slice(colour);
@@ -165,9 +167,9 @@ impl pulp::WithSimd for SphereRow<'_> {
 /// compiler can vectorise).
 #[inline(always)]
 fn least_and_most(coverage: &[u8]) -> (u8, u8) {
-    coverage
-        .iter()
-        .fold((u8::MAX, 0), |(least, most), &c| (least.min(c), most.max(c)))
+    coverage.iter().fold((u8::MAX, 0), |(least, most), &c| {
+        (least.min(c), most.max(c))
+    })
 }
 
 /// The analytic mode: at every pixel the mask touches, `surface(x, y)` gives the exact surface
