@@ -339,9 +339,24 @@ impl<S: Simd> Lane for Wide<S> {
             simd.add_u32s(self.level_words(), word(g.level_words(), 8)),
             simd.add_u32s(word(b.level_words(), 16), simd.splat_u32s(0xFF00_0000)),
         );
-        let pixels: &[u32] = bytemuck::cast_slice(std::slice::from_ref(&pixels));
-        for (pixel, &p) in out.chunks_exact_mut(4).zip(pixels) {
-            pixel.copy_from_slice(&p.to_le_bytes());
+        let bytes: &[u8] = bytemuck::cast_slice(std::slice::from_ref(&pixels));
+        if let Some(all) = out.get_mut(..bytes.len()) {
+            all.copy_from_slice(bytes);
+            return;
+        }
+        // Fewer pixels than lanes (a span's end): copied in pieces of half the lanes, a quarter,
+        // …, one pixel, each of a constant size. A loop over the pixels was compiled into a
+        // `memcpy` call of the run's length, one a span (1.85 M of the 42.6 M instructions of a
+        // 1024 px Gouraud pass).
+        let (pixels, mut at) = (out.len() / 4, 0);
+        let mut piece = S::F32_LANES / 2;
+        while piece > 0 {
+            if pixels - at >= piece {
+                let range = 4 * at..4 * (at + piece);
+                out[range.clone()].copy_from_slice(&bytes[range]);
+                at += piece;
+            }
+            piece /= 2;
         }
     }
 }
@@ -657,6 +672,15 @@ mod tests {
                         let mut one = [0u8; 4];
                         v.rgba(v, v, &mut one);
                         assert_eq!(rgba[4 * k..4 * k + 4], one, "{v}");
+                    }
+                    // Into fewer pixels than lanes (a span's end), and a length that is not
+                    // whole pixels: the first pixels as into a whole group, nothing past them.
+                    for len in 0..4 * n {
+                        let mut part = [7u8; 4 * MAX_LANES];
+                        w.rgba(w, w, &mut part[..len]);
+                        let whole = len / 4 * 4;
+                        assert_eq!(part[..whole], rgba[..whole], "{len} bytes");
+                        assert!(part[whole..].iter().all(|&b| b == 7), "{len} bytes");
                     }
                 }
                 // The lobe's logarithm and exponential, bit for bit, over their domains and
