@@ -88,10 +88,9 @@ fn draw_sphere_rows(
         for (r, pixels) in target.data.chunks_exact_mut(4 * width).enumerate() {
             let row = first + r;
             let covered = &coverage[row * width..(row + 1) * width];
-            let Some(lo) = covered.iter().position(|&c| c != 0) else {
+            let Some((lo, hi)) = covered_columns(covered) else {
                 continue;
             };
-            let hi = covered.iter().rposition(|&c| c != 0).map_or(lo, |k| k + 1);
             arch.dispatch(SphereRow {
                 camera,
                 shader,
@@ -102,6 +101,36 @@ fn draw_sphere_rows(
             });
         }
     });
+}
+
+/// The columns from a mask row's first covered pixel to its last, or `None` if none is: the
+/// uncovered ends skipped 16 bytes at a time (a byte at a time, they were 2.3 M of the 31.7 M
+/// instructions of a 1024 px analytic pass).
+fn covered_columns(row: &[u8]) -> Option<(usize, usize)> {
+    const STEP: usize = 16;
+    let clear = |chunk: &[u8]| u128::from_ne_bytes(chunk.try_into().expect("16 bytes")) == 0;
+    let whole = row.len() / STEP * STEP;
+    let skip = row[..whole]
+        .chunks_exact(STEP)
+        .take_while(|c| clear(c))
+        .count()
+        * STEP;
+    let lo = skip + row[skip..].iter().position(|&c| c != 0)?;
+    // From the right: the ragged end a byte at a time, then whole chunks.
+    let tail = row[whole..].iter().rposition(|&c| c != 0);
+    let hi = match tail {
+        Some(k) => whole + k + 1,
+        None => {
+            let kept = whole
+                - row[..whole]
+                    .rchunks_exact(STEP)
+                    .take_while(|c| clear(c))
+                    .count()
+                    * STEP;
+            row[..kept].iter().rposition(|&c| c != 0)? + 1
+        }
+    };
+    Some((lo, hi))
 }
 
 /// One row of [`draw_sphere_rows`] on one instruction set.
@@ -266,4 +295,36 @@ pub fn convex_mask(camera: Camera, points: &[Vec2]) -> Result<Mask, Error> {
         builder.close();
     }
     mask_of(camera, builder)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn covered_columns_are_the_first_and_last_covered_pixels() {
+        // Rows of every length to 70 with the covered run anywhere (and none), against the plain
+        // byte-by-byte search; a gap inside the run changes nothing.
+        for len in 0..70 {
+            let mut cases = vec![vec![0u8; len]];
+            for lo in 0..len {
+                for hi in lo + 1..=len {
+                    let mut row = vec![0u8; len];
+                    row[lo..hi].fill(255);
+                    row[lo] = 3;
+                    if hi - lo > 2 {
+                        row[lo + 1] = 0;
+                    }
+                    cases.push(row);
+                }
+            }
+            for row in cases {
+                let want = row
+                    .iter()
+                    .position(|&c| c != 0)
+                    .map(|lo| (lo, row.iter().rposition(|&c| c != 0).unwrap() + 1));
+                assert_eq!(covered_columns(&row), want, "{row:?}");
+            }
+        }
+    }
 }
