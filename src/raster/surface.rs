@@ -159,18 +159,18 @@ impl pulp::WithSimd for SphereRow<'_> {
             let end = (start + lanes).min(width);
             let covered = &self.covered[start..end];
             // A whole group's slice taken at its constant length, so that the scan is unrolled.
-            let (least, most) = if end - start == lanes {
-                least_and_most(&self.covered[start..start + lanes])
+            let (all, any) = if end - start == lanes {
+                all_and_any(&self.covered[start..start + lanes])
             } else {
-                least_and_most(covered)
+                all_and_any(covered)
             };
-            if most != 0 {
+            if any {
                 let x = (lanes::centres(simd, start as u32) - Wide::splat_in(simd, half)) / scale;
                 let normal: V3<Wide<S>> = sphere_normal_at(x, y);
                 let colour = shader.lit_by_one_light(normal, normal.splat(shader.view_dir));
                 let levels = shader.levels(colour);
                 levels.x.rgba(levels.y, levels.z, &mut bytes);
-                if least != 0 && covered.len() == lanes {
+                if all && covered.len() == lanes {
                     // Inside the disc: the whole group at once.
                     let out = 4 * start;
                     self.pixels[out..out + 4 * lanes].copy_from_slice(&bytes[..4 * lanes]);
@@ -192,13 +192,23 @@ impl pulp::WithSimd for SphereRow<'_> {
     }
 }
 
-/// The least and the most coverage of a group of pixels, without an early exit (a loop the
-/// compiler can vectorise).
+/// Whether every pixel of a group is covered, and whether any is, from its mask bytes: eight
+/// at a time as one word (a zero byte found by the borrow it leaves), the rest one at a time.
 #[inline(always)]
-fn least_and_most(coverage: &[u8]) -> (u8, u8) {
-    coverage.iter().fold((u8::MAX, 0), |(least, most), &c| {
-        (least.min(c), most.max(c))
-    })
+fn all_and_any(coverage: &[u8]) -> (bool, bool) {
+    const ONES: u64 = 0x0101_0101_0101_0101;
+    let mut words = coverage.chunks_exact(8);
+    let (mut all, mut any) = (true, false);
+    for word in &mut words {
+        let w = u64::from_ne_bytes(word.try_into().expect("8 bytes"));
+        all &= w.wrapping_sub(ONES) & !w & (ONES << 7) == 0;
+        any |= w != 0;
+    }
+    for &c in words.remainder() {
+        all &= c != 0;
+        any |= c != 0;
+    }
+    (all, any)
 }
 
 /// The analytic mode: at every pixel the mask touches, `surface(x, y)` gives the exact surface
@@ -300,6 +310,26 @@ pub fn convex_mask(camera: Camera, points: &[Vec2]) -> Result<Mask, Error> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_group_is_all_covered_or_any_covered_as_its_bytes_say() {
+        // Every length to 20 (whole words and a rest), the bytes 0, 1, 128 or 255 at one or two
+        // places among covered ones, and all zero.
+        for len in 0..20 {
+            assert_eq!(all_and_any(&vec![0u8; len]), (len == 0, false));
+            for k in 0..len {
+                for m in 0..len {
+                    for (a, b) in [(0u8, 0u8), (0, 255), (1, 0), (128, 1), (255, 128)] {
+                        let mut bytes = vec![255u8; len];
+                        bytes[k] = a;
+                        bytes[m] = b;
+                        let want = (bytes.iter().all(|&c| c != 0), bytes.iter().any(|&c| c != 0));
+                        assert_eq!(all_and_any(&bytes), want, "{bytes:?}");
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn covered_columns_are_the_first_and_last_covered_pixels() {
