@@ -158,6 +158,7 @@ fn bin_by_band(regions: &[Region], height: u32, band_rows: u32) -> Vec<Vec<u32>>
 
 /// ⌊top⌋ and ⌈bottom⌉ of a region's extent in y, clamped to [0, `limit`] (NaN gives 0): by
 /// truncation, as `floor` and `ceil` are library calls on x86-64's baseline (two a region).
+/// `limit`, a band multiple of an image height (at most 32,768 rows), is exact in f32.
 #[inline]
 fn rows_reached(top: f32, bottom: f32, limit: usize) -> (usize, usize) {
     let (top, bottom) = (

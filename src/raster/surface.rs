@@ -104,7 +104,7 @@ fn draw_sphere_rows(
 }
 
 /// The columns from a mask row's first covered pixel to its last, or `None` if none is: the
-/// uncovered ends skipped 16 bytes at a time (a byte at a time, they were 2.3 M of the 31.7 M
+/// uncovered ends skipped 16 bytes at a time (scanned a byte at a time, they cost about 2.9 M
 /// instructions of a 1024 px analytic pass).
 fn covered_columns(row: &[u8]) -> Option<(usize, usize)> {
     const STEP: usize = 16;

@@ -346,8 +346,8 @@ impl<S: Simd> Lane for Wide<S> {
         }
         // Fewer pixels than lanes (a span's end): copied in pieces of half the lanes, a quarter,
         // …, one pixel, each of a constant size. A loop over the pixels was compiled into a
-        // `memcpy` call of the run's length, one a span (1.85 M of the 42.6 M instructions of a
-        // 1024 px Gouraud pass).
+        // `memcpy` call of the run's length, one a span (1.85 M instructions inside `memcpy`, of
+        // the 42.6 M of a 1024 px Gouraud pass).
         let (pixels, mut at) = (out.len() / 4, 0);
         let mut piece = S::F32_LANES / 2;
         while piece > 0 {
