@@ -129,6 +129,7 @@ pub fn regions(camera: Camera, mesh: &Mesh) -> Vec<Region> {
 /// For each band of `band_rows` rows, the regions that reach into it, in region order.
 fn bin_by_band(regions: &[Region], height: u32, band_rows: u32) -> Vec<Vec<u32>> {
     let bands = height.div_ceil(band_rows) as usize;
+    let limit = bands * band_rows as usize;
     // Each region's bands on every core, then the bins filled in region order.
     let reach: Vec<(usize, usize)> = regions
         .par_iter()
@@ -139,7 +140,6 @@ fn bin_by_band(regions: &[Region], height: u32, band_rows: u32) -> Vec<Vec<u32>>
                 .fold((f32::INFINITY, f32::NEG_INFINITY), |(top, bottom), c| {
                     (top.min(c.y), bottom.max(c.y))
                 });
-            let limit = bands * band_rows as usize;
             let (top, bottom) = rows_reached(top, bottom, limit);
             (
                 (top / band_rows as usize).min(bands),

@@ -108,28 +108,12 @@ fn draw_sphere_rows(
 /// instructions of a 1024 px analytic pass).
 fn covered_columns(row: &[u8]) -> Option<(usize, usize)> {
     const STEP: usize = 16;
-    let clear = |chunk: &[u8]| u128::from_ne_bytes(chunk.try_into().expect("16 bytes")) == 0;
-    let whole = row.len() / STEP * STEP;
-    let skip = row[..whole]
-        .chunks_exact(STEP)
-        .take_while(|c| clear(c))
-        .count()
-        * STEP;
-    let lo = skip + row[skip..].iter().position(|&c| c != 0)?;
-    // From the right: the ragged end a byte at a time, then whole chunks.
-    let tail = row[whole..].iter().rposition(|&c| c != 0);
-    let hi = match tail {
-        Some(k) => whole + k + 1,
-        None => {
-            let kept = whole
-                - row[..whole]
-                    .rchunks_exact(STEP)
-                    .take_while(|c| clear(c))
-                    .count()
-                    * STEP;
-            row[..kept].iter().rposition(|&c| c != 0)? + 1
-        }
-    };
+    let clear = |chunk: &&[u8]| u128::from_ne_bytes((*chunk).try_into().expect("16 bytes")) == 0;
+    // Whole clear chunks from each end, then the bytes left a byte at a time.
+    let left = row.chunks_exact(STEP).take_while(clear).count() * STEP;
+    let lo = left + row[left..].iter().position(|&c| c != 0)?;
+    let right = row.len() - row.rchunks_exact(STEP).take_while(clear).count() * STEP;
+    let hi = row[..right].iter().rposition(|&c| c != 0)? + 1;
     Some((lo, hi))
 }
 
@@ -157,9 +141,9 @@ impl pulp::WithSimd for SphereRow<'_> {
         let mut start = self.columns.start;
         while start < self.columns.end {
             let end = (start + lanes).min(width);
-            let covered = &self.covered[start..end];
+            let (covered, whole) = (&self.covered[start..end], end - start == lanes);
             // A whole group's slice taken at its constant length, so that the scan is unrolled.
-            let (all, any) = if end - start == lanes {
+            let (all, any) = if whole {
                 all_and_any(&self.covered[start..start + lanes])
             } else {
                 all_and_any(covered)
@@ -170,7 +154,7 @@ impl pulp::WithSimd for SphereRow<'_> {
                 let colour = shader.lit_by_one_light(normal, normal.splat(shader.view_dir));
                 let levels = shader.levels(colour);
                 levels.x.rgba(levels.y, levels.z, &mut bytes);
-                if all && covered.len() == lanes {
+                if all && whole {
                     // Inside the disc: the whole group at once.
                     let out = 4 * start;
                     self.pixels[out..out + 4 * lanes].copy_from_slice(&bytes[..4 * lanes]);

@@ -202,21 +202,15 @@ impl<S: Simd> Wide<S> {
         }
     }
 
-    /// Stores the first `out.len()` lanes (at most [`Lane::LANES`]) into `out`: one vector store
-    /// when all lanes fit, else a copy of the first few (a `memmove` call). Not `pulp`'s
-    /// `partial_store_f32s`, which calls through a table of masked-store functions even for a
-    /// whole group; the span buffer ([`crate::raster`]'s rows pass) stores whole groups only and
-    /// writes a span's last few pixels one at a time, which measured as fast as either partial
-    /// store (a blend into the values already there was slower: it stalls on the overlapping
-    /// store just before it).
+    /// Stores the lanes into the first [`Lane::LANES`] of `out`: one vector store, as [`Wide::load`]
+    /// is one load. Not `pulp`'s `partial_store_f32s`, which calls through a table of masked-store
+    /// functions even for a whole group; the span buffer ([`crate::raster`]'s rows pass) stores
+    /// whole groups only and writes a span's last few pixels one at a time, which measured as fast
+    /// as that partial store or a copy of part of the vector (a blend into the values already
+    /// there was slower: it stalls on the overlapping store just before it).
     #[inline(always)]
     pub fn store(self, out: &mut [f32]) {
-        let lanes = S::F32_LANES;
-        if let Some(all) = out.get_mut(..lanes) {
-            all.copy_from_slice(self.lanes());
-        } else {
-            out.copy_from_slice(&self.lanes()[..out.len()]);
-        }
+        out[..S::F32_LANES].copy_from_slice(self.lanes());
     }
 
     #[inline(always)]
