@@ -235,6 +235,52 @@ impl PixelProgram for FlatProgram<'_> {
         let [r, g, b] = self.encoded[triangle];
         fill_words(pixels, u32::from_le_bytes([r, g, b, 255]));
     }
+    /// The span's pixels written a vector of lanes at a time, the last vector ending at the
+    /// span's end and overlapping the one before it (every pixel is the same), and a span
+    /// shorter than a vector by two overlapping pieces of half, a quarter, … of it, as `memset`
+    /// does: most spans are a few pixels, which `fill`'s loop wrote one store and one branch a
+    /// pixel.
+    #[inline(always)]
+    fn fill_span_in<S: pulp::Simd>(
+        &self,
+        simd: S,
+        &triangle: &usize,
+        _: u32,
+        _: Range<u32>,
+        pixels: &mut [u8],
+    ) {
+        let [r, g, b] = self.encoded[triangle];
+        let word = u32::from_ne_bytes([r, g, b, 255]);
+        let vector = simd.splat_u32s(word);
+        let bytes: &[u8] = pulp::bytemuck::cast_slice(std::slice::from_ref(&vector));
+        let (n, width) = (pixels.len(), bytes.len());
+        if n >= width {
+            let mut at = 0;
+            while at + width <= n {
+                pixels[at..at + width].copy_from_slice(bytes);
+                at += width;
+            }
+            pixels[n - width..].copy_from_slice(bytes);
+            return;
+        }
+        // Pieces of a constant size each (a loop over the sizes was compiled into `memcpy`
+        // calls); `width` is the instruction set's, so only its own cases remain.
+        #[inline(always)]
+        fn ends<const N: usize>(pixels: &mut [u8], bytes: &[u8]) {
+            let n = pixels.len();
+            pixels[..N].copy_from_slice(&bytes[..N]);
+            pixels[n - N..].copy_from_slice(&bytes[..N]);
+        }
+        if width >= 64 && n >= 32 {
+            ends::<32>(pixels, bytes)
+        } else if width >= 32 && n >= 16 {
+            ends::<16>(pixels, bytes)
+        } else if width >= 16 && n >= 8 {
+            ends::<8>(pixels, bytes)
+        } else if n >= 4 {
+            ends::<4>(pixels, bytes)
+        }
+    }
 }
 
 /// Fills RGBA `pixels` with one pixel's four bytes, `word` in little-endian order: as 32-bit
@@ -384,5 +430,58 @@ impl PhongProgram<'_> {
             Vec3::ZERO
         };
         shader.shade(position, normal)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::Scene;
+
+    /// Runs `fill_span_in` on `simd` for a span of `len` pixels inside a row of 40 and returns
+    /// the row.
+    struct FillOn<'a> {
+        program: &'a FlatProgram<'a>,
+        start: usize,
+        len: usize,
+    }
+
+    impl pulp::WithSimd for FillOn<'_> {
+        type Output = Vec<u8>;
+        fn with_simd<S: pulp::Simd>(self, simd: S) -> Vec<u8> {
+            let mut row = vec![7u8; 4 * 40];
+            let span = self.start as u32..(self.start + self.len) as u32;
+            let pixels = &mut row[4 * self.start..4 * (self.start + self.len)];
+            self.program.fill_span_in(simd, &0, 0, span, pixels);
+            row
+        }
+    }
+
+    #[test]
+    fn a_flat_span_is_filled_exactly_on_every_instruction_set_at_every_length() {
+        let shader = Shader::new(&Scene::default());
+        let colours = [Vec3::new(0.2, 0.5, 0.9)];
+        let program = FlatProgram::new(&colours, &shader);
+        let [r, g, b] = program.encoded[0];
+        let mut arches = vec![pulp::Arch::Scalar, pulp::Arch::new()];
+        #[cfg(target_arch = "x86_64")]
+        arches.extend(pulp::x86::V3::try_new().map(pulp::Arch::V3));
+        for arch in arches {
+            for start in [0, 3] {
+                // Every length from none to past two vectors of the widest lanes (16).
+                for len in 0..=(40 - start).min(35) {
+                    let row = arch.dispatch(FillOn {
+                        program: &program,
+                        start,
+                        len,
+                    });
+                    for (i, pixel) in row.chunks_exact(4).enumerate() {
+                        let inside = (start..start + len).contains(&i);
+                        let want = if inside { [r, g, b, 255] } else { [7; 4] };
+                        assert_eq!(pixel, want, "{arch:?}: span {start}+{len}, pixel {i}");
+                    }
+                }
+            }
+        }
     }
 }

@@ -207,10 +207,8 @@ pub fn visit_spans(region: [Vec2; 3], width: u32, rows: Range<u32>, visit: &mut 
     let centre = |j: u32| [i0 as i64 * s + half, j as i64 * s + half];
     let columns = (i1 - i0) as i64;
     // The vertices by height, and the edge joining two of them (edge k joins k and k + 1).
-    let mut order = [0usize, 1, 2];
-    order.sort_by_key(|&k| v[k][1]);
-    let [top, mid, bottom] = order;
-    let joining = |a: usize, b: usize| if (a + 1) % 3 == b { a } else { b };
+    let [top, mid, bottom] = by_height(v);
+    let joining = |a: usize, b: usize| if next(a) == b { a } else { b };
     let (long, upper, lower) = (
         joining(top, bottom),
         joining(top, mid),
@@ -359,11 +357,32 @@ fn walks(v: [[i64; 2]; 3], edges: [usize; 2], centre: [i64; 2]) -> (EdgeWalk, Ed
 #[inline(always)]
 fn edge_at(v: [[i64; 2]; 3], k: usize, centre: [i64; 2]) -> (i64, i64, i64) {
     let s = SUBPIXEL as i64;
-    let (a, b) = (v[k], v[(k + 1) % 3]);
+    let (a, b) = (v[k], v[next(k)]);
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let top_left = dy < 0 || (dy == 0 && dx > 0);
     let e = edge_function(a, b, centre) + if top_left { 0 } else { -1 };
     (e, -dy * s, dx * s)
+}
+
+/// The corner after corner k (0, 1 or 2) around the triangle: (k + 1) mod 3, without the
+/// division a `%` by 3 compiles to for an index the compiler cannot bound.
+#[inline(always)]
+fn next(k: usize) -> usize {
+    if k == 2 { 0 } else { k + 1 }
+}
+
+/// The corners' indices from the highest (least y) to the lowest, corners of equal height in
+/// index order: what a stable sort by y gives, by three compare-and-swaps (the sort call was
+/// about 20 instructions a region more).
+#[inline(always)]
+fn by_height(v: [[i64; 2]; 3]) -> [usize; 3] {
+    let mut order = [0usize, 1, 2];
+    for i in [0, 1, 0] {
+        if v[order[i + 1]][1] < v[order[i]][1] {
+            order.swap(i, i + 1);
+        }
+    }
+    order
 }
 
 /// Twice the signed area of (a, b, p): positive when p lies to the left of a→b (y down).
@@ -374,6 +393,19 @@ fn edge_function(a: [i64; 2], b: [i64; 2], p: [i64; 2]) -> i64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn corners_by_height_are_a_stable_sort_and_next_is_the_following_corner() {
+        assert_eq!([0, 1, 2].map(next), [1, 2, 0]);
+        // Every assignment of three heights (ties included) to the corners.
+        for code in 0..27 {
+            let heights = [code % 3, code / 3 % 3, code / 9];
+            let v = heights.map(|y| [0, y as i64]);
+            let mut sorted = [0usize, 1, 2];
+            sorted.sort_by_key(|&k| v[k][1]);
+            assert_eq!(by_height(v), sorted, "heights {heights:?}");
+        }
+    }
 
     #[test]
     fn planes_reproduce_the_vertex_values() {

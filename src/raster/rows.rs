@@ -15,7 +15,7 @@ use std::ops::Range;
 use pulp::Simd;
 
 use super::modes::Attributes;
-use super::per_pixel::{Planes, Spans, Target, visit_spans};
+use super::per_pixel::{Planes, RowPlanes, Spans, Target, visit_spans};
 use super::{BAND_ROWS, Region, bin_by_band, for_each_band};
 use crate::shading::lanes::{self, Lane, MAX_LANES, V3, Wide};
 
@@ -120,36 +120,73 @@ struct Evaluate<'a, S: Simd> {
 }
 
 impl<S: Simd> Spans for Evaluate<'_, S> {
-    /// The planes evaluated as the span-by-span pass does, at `i + 0.5`: whole groups of lanes
-    /// stored as vectors, the last few pixels (most spans are shorter than a group) one at a time
-    /// by the same operations (the centres are integers plus ½, exact either way).
+    /// The planes evaluated as the span-by-span pass does, at `i + 0.5`, a group of lanes at a
+    /// time: whole groups along the span, the last one ending at the span's end and overlapping
+    /// the one before (an overlapped pixel gets the same floats twice, from the same operations
+    /// on the same centre); a span shorter than a group (most are) by two overlapping pieces of
+    /// half a group, a quarter, …, each evaluated as a whole group and stored in part. No pixel
+    /// outside the span is written.
     #[inline(always)]
     fn span(&mut self, j: u32, columns: Range<u32>) {
-        let (simd, band, lanes) = (self.simd, &mut *self.band, S::F32_LANES);
+        let lanes = S::F32_LANES;
         let r = (j - self.first_row) as usize;
-        let extent = &mut band.extent[r];
+        let extent = &mut self.band.extent[r];
         *extent = (extent.0.min(columns.start), extent.1.max(columns.end));
         let row = self.planes.row(j as f32 + 0.5);
-        let (at, len, first) = (
-            r * band.stride + columns.start as usize,
-            columns.len(),
-            columns.start,
-        );
-        let whole = len - len % lanes;
-        for n in (0..whole).step_by(lanes) {
-            let x = lanes::centres(simd, first + n as u32);
-            for (k, values) in band.values.iter_mut().enumerate() {
-                row.at_one(k, x).store(&mut values[at + n..at + n + lanes]);
+        let len = columns.len();
+        if len >= lanes {
+            let mut n = 0;
+            while n + lanes <= len {
+                self.group(&row, r, columns.start + n as u32);
+                n += lanes;
             }
-            self.stamp.store(&mut band.covered[at + n..at + n + lanes]);
-        }
-        for n in whole..len {
-            let x = (first + n as u32) as f32 + 0.5;
-            for (k, values) in band.values.iter_mut().enumerate() {
-                values[at + n] = row.at_one(k, x);
+            if n < len {
+                self.group(&row, r, columns.end - lanes as u32);
             }
-            band.covered[at + n] = band.stamp;
+        } else if lanes > 8 && len >= 8 {
+            self.ends::<8>(&row, r, columns);
+        } else if lanes > 4 && len >= 4 {
+            self.ends::<4>(&row, r, columns);
+        } else if lanes > 2 && len >= 2 {
+            self.ends::<2>(&row, r, columns);
+        } else if len == 1 {
+            self.piece::<1>(&row, r, columns.start);
         }
+    }
+}
+
+impl<S: Simd> Evaluate<'_, S> {
+    /// A whole group of pixels from column `first` of band row `r`: their attributes and the
+    /// band's stamp.
+    #[inline(always)]
+    fn group(&mut self, row: &RowPlanes<3>, r: usize, first: u32) {
+        let band = &mut *self.band;
+        let at = r * band.stride + first as usize;
+        let x = lanes::centres(self.simd, first);
+        for (k, values) in band.values.iter_mut().enumerate() {
+            row.at_one(k, x).store(&mut values[at..]);
+        }
+        self.stamp.store(&mut band.covered[at..]);
+    }
+
+    /// The first `N` pixels (fewer than the lanes) of a group from column `first` of band row
+    /// `r`, evaluated as a whole group.
+    #[inline(always)]
+    fn piece<const N: usize>(&mut self, row: &RowPlanes<3>, r: usize, first: u32) {
+        let band = &mut *self.band;
+        let at = r * band.stride + first as usize;
+        let x = lanes::centres(self.simd, first);
+        for (k, values) in band.values.iter_mut().enumerate() {
+            row.at_one(k, x).store_first::<N>(&mut values[at..]);
+        }
+        self.stamp.store_first::<N>(&mut band.covered[at..]);
+    }
+
+    /// A span of `N` to 2·`N` − 1 pixels: two pieces of `N`, at its start and ending at its end.
+    #[inline(always)]
+    fn ends<const N: usize>(&mut self, row: &RowPlanes<3>, r: usize, columns: Range<u32>) {
+        self.piece::<N>(row, r, columns.start);
+        self.piece::<N>(row, r, columns.end - N as u32);
     }
 }
 
@@ -253,17 +290,21 @@ mod tests {
             shader: &shader,
         };
         let camera = Camera { size };
-        let (mut rows, mut spans) = (new_pixmap(camera).unwrap(), new_pixmap(camera).unwrap());
-        draw_rows(&mut rows, &regions, &program, pulp::Arch::new());
-        draw(&mut spans, &regions, &program);
-        assert!(spans.data().iter().any(|&b| b != 0));
-        assert_eq!(rows.data(), spans.data());
-        // Again with half the regions, into fresh images: the pool's threads keep their buffers
-        // from the first draw, whose stamps must not count as covered.
-        let (mut rows, mut spans) = (new_pixmap(camera).unwrap(), new_pixmap(camera).unwrap());
-        draw_rows(&mut rows, &regions[15..], &program, pulp::Arch::new());
-        draw(&mut spans, &regions[15..], &program);
-        assert_eq!(rows.data(), spans.data());
+        // The widest instruction set (whole groups, overlapping last groups and the pieces of
+        // short spans) and the one-lane backend (a group per pixel).
+        for arch in [pulp::Arch::new(), pulp::Arch::Scalar] {
+            let (mut rows, mut spans) = (new_pixmap(camera).unwrap(), new_pixmap(camera).unwrap());
+            draw_rows(&mut rows, &regions, &program, arch);
+            draw(&mut spans, &regions, &program);
+            assert!(spans.data().iter().any(|&b| b != 0));
+            assert_eq!(rows.data(), spans.data(), "{arch:?}");
+            // Again with half the regions, into fresh images: the pool's threads keep their
+            // buffers from the first draw, whose stamps must not count as covered.
+            let (mut rows, mut spans) = (new_pixmap(camera).unwrap(), new_pixmap(camera).unwrap());
+            draw_rows(&mut rows, &regions[15..], &program, arch);
+            draw(&mut spans, &regions[15..], &program);
+            assert_eq!(rows.data(), spans.data(), "{arch:?}");
+        }
     }
 
     #[test]

@@ -204,13 +204,21 @@ impl<S: Simd> Wide<S> {
 
     /// Stores the lanes into the first [`Lane::LANES`] of `out`: one vector store, as [`Wide::load`]
     /// is one load. Not `pulp`'s `partial_store_f32s`, which calls through a table of masked-store
-    /// functions even for a whole group; the span buffer ([`crate::raster`]'s rows pass) stores
-    /// whole groups only and writes a span's last few pixels one at a time, which measured as fast
-    /// as that partial store or a copy of part of the vector (a blend into the values already
-    /// there was slower: it stalls on the overlapping store just before it).
+    /// functions even for a whole group. The span buffer ([`crate::raster`]'s rows pass) writes a
+    /// span as whole groups, its last group overlapping the one before, and a span shorter than a
+    /// group as two overlapping pieces ([`Wide::store_first`]); a blend into the values already
+    /// there measured slower (it stalls on the overlapping store just before it).
     #[inline(always)]
     pub fn store(self, out: &mut [f32]) {
         out[..S::F32_LANES].copy_from_slice(self.lanes());
+    }
+
+    /// Stores the first `N` lanes (`N` ≤ [`Lane::LANES`]) into `out[..N]`: a copy of a constant
+    /// size, which the compiler makes one store (a length known only at run time became a
+    /// `memmove` call).
+    #[inline(always)]
+    pub fn store_first<const N: usize>(self, out: &mut [f32]) {
+        out[..N].copy_from_slice(&self.lanes()[..N]);
     }
 
     #[inline(always)]
