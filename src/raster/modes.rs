@@ -72,9 +72,11 @@ trait RowColour: Sync {
     fn colour<V: Vector>(&self, x: V::Lane) -> V;
 }
 
-/// A span's [`RowColour`] on one instruction set, in chunks of as many pixels as it has lanes
-/// (the last chunk's spare lanes are computed and not written); the plain per-pixel path is
-/// [`write_span`] of the row's `Vec3` colour.
+/// A span's [`RowColour`] on one instruction set, in groups of as many pixels as it has lanes,
+/// the last group ending at the span's end and overlapping the one before (an overlapped pixel
+/// gets the same bytes again); a span shorter than a group is one group whose spare lanes are
+/// computed and not written. The plain per-pixel path is [`write_span`] of the row's `Vec3`
+/// colour.
 struct RowPass<'a, C> {
     shader: &'a Shader,
     row: &'a C,
@@ -87,12 +89,43 @@ impl<C: RowColour> pulp::WithSimd for RowPass<'_, C> {
     #[inline(always)]
     fn with_simd<S: pulp::Simd>(self, simd: S) {
         let width = S::F32_LANES;
-        for (n, chunk) in self.pixels.chunks_mut(4 * width).enumerate() {
-            let x = lanes::centres(simd, self.start + (n * width) as u32);
-            let colour = self.shader.levels(self.row.colour::<lanes::V3<Wide<S>>>(x));
-            colour.x.rgba(colour.y, colour.z, chunk);
+        let (shader, row, start) = (self.shader, self.row, self.start);
+        let pixels = self.pixels.len() / 4;
+        if pixels < width {
+            return group(simd, shader, row, start, self.pixels);
+        }
+        let mut n = 0;
+        while n + width <= pixels {
+            let out = &mut self.pixels[4 * n..4 * (n + width)];
+            group(simd, shader, row, start + n as u32, out);
+            n += width;
+        }
+        if n < pixels {
+            let last = pixels - width;
+            group(
+                simd,
+                shader,
+                row,
+                start + last as u32,
+                &mut self.pixels[4 * last..],
+            );
         }
     }
+}
+
+/// The pixels from column `first` of a row, a group of lanes, into `out` (up to its length): not
+/// a closure, which would be compiled out of line, without the instruction set of its caller.
+#[inline(always)]
+fn group<S: pulp::Simd, C: RowColour>(
+    simd: S,
+    shader: &Shader,
+    row: &C,
+    first: u32,
+    out: &mut [u8],
+) {
+    let x = lanes::centres(simd, first);
+    let colour = shader.levels(row.colour::<lanes::V3<Wide<S>>>(x));
+    colour.x.rgba(colour.y, colour.z, out);
 }
 
 /// A mode whose colour at a pixel depends on three attributes interpolated there and on nothing
