@@ -293,25 +293,28 @@ impl PixelProgram for FlatProgram<'_> {
                 pixels[at..at + width].copy_from_slice(bytes);
                 at += width;
             }
-            pixels[n - width..].copy_from_slice(bytes);
+            if at < n {
+                pixels[n - width..].copy_from_slice(bytes);
+            }
             return;
         }
         // Pieces of a constant size each (a loop over the sizes was compiled into `memcpy`
-        // calls); `width` is the instruction set's, so only its own cases remain.
+        // calls); `width` is the instruction set's, so only its own cases remain. `N` is in
+        // bytes: N ≤ n < 2·N, the two pieces at the start and ending at the end.
         #[inline(always)]
-        fn ends<const N: usize>(pixels: &mut [u8], bytes: &[u8]) {
+        fn byte_ends<const N: usize>(pixels: &mut [u8], bytes: &[u8]) {
             let n = pixels.len();
             pixels[..N].copy_from_slice(&bytes[..N]);
             pixels[n - N..].copy_from_slice(&bytes[..N]);
         }
         if width >= 64 && n >= 32 {
-            ends::<32>(pixels, bytes)
+            byte_ends::<32>(pixels, bytes)
         } else if width >= 32 && n >= 16 {
-            ends::<16>(pixels, bytes)
+            byte_ends::<16>(pixels, bytes)
         } else if width >= 16 && n >= 8 {
-            ends::<8>(pixels, bytes)
+            byte_ends::<8>(pixels, bytes)
         } else if n >= 4 {
-            ends::<4>(pixels, bytes)
+            byte_ends::<4>(pixels, bytes)
         }
     }
 }

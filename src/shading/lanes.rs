@@ -218,6 +218,7 @@ impl<S: Simd> Wide<S> {
     /// `memmove` call).
     #[inline(always)]
     pub fn store_first<const N: usize>(self, out: &mut [f32]) {
+        debug_assert!(N <= S::F32_LANES, "{N} lanes of {}", S::F32_LANES);
         out[..N].copy_from_slice(&self.lanes()[..N]);
     }
 
@@ -346,10 +347,10 @@ impl<S: Simd> Lane for Wide<S> {
             all.copy_from_slice(bytes);
             return;
         }
-        // Fewer pixels than lanes (a span's end): copied in pieces of half the lanes, a quarter,
-        // …, one pixel, each of a constant size. A loop over the pixels was compiled into a
-        // `memcpy` call of the run's length, one a span (1.85 M instructions inside `memcpy`, of
-        // the 42.6 M of a 1024 px Gouraud pass).
+        // Fewer pixels than lanes (a span shorter than a group): copied in pieces of half the
+        // lanes, a quarter, …, one pixel, each of a constant size. A loop over the pixels was
+        // compiled into a `memcpy` call of the run's length, one a span (1.85 M instructions
+        // inside `memcpy`, of the 42.6 M of a 1024 px Gouraud pass, session 13).
         let (pixels, mut at) = (out.len() / 4, 0);
         let mut piece = S::F32_LANES / 2;
         while piece > 0 {
@@ -675,7 +676,7 @@ mod tests {
                         v.rgba(v, v, &mut one);
                         assert_eq!(rgba[4 * k..4 * k + 4], one, "{v}");
                     }
-                    // Into fewer pixels than lanes (a span's end), and a length that is not
+                    // Into fewer pixels than lanes (a short span), and a length that is not
                     // whole pixels: the first pixels as into a whole group, nothing past them.
                     for len in 0..4 * n {
                         let mut part = [7u8; 4 * MAX_LANES];

@@ -21,7 +21,8 @@ fn render(args: &[&str], simd: &str) -> Vec<u8> {
 
 #[test]
 fn every_instruction_set_and_the_scalar_pass_give_the_same_bytes_in_every_mode_at_the_extremes() {
-    // Odd sizes, so spans end inside a chunk of lanes; the stability table's extremes.
+    // Odd sizes, so spans end inside a group of lanes (the last group overlapping the one
+    // before it); the stability table's extremes.
     let scenes: &[&[&str]] = &[
         &["--size", "97"],
         &[
