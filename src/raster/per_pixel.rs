@@ -279,19 +279,27 @@ fn walk_part(
     }
 }
 
+/// How far from the image's origin a snapped coordinate may lie: 2²⁸ subpixels, a million
+/// pixels, far beyond any image (at most 32,768 px a side). A corner beyond it is drawn as if it
+/// lay there. Within it every edge function, step and walk stays below 2⁶⁰ in magnitude, so no
+/// input, however far off the image, overflows the integer arithmetic.
+pub const SNAP_LIMIT: i64 = 1 << 28;
+
 /// A point in screen pixels snapped to 1/[`SUBPIXEL`] pixel: round(p · 256) per coordinate, as
-/// `f32::round` rounds (halves away from zero) and `as i64` saturates, without `roundf`'s library
-/// call (x86-64's baseline has no rounding instruction). The fraction v − trunc(v) of a float is
-/// exact, so comparing it with ½ decides as `round` does.
+/// `f32::round` rounds (halves away from zero), clamped to ±[`SNAP_LIMIT`] (NaN gives 0), without
+/// `roundf`'s library call (x86-64's baseline has no rounding instruction). The fraction
+/// v − trunc(v) of a float is exact, so comparing it with ½ decides as `round` does.
 #[inline(always)]
 fn snap(p: Vec2) -> [i64; 2] {
+    let limit = SNAP_LIMIT as f32; // 2²⁸, exact
     let round = |v: f32| {
-        let whole = v as i64; // truncates towards zero, saturates; NaN gives 0
-        let fraction = v - whole as f32; // exact where |v| < 2^24; 0 or ±∞ beyond (whole then saturates)
+        let v = v.clamp(-limit, limit); // NaN stays NaN, and `as` gives 0
+        let whole = v as i64; // truncates towards zero
+        let fraction = v - whole as f32; // exact (0 where |v| ≥ 2²³, a whole number)
         if fraction >= 0.5 {
-            whole.saturating_add(1)
+            whole + 1
         } else if fraction <= -0.5 {
-            whole.saturating_sub(1)
+            whole - 1
         } else {
             whole
         }
@@ -460,6 +468,28 @@ mod tests {
         }
     }
 
+    /// Whether the triangle of snapped corners `v` (any winding) takes pixel (i, j): E_k ≥ 0 on
+    /// all three edges with the top-left rule's bias, in 128-bit arithmetic (no overflow).
+    fn accepts(v: [[i64; 2]; 3]) -> impl Fn(u32, u32) -> bool {
+        let v = v.map(|p| p.map(i128::from));
+        let edge = |a: [i128; 2], b: [i128; 2], p: [i128; 2]| {
+            (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
+        };
+        let area = edge(v[0], v[1], v[2]);
+        let v = if area < 0 { [v[0], v[2], v[1]] } else { v };
+        move |i, j| {
+            let p = [i128::from(i) * 256 + 128, i128::from(j) * 256 + 128];
+            area != 0
+                && (0..3).all(|k| {
+                    let (a, b) = (v[k], v[(k + 1) % 3]);
+                    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+                    let top_left = dy < 0 || (dy == 0 && dx > 0);
+                    let e = edge(a, b, p);
+                    e > 0 || (e == 0 && top_left)
+                })
+        }
+    }
+
     #[test]
     fn spans_are_exactly_the_pixels_the_edge_functions_accept() {
         // Against a test of every pixel of the box: E_k ≥ 0 on all three edges, with the
@@ -492,21 +522,10 @@ mod tests {
             covered_pixels(tri, 32, 0..32, |i, j| spans.push((i, j)));
             let mut brute = vec![];
             let snap = |p: Vec2| [(p.x * 256.0).round() as i64, (p.y * 256.0).round() as i64];
-            let mut v = tri.map(snap);
-            if edge_function(v[0], v[1], v[2]) < 0 {
-                v.swap(1, 2);
-            }
+            let accepts = accepts(tri.map(snap));
             for j in 0..32 {
                 for i in 0..32 {
-                    let p = [i as i64 * 256 + 128, j as i64 * 256 + 128];
-                    let inside = (0..3).all(|k| {
-                        let (a, b) = (v[k], v[(k + 1) % 3]);
-                        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-                        let top_left = dy < 0 || (dy == 0 && dx > 0);
-                        let e = edge_function(a, b, p);
-                        e > 0 || (e == 0 && top_left)
-                    });
-                    if inside && edge_function(v[0], v[1], v[2]) != 0 {
+                    if accepts(i, j) {
                         brute.push((i, j));
                     }
                 }
@@ -516,9 +535,10 @@ mod tests {
     }
 
     #[test]
-    fn snapping_rounds_as_f32_round_does() {
-        // Every half-step and its neighbours over the range a panel uses, both signs, and the
-        // extremes: huge values, infinities and NaN, which `as i64` saturates.
+    fn snapping_rounds_as_f32_round_does_within_the_limit() {
+        // Every half-step and its neighbours over the range a panel uses, both signs, around the
+        // limit, and the extremes: huge values and infinities, which clamp to the limit, and NaN
+        // (0, as `as i64` gives it).
         let mut values = vec![0.0f32, -0.0, f32::NAN, f32::INFINITY, f32::NEG_INFINITY];
         values.extend([
             1e10f32,
@@ -529,18 +549,82 @@ mod tests {
             f32::MIN,
             16_777_215.5,
         ]);
+        let limit = SNAP_LIMIT as f32;
+        for v in [limit, limit - 64.0, limit + 64.0, limit - 0.5] {
+            values.extend([v, v.next_up(), v.next_down()]);
+        }
         for k in -600_000..600_000 {
             let v = k as f32 * 0.5;
             values.extend([v, v.next_up(), v.next_down()]);
         }
+        let round = |v: f32| (v.round() as i64).clamp(-SNAP_LIMIT, SNAP_LIMIT);
         for v in values {
-            let want = [v.round() as i64, (-v).round() as i64];
+            let want = [round(v), round(-v)];
             let got = snap(Vec2::new(v, -v) / SUBPIXEL);
             let scaled = Vec2::new(v, -v) / SUBPIXEL * SUBPIXEL;
-            let want_scaled = [scaled.x.round() as i64, scaled.y.round() as i64];
-            assert_eq!(got, want_scaled, "{v}");
+            assert_eq!(got, [round(scaled.x), round(scaled.y)], "{v}");
             if scaled.x == v {
                 assert_eq!(got, want, "{v}");
+            }
+        }
+    }
+
+    #[test]
+    fn spans_in_bands_are_the_whole_triangles_spans_even_with_far_corners() {
+        // A triangle's spans visited band by band, in bands of 1 to 40 rows, are those of one
+        // visit of every row, and each span's ends are exact against the edge functions of the
+        // snapped corners. Large, thin and tall triangles, partly off the image, and corners up
+        // to 10¹² pixels away (clamped to the snapping limit: no integer overflows).
+        let mut seed = 777u64;
+        let mut next = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 40) as f32 / (1u64 << 24) as f32
+        };
+        let (width, height) = (300, 2000);
+        for case in 0..400 {
+            let mut tri = [0; 3].map(|_| Vec2::new(340.0 * next() - 20.0, 2100.0 * next() - 50.0));
+            if case % 4 == 0 {
+                tri[1].x = tri[0].x + 0.3 * next(); // a sliver, nearly vertical
+            }
+            if case % 7 == 0 {
+                tri[2] = Vec2::new(-3e6 * next(), 5e6 * (next() - 0.5)); // a million px away
+            }
+            if case % 11 == 0 {
+                tri[0] = Vec2::new(1e12 * (next() - 0.5), -1e12 * next()); // beyond the limit
+            }
+            let mut whole = vec![];
+            covered_spans(tri, width, 0..height, |j, c| whole.push((j, c)));
+            let band_rows = 1 + case as u32 % 40;
+            let mut banded = vec![];
+            for first in (0..height).step_by(band_rows as usize) {
+                let rows = first..(first + band_rows).min(height);
+                covered_spans(tri, width, rows, |j, c| banded.push((j, c)));
+            }
+            assert_eq!(banded, whole, "triangle {tri:?}, bands of {band_rows}");
+            let accepts = accepts(tri.map(snap));
+            let mut last_row = None;
+            for (j, columns) in &whole {
+                assert!(last_row < Some(*j), "row {j} twice or out of order");
+                last_row = Some(*j);
+                assert!(
+                    !columns.is_empty() && columns.end <= width,
+                    "row {j}: {columns:?}"
+                );
+                assert!(accepts(columns.start, *j) && accepts(columns.end - 1, *j));
+                assert!(
+                    columns.start == 0 || !accepts(columns.start - 1, *j),
+                    "row {j}"
+                );
+                assert!(columns.end == width || !accepts(columns.end, *j), "row {j}");
+            }
+            // No row the edge functions accept a pixel of is left out (rows checked at the
+            // span ends' columns and the image's first and last column).
+            for j in 0..height {
+                if whole.iter().all(|(r, _)| *r != j) {
+                    assert!(!accepts(0, j) && !accepts(width - 1, j), "row {j} missing");
+                }
             }
         }
     }
