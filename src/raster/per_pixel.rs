@@ -296,13 +296,8 @@ fn snap(p: Vec2) -> [i64; 2] {
         let v = v.clamp(-limit, limit); // NaN stays NaN, and `as` gives 0
         let whole = v as i64; // truncates towards zero
         let fraction = v - whole as f32; // exact (0 where |v| ≥ 2²³, a whole number)
-        if fraction >= 0.5 {
-            whole + 1
-        } else if fraction <= -0.5 {
-            whole - 1
-        } else {
-            whole
-        }
+        // Without branches: which way a corner rounds is a coin toss, mispredicted half the time.
+        whole + i64::from(fraction >= 0.5) - i64::from(fraction <= -0.5)
     };
     [round(p.x * SUBPIXEL), round(p.y * SUBPIXEL)]
 }
@@ -380,15 +375,21 @@ fn next(k: usize) -> usize {
 }
 
 /// The corners' indices from the highest (least y) to the lowest, corners of equal height in
-/// index order: what a stable sort by y gives, by three compare-and-swaps (the sort call was
-/// about 20 instructions a region more).
+/// index order: what a stable sort by y gives, by counting each corner's rank, without the
+/// branches of compare-and-swaps (which way they go is as good as random from one region to the
+/// next, so about half were mispredicted) or a sort call.
 #[inline(always)]
 fn by_height(v: [[i64; 2]; 3]) -> [usize; 3] {
-    let mut order = [0usize, 1, 2];
-    for i in [0, 1, 0] {
-        if v[order[i + 1]][1] < v[order[i]][1] {
-            order.swap(i, i + 1);
-        }
+    // Each corner's rank is the number of corners before it: higher, or as high and earlier.
+    let [y0, y1, y2] = [v[0][1], v[1][1], v[2][1]];
+    let rank = [
+        usize::from(y1 < y0) + usize::from(y2 < y0),
+        usize::from(y0 <= y1) + usize::from(y2 < y1),
+        usize::from(y0 <= y2) + usize::from(y1 <= y2),
+    ];
+    let mut order = [0; 3];
+    for (k, &r) in rank.iter().enumerate() {
+        order[r] = k;
     }
     order
 }
