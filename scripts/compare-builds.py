@@ -4,8 +4,11 @@
     scripts/compare-builds.py BEFORE_BINARY AFTER_BINARY [--rounds 15] [--only SUBSTRING]
 
 Runs each case of CASES with both binaries, alternating before/after every round so that a change
-of machine load hits both alike, and prints a Markdown table of the medians: wall-clock time,
-CPU time (user + system of the child, all its threads) and the ratio before / after. Outputs go
+of machine load hits both alike, and reversing their order every other round (before, after;
+after, before; ...), since a build that always runs second can gain or lose from going second
+(issue 12's eleventh pass saw an untouched pass 1.09-1.14x "faster" that way). Prints a Markdown
+table of the medians: wall-clock time, CPU time (user + system of the child, all its threads),
+the ratio of the medians before / after, and the median of the rounds' own ratios (paired). Outputs go
 to a temporary directory; the first run of each case is a discarded warm-up. Numbers from a
 shared machine are only as good as its load: note `uptime` beside them.
 """
@@ -66,8 +69,8 @@ def main():
     parser.add_argument("--only", default="")
     options = parser.parse_args()
     print(f"load average at start: {os.getloadavg()[0]:.2f}; median of {options.rounds} rounds\n")
-    print("| case | before wall / CPU, ms | after wall / CPU, ms | before / after (wall) |")
-    print("|---|---:|---:|---:|")
+    print("| case | before wall / CPU, ms | after wall / CPU, ms | before / after (wall) | paired (wall), after faster in |")
+    print("|---|---:|---:|---:|---:|")
     with tempfile.TemporaryDirectory() as tmp:
         for label, args in CASES:
             if options.only not in label:
@@ -75,15 +78,22 @@ def main():
             samples = {"before": [], "after": []}
             for which in ["before", "after"]:
                 run(getattr(options, which), args, os.path.join(tmp, which))
-            for _ in range(options.rounds):
-                for which in ["before", "after"]:
+            for k in range(options.rounds):
+                order = ["before", "after"] if k % 2 == 0 else ["after", "before"]
+                for which in order:
                     samples[which].append(run(getattr(options, which), args, os.path.join(tmp, which)))
+            paired = [b[0] / a[0] for b, a in zip(samples["before"], samples["after"])]
+            wins = sum(r > 1 for r in paired)
             med = {
                 which: (statistics.median(s[0] for s in runs), statistics.median(s[1] for s in runs))
                 for which, runs in samples.items()
             }
             (bw, bc), (aw, ac) = med["before"], med["after"]
-            print(f"| {label} | {bw:.1f} / {bc:.1f} | {aw:.1f} / {ac:.1f} | {bw / aw:.2f}× |", flush=True)
+            print(
+                f"| {label} | {bw:.1f} / {bc:.1f} | {aw:.1f} / {ac:.1f} | {bw / aw:.2f}× "
+                f"| {statistics.median(paired):.2f}×, {wins} of {len(paired)} |",
+                flush=True,
+            )
     print(f"\nload average at end: {os.getloadavg()[0]:.2f}")
 
 
