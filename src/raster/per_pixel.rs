@@ -283,7 +283,7 @@ fn walk_part(
 /// pixels, far beyond any image (at most 32,768 px a side). A corner beyond it is drawn as if it
 /// lay there. Within it every edge function, step and walk stays below 2⁶⁰ in magnitude, so no
 /// input, however far off the image, overflows the integer arithmetic.
-pub const SNAP_LIMIT: i64 = 1 << 28;
+const SNAP_LIMIT: i64 = 1 << 28;
 
 /// A point in screen pixels snapped to 1/[`SUBPIXEL`] pixel: round(p · 256) per coordinate, as
 /// `f32::round` rounds (halves away from zero), clamped to ±[`SNAP_LIMIT`] (NaN gives 0), without
@@ -606,9 +606,11 @@ mod tests {
             assert_eq!(banded, whole, "triangle {tri:?}, bands of {band_rows}");
             let accepts = accepts(tri.map(snap));
             let mut last_row = None;
+            let mut visited = vec![false; height as usize];
             for (j, columns) in &whole {
                 assert!(last_row < Some(*j), "row {j} twice or out of order");
                 last_row = Some(*j);
+                visited[*j as usize] = true;
                 assert!(
                     !columns.is_empty() && columns.end <= width,
                     "row {j}: {columns:?}"
@@ -622,10 +624,8 @@ mod tests {
             }
             // No row the edge functions accept a pixel of is left out (rows checked at the
             // span ends' columns and the image's first and last column).
-            for j in 0..height {
-                if whole.iter().all(|(r, _)| *r != j) {
-                    assert!(!accepts(0, j) && !accepts(width - 1, j), "row {j} missing");
-                }
+            for j in (0..height).filter(|&j| !visited[j as usize]) {
+                assert!(!accepts(0, j) && !accepts(width - 1, j), "row {j} missing");
             }
         }
     }
