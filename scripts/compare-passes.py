@@ -6,8 +6,8 @@
 Each STAGES_BINARY is a build's criterion bench, from `cargo bench --features bench --bench stages
 --no-run` (target/release/deps/stages-*; copy it aside before building the next). Every round
 runs criterion's `pass-cpu-time/{flat,gouraud,phong,analytic}/SIZE` (process CPU time, one thread,
-pinned to the last core) with each build, in an order rotated every round and reversed every
-other round, so that neither a change of machine load nor going first or second favours a build.
+pinned to the last core) with each build, in an order rotated every second round and reversed
+every other round (each build as often in each place), so that neither a change of machine load nor going first or second favours a build.
 Prints, per pass, each build's median over the rounds and, against BASE, the median of the
 rounds' own ratios (paired), how many rounds the build was faster in, and its fastest run. Keep
 the analytic pass as a control when a change does not touch it: a ratio away from 1 there is the
@@ -46,6 +46,7 @@ def main():
     parser.add_argument("builds", nargs="+", metavar="LABEL=BINARY")
     parser.add_argument("--rounds", type=int, default=16)
     parser.add_argument("--size", type=int, default=1024)
+    parser.add_argument("--raw", metavar="FILE", help="also write every run: round, build, pass, ms")
     options = parser.parse_args()
     builds = [b.split("=", 1) for b in options.builds]
     if len(builds) < 2 or any(len(b) != 2 or not os.path.isfile(b[1]) for b in builds):
@@ -58,12 +59,20 @@ def main():
     print(f"load average at start: {os.getloadavg()[0]:.2f}; {options.rounds} rounds, {options.size} px\n")
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(options.rounds):
-            order = builds[k % len(builds):] + builds[:k % len(builds)]
+            # Rotated every second round, reversed every other one: A B, B A, B A, A B, … (with
+            # two builds a rotation every round would undo the reversal).
+            turn = (k // 2) % len(builds)
+            order = builds[turn:] + builds[:turn]
             if k % 2 == 1:
                 order.reverse()
+            print(f"round {k + 1}: {' '.join(label for label, _ in order)}", file=sys.stderr, flush=True)
             for label, binary in order:
                 home = os.path.join(tmp, label)
                 samples[label].append(run(binary, options.size, home))
+                if options.raw:
+                    with open(options.raw, "a") as f:
+                        for name, ms in samples[label][-1].items():
+                            f.write(f"{k + 1} {label} {name} {ms:.4f}\n")
     print("| pass | " + " | ".join(f"{label}, ms" for label in labels) + " | "
           + " | ".join(f"{base} / {label}: paired, faster in, fastest" for label in labels[1:]) + " |")
     print("|---|" + "---:|" * (2 * len(labels) - 1))
