@@ -181,6 +181,7 @@ fn zlib_in_strips(pixmap: &Pixmap, opaque: bool, level: u32) -> Result<Vec<u8>, 
     }
     let compressed: Vec<Result<Strip, Error>> = (0..strips)
         .into_par_iter()
+        .with_max_len(1)
         .map(|strip| -> Result<Strip, Error> {
             let rows = strip * STRIP_ROWS..((strip + 1) * STRIP_ROWS).min(height);
             let mut filtered = Vec::new();
