@@ -60,9 +60,7 @@ pub fn try_pixmap(width: u32, height: u32, what: &'static str) -> Result<Pixmap,
         .checked_mul(height as usize)
         .and_then(|n| n.checked_mul(4))
         .ok_or_else(out_of_memory)?;
-    let mut data = Vec::new();
-    data.try_reserve_exact(bytes).map_err(|_| out_of_memory())?;
-    data.resize(bytes, 0);
+    let data = zeroed_bytes(bytes).ok_or_else(out_of_memory)?;
     Pixmap::from_vec(data, size).ok_or_else(out_of_memory)
 }
 
@@ -75,10 +73,26 @@ pub fn try_mask(width: u32, height: u32, what: &'static str) -> Result<Mask, Err
     let bytes = (width as usize)
         .checked_mul(height as usize)
         .ok_or_else(out_of_memory)?;
-    let mut data = Vec::new();
-    data.try_reserve_exact(bytes).map_err(|_| out_of_memory())?;
-    data.resize(bytes, 0);
+    let data = zeroed_bytes(bytes).ok_or_else(out_of_memory)?;
     Mask::from_vec(data, size).ok_or_else(out_of_memory)
+}
+
+/// `length` zero bytes, allocated fallibly (`None` when they cannot be), with every page
+/// written on every core of the current rayon pool.
+///
+/// A fresh buffer's pages are mapped by the kernel at their first write, a page fault each
+/// (about 2.5 µs a page on this project's VM: 16 MiB at 2048 px is 4,096 faults, a tenth of the
+/// one-thread render). Written by one `resize`, they were all faulted in on one thread while
+/// the other core, done with the outline mask, waited for the image. The memory comes zeroed
+/// (`calloc`) and is written once more here, in parallel, so that each page is faulted in once
+/// and by a write. Left to fault in during the passes (`calloc` alone), the 2048 px Phong
+/// render took 1,290 more faults (a page first read maps the shared zero page, and faults again
+/// when written) and on two threads twice the system time.
+fn zeroed_bytes(length: usize) -> Option<Vec<u8>> {
+    use rayon::prelude::*;
+    let mut data = Vec::from(bytemuck::allocation::try_zeroed_slice_box(length).ok()?);
+    data.par_chunks_mut(1 << 18).for_each(|chunk| chunk.fill(0));
+    Some(data)
 }
 
 /// One screen triangle the per-pixel pass fills: a mesh triangle, or half a skirt beyond a
