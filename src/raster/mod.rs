@@ -80,16 +80,16 @@ pub fn try_mask(width: u32, height: u32, what: &'static str) -> Result<Mask, Err
 /// `length` zero bytes, allocated fallibly (`None` when they cannot be), with every page
 /// written on every core of the current rayon pool.
 ///
-/// A fresh buffer's pages are mapped by the kernel at their first write, a page fault each
-/// (about 2.5 µs a page on this project's VM: 16 MiB at 2048 px is 4,096 faults, a tenth of the
-/// one-thread render). Written by one `resize`, they were all faulted in on one thread while
-/// the other core, done with the outline mask, waited for the image. The memory comes zeroed
-/// (`calloc`) and is written once more here, in parallel, so that each page is faulted in once
-/// and by a write. Left to fault in during the passes (`calloc` alone), the 2048 px Phong
-/// render took 1,290 more faults (a page first read maps the shared zero page, and faults again
-/// when written) and on two threads twice the system time.
+/// The kernel maps a fresh buffer's pages at their first touch, a page fault each: about 2.5 µs
+/// a page on this project's VM (system time over faults), and 4,096 pages for the 16 MiB image
+/// at 2048 px. Written by one `resize`, they were all faulted in on one thread while the other
+/// core, done with the outline mask, waited for the image. Allocated zeroed (`calloc`: fresh
+/// pages are zero already), the buffer is initialised without `unsafe` and without a pass over
+/// it; its zeros are then written here on every core, so each page is faulted in once, by a
+/// write, on whichever thread is free. Left to fault in during the passes (`calloc` alone), the
+/// 2048 px Phong render took 1,290 more faults (a page first read maps the shared zero page and
+/// faults again when written) and, on two threads, twice the system time.
 fn zeroed_bytes(length: usize) -> Option<Vec<u8>> {
-    use rayon::prelude::*;
     let mut data = Vec::from(bytemuck::allocation::try_zeroed_slice_box(length).ok()?);
     data.par_chunks_mut(1 << 18).for_each(|chunk| chunk.fill(0));
     Some(data)
@@ -571,6 +571,13 @@ mod tests {
             small.data().iter().all(|&b| b == 0),
             "a new image is transparent"
         );
+        // Larger than one of `zeroed_bytes`' chunks (256 KiB), so written by several tasks.
+        let large = try_pixmap(700, 500, "panel").unwrap();
+        assert_eq!(large.data().len(), 700 * 500 * 4);
+        assert!(large.data().iter().all(|&b| b == 0), "every chunk is zero");
+        let mask = try_mask(1300, 700, "mask").unwrap();
+        assert_eq!(mask.data().len(), 1300 * 700);
+        assert!(mask.data().iter().all(|&b| b == 0), "a new mask covers nothing");
         // 2 TiB: more than any machine here has, so the reservation fails (with Linux's default
         // heuristic overcommit; "always" would grant it, so the case is skipped there).
         let overcommit = std::fs::read_to_string("/proc/sys/vm/overcommit_memory");
