@@ -234,32 +234,32 @@ fn zlib_in_strips(pixmap: &Pixmap, opaque: bool, level: u32) -> Result<Vec<u8>, 
 /// vectorises it.
 #[inline(always)]
 fn paeth_filter(row: &[u8], above: &[u8], channels: usize, out: &mut Vec<u8>) {
+    // Written by `for` loops into the row's place, not by `extend`, whose loop the compiler kept
+    // out of line: compiled for the baseline instruction set (SSE2), not the dispatch's AVX2.
+    let start = out.len();
+    out.resize(start + row.len(), 0);
+    let (first, rest) = out[start..].split_at_mut(channels);
     // The first pixel has no left neighbours: a = c = 0, so the predictor is b.
-    out.extend(
-        row[..channels]
-            .iter()
-            .zip(above)
-            .map(|(x, b)| x.wrapping_sub(*b)),
-    );
-    let rest = row[channels..]
-        .iter()
-        .zip(&row[..row.len() - channels])
-        .zip(above[channels..].iter().zip(&above[..row.len() - channels]))
-        .map(|((&x, &a), (&b, &c))| {
-            let (a16, b16, c16) = (a as i16, b as i16, c as i16);
-            let pa = (b16 - c16).abs(); // |p − a| with p = a + b − c
-            let pb = (a16 - c16).abs(); // |p − b|
-            let pc = (a16 + b16 - 2 * c16).abs(); // |p − c|
-            let predictor = if pa <= pb && pa <= pc {
-                a
-            } else if pb <= pc {
-                b
-            } else {
-                c
-            };
-            x.wrapping_sub(predictor)
-        });
-    out.extend(rest);
+    for ((out, &x), &b) in first.iter_mut().zip(row).zip(above) {
+        *out = x.wrapping_sub(b);
+    }
+    let n = row.len() - channels;
+    let left = row[channels..].iter().zip(&row[..n]);
+    let up = above[channels..].iter().zip(&above[..n]);
+    for ((out, (&x, &a)), (&b, &c)) in rest.iter_mut().zip(left).zip(up) {
+        let (a16, b16, c16) = (a as i16, b as i16, c as i16);
+        let pa = (b16 - c16).abs(); // |p − a| with p = a + b − c
+        let pb = (a16 - c16).abs(); // |p − b|
+        let pc = (a16 + b16 - 2 * c16).abs(); // |p − c|
+        let predictor = if pa <= pb && pa <= pc {
+            a
+        } else if pb <= pc {
+            b
+        } else {
+            c
+        };
+        *out = x.wrapping_sub(predictor);
+    }
 }
 
 /// One strip as raw deflate blocks: ended by a sync flush (byte-aligned, not final) or, for the

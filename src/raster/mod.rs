@@ -577,7 +577,10 @@ mod tests {
         assert!(large.data().iter().all(|&b| b == 0), "every chunk is zero");
         let mask = try_mask(1300, 700, "mask").unwrap();
         assert_eq!(mask.data().len(), 1300 * 700);
-        assert!(mask.data().iter().all(|&b| b == 0), "a new mask covers nothing");
+        assert!(
+            mask.data().iter().all(|&b| b == 0),
+            "a new mask covers nothing"
+        );
         // 2 TiB: more than any machine here has, so the reservation fails (with Linux's default
         // heuristic overcommit; "always" would grant it, so the case is skipped there).
         let overcommit = std::fs::read_to_string("/proc/sys/vm/overcommit_memory");
