@@ -77,18 +77,19 @@ pub fn try_mask(width: u32, height: u32, what: &'static str) -> Result<Mask, Err
     Mask::from_vec(data, size).ok_or_else(out_of_memory)
 }
 
-/// `length` zero bytes, allocated fallibly (`None` when they cannot be), with every page
-/// written on every core of the current rayon pool.
+/// `length` zero bytes, allocated fallibly (`None` when they cannot be), each page written
+/// once by whichever thread of the current rayon pool takes its chunk.
 ///
 /// The kernel maps a fresh buffer's pages at their first touch, a page fault each: about 2.5 µs
 /// a page on this project's VM (system time over faults), and 4,096 pages for the 16 MiB image
 /// at 2048 px. Written by one `resize`, they were all faulted in on one thread while the other
 /// core, done with the outline mask, waited for the image. Allocated zeroed (`calloc`: fresh
-/// pages are zero already), the buffer is initialised without `unsafe` and without a pass over
-/// it; its zeros are then written here on every core, so each page is faulted in once, by a
+/// `mmap`'d pages are zero already; memory reused from the heap is cleared by `calloc` itself),
+/// the buffer is initialised without `unsafe`, and for a fresh allocation without a pass over
+/// it; its zeros are then written here in parallel, so each page is faulted in once, by a
 /// write, on whichever thread is free. Left to fault in during the passes (`calloc` alone), the
 /// 2048 px Phong render took 1,290 more faults (a page first read maps the shared zero page and
-/// faults again when written) and, on two threads, twice the system time.
+/// faults again when written) and, on two threads, 2–2.8 times the system time.
 fn zeroed_bytes(length: usize) -> Option<Vec<u8>> {
     let mut data = Vec::from(bytemuck::allocation::try_zeroed_slice_box(length).ok()?);
     data.par_chunks_mut(1 << 18).for_each(|chunk| chunk.fill(0));
