@@ -43,9 +43,12 @@ fn main() {
     println!(
         "{size} px, 6,400 vertices, {rounds} rounds of 15 passes, medians of the rounds' medians"
     );
-    println!("| pass | one thread ms | two threads ms | ratio |\n|---|---:|---:|---:|");
+    println!(
+        "| pass | one thread ms | two threads ms | ratio | host steal |\n|---|---:|---:|---:|---:|"
+    );
     for mode in ["flat", "gouraud", "phong", "analytic"] {
         let mut times = [Vec::new(), Vec::new()];
+        let (steal_start, start) = (steal_ms(), Instant::now());
         for round in 0..rounds {
             // Alternate which pool goes first.
             for k in [round % 2, 1 - round % 2] {
@@ -74,6 +77,32 @@ fn main() {
             }
         }
         let [one, two] = times.map(median);
-        println!("| {mode} | {one:.2} | {two:.2} | {:.2} |", one / two);
+        let steal = steal_ms()
+            .zip(steal_start)
+            .map_or("-".to_string(), |(end, start_ms)| {
+                let cpus = std::thread::available_parallelism().map_or(1, |n| n.get());
+                let share = (end - start_ms) / (start.elapsed().as_secs_f64() * 1e3 * cpus as f64);
+                format!("{:.0} %", 100.0 * share)
+            });
+        println!(
+            "| {mode} | {one:.2} | {two:.2} | {:.2} | {steal} |",
+            one / two
+        );
     }
+}
+
+/// The host's steal time so far, all CPUs, in ms (Linux's `/proc/stat`, in its clock ticks of
+/// 10 ms; `None` elsewhere): time the hypervisor gave this VM's CPUs to other guests. On this
+/// project's VM it reached 25–35 % in some quarter hours whenever both CPUs were busy, and two
+/// threads then gained nothing: a row measured under it says more about the host than the pass.
+fn steal_ms() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/stat").ok()?;
+    let ticks: f64 = stat
+        .lines()
+        .next()?
+        .split_whitespace()
+        .nth(8)?
+        .parse()
+        .ok()?;
+    Some(ticks * 10.0)
 }

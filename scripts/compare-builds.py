@@ -10,7 +10,10 @@ after, before; ...), since a build that always runs second can gain or lose from
 table of the medians: wall-clock time, CPU time (user + system of the child, all its threads),
 the ratio of the medians before / after, and the median of the rounds' own ratios (paired). Outputs go
 to a temporary directory; the first run of each case is a discarded warm-up. Numbers from a
-shared machine are only as good as its load: note `uptime` beside them.
+shared machine are only as good as its load: note `uptime` beside them. The last column is the
+host's steal time during the case (of all CPUs' time, from /proc/stat): on this project's VM it
+reached 25-35 % whenever both CPUs were busy in some quarter hours, and then two threads gain
+nothing; discard such rows.
 """
 
 import argparse
@@ -61,6 +64,18 @@ def run(binary, args, out):
     return wall * 1e3, cpu * 1e3
 
 
+def steal_ms():
+    """The host's steal time so far, all CPUs, in ms (Linux's /proc/stat; None elsewhere): time
+    the hypervisor gave this VM's CPUs to others. A two-thread row measured while it is high says
+    more about the host than the build."""
+    try:
+        with open("/proc/stat") as stat:
+            fields = stat.readline().split()
+        return int(fields[8]) * 1000 / os.sysconf("SC_CLK_TCK")
+    except (OSError, IndexError, ValueError):
+        return None
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("before")
@@ -69,19 +84,26 @@ def main():
     parser.add_argument("--only", default="")
     options = parser.parse_args()
     print(f"load average at start: {os.getloadavg()[0]:.2f}; median of {options.rounds} rounds\n")
-    print("| case | before wall / CPU, ms | after wall / CPU, ms | before / after (wall) | paired (wall), after faster in |")
-    print("|---|---:|---:|---:|---:|")
+    print("| case | before wall / CPU, ms | after wall / CPU, ms | before / after (wall) | paired (wall), after faster in | host steal |")
+    print("|---|---:|---:|---:|---:|---:|")
     with tempfile.TemporaryDirectory() as tmp:
         for label, args in CASES:
             if options.only not in label:
                 continue
             samples = {"before": [], "after": []}
+            steal_start, start = steal_ms(), time.perf_counter()
             for which in ["before", "after"]:
                 run(getattr(options, which), args, os.path.join(tmp, which))
             for k in range(options.rounds):
                 order = ["before", "after"] if k % 2 == 0 else ["after", "before"]
                 for which in order:
                     samples[which].append(run(getattr(options, which), args, os.path.join(tmp, which)))
+            steal_end, elapsed = steal_ms(), time.perf_counter() - start
+            steal = (
+                f"{(steal_end - steal_start) / (elapsed * 1e3 * os.cpu_count()):.0%}"
+                if steal_start is not None and steal_end is not None
+                else "-"
+            )
             paired = [b[0] / a[0] for b, a in zip(samples["before"], samples["after"])]
             wins = sum(r > 1 for r in paired)
             med = {
@@ -91,7 +113,7 @@ def main():
             (bw, bc), (aw, ac) = med["before"], med["after"]
             print(
                 f"| {label} | {bw:.1f} / {bc:.1f} | {aw:.1f} / {ac:.1f} | {bw / aw:.2f}× "
-                f"| {statistics.median(paired):.2f}×, {wins} of {len(paired)} |",
+                f"| {statistics.median(paired):.2f}×, {wins} of {len(paired)} | {steal} |",
                 flush=True,
             )
     print(f"\nload average at end: {os.getloadavg()[0]:.2f}")
