@@ -93,7 +93,7 @@ fn main() {
 
 /// The host's steal time so far, all CPUs, in ms (Linux's `/proc/stat`, in its clock ticks of
 /// 10 ms; `None` elsewhere): time the hypervisor gave this VM's CPUs to other guests. On this
-/// project's VM it reached 25–35 % in some quarter hours whenever both CPUs were busy, and two
+/// project's VM it reached 26–43 % in some quarter hours whenever both CPUs were busy, and two
 /// threads then gained nothing: a row measured under it says more about the host than the pass.
 fn steal_ms() -> Option<f64> {
     let stat = std::fs::read_to_string("/proc/stat").ok()?;

@@ -12,7 +12,7 @@ the ratio of the medians before / after, and the median of the rounds' own ratio
 to a temporary directory; the first run of each case is a discarded warm-up. Numbers from a
 shared machine are only as good as its load: note `uptime` beside them. The last column is the
 host's steal time during the case (of all CPUs' time, from /proc/stat): on this project's VM it
-reached 25-35 % whenever both CPUs were busy in some quarter hours, and then two threads gain
+reached 26-43 % whenever both CPUs were busy in some quarter hours, and then two threads gain
 nothing; discard such rows.
 """
 
