@@ -48,37 +48,23 @@ pub fn new_pixmap(camera: Camera) -> Result<Pixmap, Error> {
 
 /// A new, fully transparent `width`×`height` image, or [`Error::OutOfMemory`] naming `what`
 /// (`panel`, `figure`) when its buffer cannot be allocated. `Pixmap::new` aborts the process on
-/// a failed allocation; this reserves the buffer fallibly first.
+/// a failed allocation; this allocates the buffer fallibly ([`zeroed_buffer`]).
 pub fn try_pixmap(width: u32, height: u32, what: &'static str) -> Result<Pixmap, Error> {
-    let out_of_memory = || Error::OutOfMemory {
-        what,
-        width,
-        height,
-    };
-    let size = tiny_skia::IntSize::from_wh(width, height).ok_or_else(out_of_memory)?;
-    let bytes = (width as usize)
-        .checked_mul(height as usize)
-        .and_then(|n| n.checked_mul(4))
-        .ok_or_else(out_of_memory)?;
-    let data = zeroed_bytes(bytes).ok_or_else(out_of_memory)?;
-    Pixmap::from_vec(data, size).ok_or_else(out_of_memory)
+    let (size, data) = zeroed_buffer(width, height, 4, what)?;
+    Pixmap::from_vec(data, size).ok_or_else(|| Error::out_of_memory(what, width, height))
 }
 
 /// A new, empty `width`×`height` coverage mask, or [`Error::OutOfMemory`] naming `what` (`mask`,
-/// `clip mask`): as [`try_pixmap`], one byte per pixel reserved fallibly (`Mask::new` aborts the
+/// `clip mask`): as [`try_pixmap`], one byte per pixel allocated fallibly (`Mask::new` aborts the
 /// process on a failed allocation).
 pub fn try_mask(width: u32, height: u32, what: &'static str) -> Result<Mask, Error> {
-    let out_of_memory = || Error::out_of_memory(what, width, height);
-    let size = tiny_skia::IntSize::from_wh(width, height).ok_or_else(out_of_memory)?;
-    let bytes = (width as usize)
-        .checked_mul(height as usize)
-        .ok_or_else(out_of_memory)?;
-    let data = zeroed_bytes(bytes).ok_or_else(out_of_memory)?;
-    Mask::from_vec(data, size).ok_or_else(out_of_memory)
+    let (size, data) = zeroed_buffer(width, height, 1, what)?;
+    Mask::from_vec(data, size).ok_or_else(|| Error::out_of_memory(what, width, height))
 }
 
-/// `length` zero bytes, allocated fallibly (`None` when they cannot be), each page written
-/// once by whichever thread of the current rayon pool takes its chunk.
+/// The size and the zero bytes of a `width`×`height` buffer of `bytes_per_pixel` bytes a pixel,
+/// allocated fallibly ([`Error::OutOfMemory`] naming `what` when they cannot be), each page
+/// written once by whichever thread of the current rayon pool takes its chunk.
 ///
 /// The kernel maps a fresh buffer's pages at their first touch, a page fault each: about 2.5 µs
 /// a page on this project's VM (system time over faults), and 4,096 pages for the 16 MiB image
@@ -90,10 +76,22 @@ pub fn try_mask(width: u32, height: u32, what: &'static str) -> Result<Mask, Err
 /// write, on whichever thread is free. Left to fault in during the passes (`calloc` alone), the
 /// 2048 px Phong render took 1,290 more faults (a page first read maps the shared zero page and
 /// faults again when written) and, on two threads, 2–2.8 times the system time.
-fn zeroed_bytes(length: usize) -> Option<Vec<u8>> {
-    let mut data = Vec::from(bytemuck::allocation::try_zeroed_slice_box(length).ok()?);
+fn zeroed_buffer(
+    width: u32,
+    height: u32,
+    bytes_per_pixel: usize,
+    what: &'static str,
+) -> Result<(tiny_skia::IntSize, Vec<u8>), Error> {
+    let out_of_memory = || Error::out_of_memory(what, width, height);
+    let size = tiny_skia::IntSize::from_wh(width, height).ok_or_else(out_of_memory)?;
+    let length = (width as usize)
+        .checked_mul(height as usize)
+        .and_then(|n| n.checked_mul(bytes_per_pixel))
+        .ok_or_else(out_of_memory)?;
+    let zeroed = bytemuck::allocation::try_zeroed_slice_box(length).map_err(|_| out_of_memory())?;
+    let mut data = Vec::from(zeroed);
     data.par_chunks_mut(1 << 18).for_each(|chunk| chunk.fill(0));
-    Some(data)
+    Ok((size, data))
 }
 
 /// One screen triangle the per-pixel pass fills: a mesh triangle, or half a skirt beyond a
@@ -572,7 +570,7 @@ mod tests {
             small.data().iter().all(|&b| b == 0),
             "a new image is transparent"
         );
-        // Larger than one of `zeroed_bytes`' chunks (256 KiB), so written by several tasks.
+        // Larger than one of `zeroed_buffer`'s chunks (256 KiB), so written by several tasks.
         let large = try_pixmap(700, 500, "panel").unwrap();
         assert_eq!(large.data().len(), 700 * 500 * 4);
         assert!(large.data().iter().all(|&b| b == 0), "every chunk is zero");
