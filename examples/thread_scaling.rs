@@ -77,13 +77,14 @@ fn main() {
             }
         }
         let [one, two] = times.map(median);
-        let steal = steal_ms()
-            .zip(steal_start)
-            .map_or("-".to_string(), |(end, start_ms)| {
-                let cpus = std::thread::available_parallelism().map_or(1, |n| n.get());
-                let share = (end - start_ms) / (start.elapsed().as_secs_f64() * 1e3 * cpus as f64);
-                format!("{:.0} %", 100.0 * share)
-            });
+        let steal =
+            steal_ms()
+                .zip(steal_start)
+                .map_or("-".to_string(), |((end, cpus), (start_ms, _))| {
+                    let share =
+                        (end - start_ms) / (start.elapsed().as_secs_f64() * 1e3 * cpus as f64);
+                    format!("{:.0} %", 100.0 * share)
+                });
         println!(
             "| {mode} | {one:.2} | {two:.2} | {:.2} | {steal} |",
             one / two
@@ -91,18 +92,18 @@ fn main() {
     }
 }
 
-/// The host's steal time so far, all CPUs, in ms (Linux's `/proc/stat`, in its clock ticks of
-/// 10 ms; `None` elsewhere): time the hypervisor gave this VM's CPUs to other guests. On this
-/// project's VM it reached 26–43 % in some quarter hours whenever both CPUs were busy, and two
-/// threads then gained nothing: a row measured under it says more about the host than the pass.
-fn steal_ms() -> Option<f64> {
+/// The host's steal time so far, all CPUs, in ms, with the number of CPUs it is summed over
+/// (Linux's `/proc/stat`: its first line in clock ticks of 10 ms, one `cpuN` line a CPU; `None`
+/// elsewhere): time the hypervisor gave this VM's CPUs to other guests. On this project's VM it
+/// reached 26–43 % in some quarter hours whenever both CPUs were busy, and two threads then
+/// gained nothing: a row measured under it says more about the host than the pass.
+fn steal_ms() -> Option<(f64, usize)> {
     let stat = std::fs::read_to_string("/proc/stat").ok()?;
-    let ticks: f64 = stat
-        .lines()
-        .next()?
-        .split_whitespace()
-        .nth(8)?
-        .parse()
-        .ok()?;
-    Some(ticks * 10.0)
+    let mut lines = stat.lines();
+    let ticks: f64 = lines.next()?.split_whitespace().nth(8)?.parse().ok()?;
+    let cpus = lines
+        .take_while(|line| line.starts_with("cpu"))
+        .count()
+        .max(1);
+    Some((ticks * 10.0, cpus))
 }
