@@ -499,10 +499,7 @@ mod tests {
         let colours = [Vec3::new(0.2, 0.5, 0.9)];
         let program = FlatProgram::new(&colours, &shader);
         let [r, g, b] = program.encoded[0];
-        let mut arches = vec![pulp::Arch::Scalar, pulp::Arch::new()];
-        #[cfg(target_arch = "x86_64")]
-        arches.extend(pulp::x86::V3::try_new().map(pulp::Arch::V3));
-        for arch in arches {
+        for arch in crate::shading::lanes::every_instruction_set() {
             for start in [0, 3] {
                 // Every length from none to past two vectors of the widest lanes (16).
                 for len in 0..=(40 - start).min(35) {

@@ -290,9 +290,9 @@ mod tests {
             shader: &shader,
         };
         let camera = Camera { size };
-        // The widest instruction set (whole groups, overlapping last groups and the pieces of
-        // short spans) and the one-lane backend (a group per pixel).
-        for arch in [pulp::Arch::new(), pulp::Arch::Scalar] {
+        // Every instruction set (whole groups, overlapping last groups and the pieces of short
+        // spans) and the one-lane backend (a group per pixel).
+        for arch in lanes::every_instruction_set() {
             let (mut rows, mut spans) = (new_pixmap(camera).unwrap(), new_pixmap(camera).unwrap());
             draw_rows(&mut rows, &regions, &program, arch);
             draw(&mut spans, &regions, &program);

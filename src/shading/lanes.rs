@@ -8,9 +8,9 @@
 //! trait), not the C library's — so a SIMD render and a scalar render give the same bytes on any
 //! CPU.
 //!
-//! Which instruction set runs is chosen at run time ([`arch`]): AVX2 (8 lanes) where the CPU has
-//! it, otherwise `pulp`'s one-lane scalar backend. `PHONG_FIGURES_SIMD` forces either, or (`off`)
-//! the plain per-pixel path, for comparing them on one machine.
+//! Which instruction set runs is chosen at run time ([`arch`]): AVX-512 (16 lanes) where the CPU
+//! has it, else AVX2 (8 lanes), otherwise `pulp`'s one-lane scalar backend. `PHONG_FIGURES_SIMD`
+//! forces any of them, or (`off`) the plain per-pixel path, for comparing them on one machine.
 
 use std::ops::{Add, Div, Mul, Sub};
 use std::sync::OnceLock;
@@ -19,7 +19,7 @@ use glam::Vec3;
 use pulp::Simd;
 use pulp::bytemuck;
 
-/// The most lanes any backend could have (AVX-512's 16; this build's widest is AVX2's 8).
+/// The most lanes any backend has (AVX-512's 16).
 pub const MAX_LANES: usize = 16;
 
 /// One value per lane: `f32` for one pixel, [`Wide`] for several.
@@ -543,13 +543,12 @@ impl<L: Lane> Vector for V3<L> {
     }
 }
 
-/// The instruction set the SIMD passes run on, chosen once: the widest this build has that the
-/// CPU runs — AVX2 (8 lanes), else `pulp`'s one-lane scalar backend — unless
-/// `PHONG_FIGURES_SIMD` asks for one: `off` gives `None`, the plain per-pixel path; `scalar`
-/// the one-lane backend, the path of a CPU without AVX2; `avx2` AVX2 (the one-lane backend on a
-/// CPU without it). Any other value is the default. All give the same bytes; the switch is for
-/// comparing them on one machine. (AVX-512 is pulp's `x86-v4` feature, not enabled: see
-/// docs/design.md.)
+/// The instruction set the SIMD passes run on, chosen once: the widest the CPU runs — AVX-512
+/// (pulp's x86-64-v4 level, 16 lanes), else AVX2 (8 lanes), else `pulp`'s one-lane scalar
+/// backend — unless `PHONG_FIGURES_SIMD` asks for one: `off` gives `None`, the plain per-pixel
+/// path; `scalar` the one-lane backend, the path of a CPU without AVX2; `avx2` AVX2 and
+/// `avx512` AVX-512 (each the one-lane backend on a CPU without it). Any other value is the
+/// default. All give the same bytes; the switch is for comparing them on one machine.
 pub fn arch() -> Option<pulp::Arch> {
     static ARCH: OnceLock<Option<pulp::Arch>> = OnceLock::new();
     *ARCH.get_or_init(|| requested(std::env::var("PHONG_FIGURES_SIMD").ok().as_deref()))
@@ -581,6 +580,7 @@ fn requested(value: Option<&str>) -> Option<pulp::Arch> {
         Some("off") => None,
         Some("scalar") => Some(pulp::Arch::Scalar),
         Some("avx2") => Some(avx2().unwrap_or(pulp::Arch::Scalar)),
+        Some("avx512") => Some(avx512().unwrap_or(pulp::Arch::Scalar)),
         _ => Some(pulp::Arch::new()),
     }
 }
@@ -591,6 +591,24 @@ fn avx2() -> Option<pulp::Arch> {
     return pulp::x86::V3::try_new().map(pulp::Arch::V3);
     #[cfg(not(target_arch = "x86_64"))]
     return None;
+}
+
+/// AVX-512 F, BW, CD, DQ and VL (pulp's x86-64-v4 level), where the CPU has it.
+fn avx512() -> Option<pulp::Arch> {
+    #[cfg(target_arch = "x86_64")]
+    return pulp::x86::V4::try_new().map(pulp::Arch::V4);
+    #[cfg(not(target_arch = "x86_64"))]
+    return None;
+}
+
+/// Every instruction set this CPU runs, the one-lane backend of other CPUs first: for tests
+/// that compare them all.
+#[cfg(test)]
+pub fn every_instruction_set() -> Vec<pulp::Arch> {
+    let mut arches = vec![pulp::Arch::Scalar];
+    arches.extend(avx2());
+    arches.extend(avx512());
+    arches
 }
 
 /// The column coordinates i + 0.5 of the pixel centres `start`, `start` + 1, … in lanes, exactly
@@ -621,16 +639,41 @@ mod tests {
     fn this_cpu_gets_its_widest_instruction_set_and_each_can_be_asked_for() {
         #[cfg(target_arch = "x86_64")]
         {
-            let avx2 =
-                std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma");
-            assert_eq!(avx2, matches!(requested(None), Some(pulp::Arch::V3(_))));
+            use std::is_x86_feature_detected as has;
+            let avx2 = has!("avx2") && has!("fma");
+            let avx512 = avx2
+                && has!("avx512f")
+                && has!("avx512bw")
+                && has!("avx512cd")
+                && has!("avx512dq")
+                && has!("avx512vl");
+            let widest = |arch: Option<pulp::Arch>| match arch {
+                Some(pulp::Arch::V4(_)) => "avx512",
+                Some(pulp::Arch::V3(_)) => "avx2",
+                Some(pulp::Arch::Scalar) => "scalar",
+                Some(_) => "another",
+                None => "off",
+            };
+            let want = if avx512 {
+                "avx512"
+            } else if avx2 {
+                "avx2"
+            } else {
+                "scalar"
+            };
+            assert_eq!(widest(requested(None)), want);
+            assert_eq!(widest(requested(Some("auto"))), want);
             assert_eq!(
-                avx2,
-                matches!(requested(Some("auto")), Some(pulp::Arch::V3(_)))
+                widest(with_several_lanes(requested(None))),
+                want.replace("scalar", "off")
             );
+            let avx2_or_scalar = if avx2 { "avx2" } else { "scalar" };
+            assert_eq!(widest(requested(Some("avx2"))), avx2_or_scalar);
+            let avx512_or_scalar = if avx512 { "avx512" } else { "scalar" };
+            assert_eq!(widest(requested(Some("avx512"))), avx512_or_scalar);
             assert_eq!(
-                avx2,
-                matches!(requested(Some("avx2")), Some(pulp::Arch::V3(_)))
+                every_instruction_set().len(),
+                1 + avx2 as usize + avx512 as usize
             );
         }
         assert!(matches!(
@@ -641,13 +684,6 @@ mod tests {
         // The span passes take the plain path where only one lane would run.
         assert!(with_several_lanes(requested(Some("scalar"))).is_none());
         assert!(with_several_lanes(requested(Some("off"))).is_none());
-        #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-            assert!(matches!(
-                with_several_lanes(requested(None)),
-                Some(pulp::Arch::V3(_))
-            ));
-        }
     }
 
     #[test]
@@ -743,8 +779,8 @@ mod tests {
             }
         }
         // Every instruction set this CPU has, the one-lane backend of other CPUs included.
-        for value in ["scalar", "avx2", "auto"] {
-            requested(Some(value)).unwrap().dispatch(Check);
+        for arch in every_instruction_set() {
+            arch.dispatch(Check);
         }
     }
 }

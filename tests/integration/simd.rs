@@ -5,7 +5,7 @@
 use super::support::phong_figures;
 
 /// The PNG `render ARGS` writes on the instruction set `simd` asks for (`PHONG_FIGURES_SIMD`:
-/// `auto`, the CPU's widest; `avx2`; `scalar`, the one-lane backend of a CPU without AVX2;
+/// `auto`, the CPU's widest; `avx512`; `avx2`; `scalar`, the one-lane backend of a CPU without AVX2;
 /// `off`, the plain per-pixel path).
 fn render(args: &[&str], simd: &str) -> Vec<u8> {
     let mut command = phong_figures();
@@ -71,9 +71,10 @@ fn every_instruction_set_and_the_scalar_pass_give_the_same_bytes_in_every_mode_a
             args.extend(["--shading", mode]);
             let one = render(&args, "off");
             assert!(!one.is_empty());
-            // `auto` is what this CPU gets by default (AVX2 where it has it), `scalar` what a CPU
-            // without AVX2 runs.
-            for simd in ["auto", "scalar"] {
+            // `auto` is what this CPU gets by default (its widest), `avx512` and `avx2` each
+            // where the CPU has it (else the one-lane backend), `scalar` what a CPU without AVX2
+            // runs.
+            for simd in ["auto", "avx512", "avx2", "scalar"] {
                 let wide = render(&args, simd);
                 assert!(wide == one, "{args:?}: {simd} and the scalar pass differ");
             }
