@@ -226,17 +226,20 @@ impl<A: Attributes> pulp::WithSimd for ShadeBand<'_, '_, A> {
             while start < hi as usize {
                 let at = row_values + start;
                 let covered = &band.covered[at..at + lanes];
-                let count = covered.iter().filter(|&&c| c == band.stamp).count();
-                if count > 0 {
+                let mask = Wide::load(simd, covered).equal(stamp);
+                if stamp.any(mask) {
                     let load = |values: &Vec<f32>| Wide::load(simd, &values[at..at + lanes]);
                     let [a, b, c] = &band.values;
                     let colour: V3<Wide<S>> = self.program.colour_of([load(a), load(b), load(c)]);
                     let levels = shader.levels(colour);
-                    levels.x.rgba(levels.y, levels.z, &mut bytes);
                     let out = row_pixels + 4 * start;
-                    if count == lanes && start + lanes <= width {
-                        self.target.data[out..out + 4 * lanes].copy_from_slice(&bytes[..4 * lanes]);
+                    if start + lanes <= width {
+                        // The covered pixels of the group, the others kept, in one blend.
+                        let group = &mut self.target.data[out..out + 4 * lanes];
+                        levels.x.rgba_where(levels.y, levels.z, mask, group);
                     } else {
+                        // The row's last group reaches past the image's edge.
+                        levels.x.rgba(levels.y, levels.z, &mut bytes);
                         for (k, &c) in covered.iter().enumerate() {
                             if c == band.stamp {
                                 let (o, b) = (out + 4 * k, 4 * k);

@@ -336,12 +336,7 @@ impl<S: Simd> Lane for Wide<S> {
     }
     #[inline(always)]
     fn rgba(self, g: Self, b: Self, out: &mut [u8]) {
-        let simd = self.simd;
-        let word = |level: S::u32s, shift: u32| simd.mul_u32s(level, simd.splat_u32s(1 << shift));
-        let pixels = simd.add_u32s(
-            simd.add_u32s(self.level_words(), word(g.level_words(), 8)),
-            simd.add_u32s(word(b.level_words(), 16), simd.splat_u32s(0xFF00_0000)),
-        );
+        let pixels = self.rgba_words(g, b);
         let bytes: &[u8] = bytemuck::cast_slice(std::slice::from_ref(&pixels));
         if let Some(all) = out.get_mut(..bytes.len()) {
             all.copy_from_slice(bytes);
@@ -365,6 +360,34 @@ impl<S: Simd> Lane for Wide<S> {
 }
 
 impl<S: Simd> Wide<S> {
+    /// Per lane, `self == other`.
+    #[inline(always)]
+    pub fn equal(self, other: Self) -> S::m32s {
+        self.simd.equal_f32s(self.v, other.v)
+    }
+
+    /// [`Lane::rgba`]'s pixels, written only in the lanes where `mask` holds, into `out`, which
+    /// holds a whole group (4 bytes a lane); the other pixels keep their bytes. One load, one
+    /// blend and one store of the group, not a branch and a copy a pixel.
+    #[inline(always)]
+    pub fn rgba_where(self, g: Self, b: Self, mask: S::m32s, out: &mut [u8]) {
+        let out = &mut out[..std::mem::size_of::<S::u32s>()];
+        let before: S::u32s = bytemuck::pod_read_unaligned(out);
+        let pixels = self.simd.select_u32s(mask, self.rgba_words(g, b), before);
+        out.copy_from_slice(bytemuck::bytes_of(&pixels));
+    }
+
+    /// The opaque RGBA pixels of levels `self` (r), `g`, `b`, one little-endian word a lane.
+    #[inline(always)]
+    fn rgba_words(self, g: Self, b: Self) -> S::u32s {
+        let simd = self.simd;
+        let word = |level: S::u32s, shift: u32| simd.mul_u32s(level, simd.splat_u32s(1 << shift));
+        simd.add_u32s(
+            simd.add_u32s(self.level_words(), word(g.level_words(), 8)),
+            simd.add_u32s(word(b.level_words(), 16), simd.splat_u32s(0xFF00_0000)),
+        )
+    }
+
     /// round_to_level's operations, lane by lane: each lane's level in [0, 255] as a u32.
     #[inline(always)]
     fn level_words(self) -> S::u32s {
