@@ -123,9 +123,8 @@ impl<S: Simd> Spans for Evaluate<'_, S> {
     /// The planes evaluated as the span-by-span pass does, at `i + 0.5`, a group of lanes at a
     /// time: whole groups along the span, the last one ending at the span's end and overlapping
     /// the one before (an overlapped pixel gets the same floats twice, from the same operations
-    /// on the same centre); a span shorter than a group (most are) by two overlapping pieces of
-    /// half a group, a quarter, …, each evaluated as a whole group and stored in part. No pixel
-    /// outside the span is written.
+    /// on the same centre); a span shorter than a group (most are) as one group from its start,
+    /// blended into the buffers in its first lanes only. No pixel outside the span changes.
     #[inline(always)]
     fn span(&mut self, j: u32, columns: Range<u32>) {
         let lanes = S::F32_LANES;
@@ -143,14 +142,8 @@ impl<S: Simd> Spans for Evaluate<'_, S> {
             if n < len {
                 self.group(&row, r, columns.end - lanes as u32);
             }
-        } else if lanes > 8 && len >= 8 {
-            self.ends::<8>(&row, r, columns);
-        } else if lanes > 4 && len >= 4 {
-            self.ends::<4>(&row, r, columns);
-        } else if lanes > 2 && len >= 2 {
-            self.ends::<2>(&row, r, columns);
-        } else if len == 1 {
-            self.piece::<1>(&row, r, columns.start);
+        } else if len > 0 {
+            self.first_lanes(&row, r, columns.start, len);
         }
     }
 }
@@ -169,24 +162,25 @@ impl<S: Simd> Evaluate<'_, S> {
         self.stamp.store(&mut band.covered[at..]);
     }
 
-    /// The first `N` pixels (fewer than the lanes) of a group from column `first` of band row
-    /// `r`, evaluated as a whole group.
+    /// The first `len` pixels (fewer than the lanes) of a group from column `first` of band row
+    /// `r`, evaluated as a whole group and blended in: each buffer's group loaded, its first
+    /// `len` lanes replaced, stored whole (the rows have a group's room past the image's
+    /// width). One load, blend and store a buffer, where storing pieces of half a group, a
+    /// quarter, … took two evaluations and stores of each.
     #[inline(always)]
-    fn piece<const N: usize>(&mut self, row: &RowPlanes<3>, r: usize, first: u32) {
-        let band = &mut *self.band;
+    fn first_lanes(&mut self, row: &RowPlanes<3>, r: usize, first: u32, len: usize) {
+        let (simd, band) = (self.simd, &mut *self.band);
         let at = r * band.stride + first as usize;
-        let x = lanes::centres(self.simd, first);
+        let x = lanes::centres(simd, first);
+        let inside = lanes::iota(simd).less_than(Wide::splat_in(simd, len as f32));
         for (k, values) in band.values.iter_mut().enumerate() {
-            row.at_one(k, x).store_first::<N>(&mut values[at..]);
+            let before = Wide::load(simd, &values[at..]);
+            x.select(inside, row.at_one(k, x), before)
+                .store(&mut values[at..]);
         }
-        self.stamp.store_first::<N>(&mut band.covered[at..]);
-    }
-
-    /// A span of `N` to 2·`N` − 1 pixels: two pieces of `N`, at its start and ending at its end.
-    #[inline(always)]
-    fn ends<const N: usize>(&mut self, row: &RowPlanes<3>, r: usize, columns: Range<u32>) {
-        self.piece::<N>(row, r, columns.start);
-        self.piece::<N>(row, r, columns.end - N as u32);
+        let before = Wide::load(simd, &band.covered[at..]);
+        x.select(inside, self.stamp, before)
+            .store(&mut band.covered[at..]);
     }
 }
 

@@ -206,20 +206,14 @@ impl<S: Simd> Wide<S> {
     /// is one load. Not `pulp`'s `partial_store_f32s`, which calls through a table of masked-store
     /// functions even for a whole group. The span buffer ([`crate::raster`]'s rows pass) writes a
     /// span as whole groups, its last group overlapping the one before, and a span shorter than a
-    /// group as two overlapping pieces ([`Wide::store_first`]); a blend into the values already
-    /// there measured slower (it stalls on the overlapping store just before it).
+    /// group as one group blended into the values already there (on AVX2 in session 13 the
+    /// blend measured slower than two overlapping pieces of constant size, stalling on the store
+    /// just before it; with AVX-512's 16 lanes, where a short span took two pieces of a whole
+    /// group's evaluation each, the blend measured faster: docs/speed-accuracy.md, "thirteenth
+    /// pass").
     #[inline(always)]
     pub fn store(self, out: &mut [f32]) {
         out[..S::F32_LANES].copy_from_slice(self.lanes());
-    }
-
-    /// Stores the first `N` lanes (`N` ≤ [`Lane::LANES`]) into `out[..N]`: a copy of a constant
-    /// size, which the compiler makes one store (a length known only at run time became a
-    /// `memmove` call).
-    #[inline(always)]
-    pub fn store_first<const N: usize>(self, out: &mut [f32]) {
-        debug_assert!(N <= S::F32_LANES, "{N} lanes of {}", S::F32_LANES);
-        out[..N].copy_from_slice(&self.lanes()[..N]);
     }
 
     #[inline(always)]
