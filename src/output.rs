@@ -235,7 +235,7 @@ fn zlib_in_strips(pixmap: &Pixmap, opaque: bool, level: u32) -> Result<Vec<u8>, 
 #[inline(always)]
 fn paeth_filter(row: &[u8], above: &[u8], channels: usize, out: &mut Vec<u8>) {
     // Written by `for` loops into the row's place, not by `extend`, whose loop the compiler kept
-    // out of line: compiled for the baseline instruction set (SSE2), not the dispatch's AVX2.
+    // out of line: compiled for the baseline instruction set (SSE2), not the dispatch's AVX2 or AVX-512.
     let start = out.len();
     out.resize(start + row.len(), 0);
     let (first, rest) = out[start..].split_at_mut(channels);

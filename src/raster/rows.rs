@@ -287,20 +287,89 @@ mod tests {
             shader: &shader,
         };
         let camera = Camera { size };
-        // Every instruction set (whole groups, overlapping last groups and the pieces of short
-        // spans) and the one-lane backend (a group per pixel).
+        // Images that are not blank, so that a pixel no region covers must keep its bytes.
+        let image = || {
+            let mut pixmap = new_pixmap(camera).unwrap();
+            for (i, byte) in pixmap.data_mut().iter_mut().enumerate() {
+                *byte = (i * 7 % 251) as u8;
+            }
+            pixmap
+        };
+        // Every instruction set (whole groups, overlapping last groups and short spans blended
+        // in their first lanes) and the one-lane backend (a group per pixel).
         for arch in lanes::every_instruction_set() {
-            let (mut rows, mut spans) = (new_pixmap(camera).unwrap(), new_pixmap(camera).unwrap());
+            let (mut rows, mut spans) = (image(), image());
             draw_rows(&mut rows, &regions, &program, arch);
             draw(&mut spans, &regions, &program);
-            assert!(spans.data().iter().any(|&b| b != 0));
+            assert!(spans.data() != image().data());
             assert_eq!(rows.data(), spans.data(), "{arch:?}");
             // Again with half the regions, into fresh images: the pool's threads keep their
             // buffers from the first draw, whose stamps must not count as covered.
-            let (mut rows, mut spans) = (new_pixmap(camera).unwrap(), new_pixmap(camera).unwrap());
+            let (mut rows, mut spans) = (image(), image());
             draw_rows(&mut rows, &regions[15..], &program, arch);
             draw(&mut spans, &regions[15..], &program);
             assert_eq!(rows.data(), spans.data(), "{arch:?}");
+        }
+    }
+
+    /// Every span of 1 to two groups and a pixel, at a row's start, one column in and at its
+    /// end, evaluated into a band whose buffers hold other values.
+    struct EverySpan {
+        planes: Planes<3>,
+        width: u32,
+    }
+
+    impl pulp::WithSimd for EverySpan {
+        type Output = ();
+        fn with_simd<S: Simd>(self, simd: S) {
+            let (lanes, width) = (S::F32_LANES as u32, self.width);
+            let row = self.planes.row(3.5);
+            for len in 1..=2 * lanes + 1 {
+                for start in [0, 1, width - len] {
+                    let mut band = Band::default();
+                    band.prepare(width, 1);
+                    for values in &mut band.values {
+                        values.fill(-7.0);
+                    }
+                    let mut evaluate = Evaluate {
+                        simd,
+                        stamp: Wide::splat_in(simd, band.stamp),
+                        band: &mut band,
+                        planes: self.planes,
+                        first_row: 3,
+                    };
+                    let columns = start..start + len;
+                    evaluate.span(3, columns.clone());
+                    assert_eq!(band.extent[0], (columns.start, columns.end));
+                    for x in 0..band.stride {
+                        let inside = columns.contains(&(x as u32));
+                        let at = format!("{lanes} lanes, span {columns:?}, column {x}");
+                        assert_eq!(band.covered[x] == band.stamp, inside, "{at}");
+                        for (k, values) in band.values.iter().enumerate() {
+                            let want = if inside {
+                                row.at_one(k, x as f32 + 0.5)
+                            } else {
+                                -7.0
+                            };
+                            assert_eq!(values[x].to_bits(), want.to_bits(), "{at}, attribute {k}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_span_of_any_length_writes_its_pixels_attributes_and_nothing_else() {
+        let corners = [
+            Vec2::new(-3.0, -1.0),
+            Vec2::new(50.0, 2.0),
+            Vec2::new(10.0, 9.0),
+        ];
+        let values = [[0.1, 0.9, -0.3], [0.7, -0.2, 0.4], [0.3, 0.5, 1.1]];
+        let planes = Planes::new(corners, values).unwrap();
+        for arch in lanes::every_instruction_set() {
+            arch.dispatch(EverySpan { planes, width: 41 });
         }
     }
 

@@ -657,7 +657,18 @@ mod tests {
         #[cfg(target_arch = "x86_64")]
         {
             use std::is_x86_feature_detected as has;
-            let avx2 = has!("avx2") && has!("fma");
+            // pulp's x86-64-v3 and v4 levels, feature by feature.
+            let avx2 = has!("sse3")
+                && has!("ssse3")
+                && has!("sse4.1")
+                && has!("sse4.2")
+                && has!("popcnt")
+                && has!("avx")
+                && has!("avx2")
+                && has!("bmi1")
+                && has!("bmi2")
+                && has!("fma")
+                && has!("lzcnt");
             let avx512 = avx2
                 && has!("avx512f")
                 && has!("avx512bw")
@@ -795,9 +806,47 @@ mod tests {
                 }
             }
         }
+        /// [`Wide::rgba_where`] under masks of every prefix of the lanes and of scattered
+        /// lanes: the masked lanes' pixels as [`Lane::rgba`] writes them, every other byte kept.
+        struct Blend;
+        impl pulp::WithSimd for Blend {
+            type Output = ();
+            fn with_simd<S: Simd>(self, simd: S) {
+                let n = S::F32_LANES;
+                let level = |k: usize| (37 * k % 256) as f32 + 0.25;
+                let [r, g, b] = [0, 1, 2].map(|c| {
+                    let values: Vec<f32> = (0..n).map(|k| level(3 * k + c)).collect();
+                    Wide::load(simd, &values)
+                });
+                let mut whole = [0u8; 4 * MAX_LANES];
+                r.rgba(g, b, &mut whole);
+                for pattern in 0..=2 * n {
+                    // Prefixes of 0 to n lanes, then n + 1 scattered patterns.
+                    let chosen: Vec<f32> = (0..n)
+                        .map(|k| match pattern.checked_sub(n + 1) {
+                            None => (k < pattern) as u8 as f32,
+                            Some(p) => ((k * 5 + p) % 3 == 0) as u8 as f32,
+                        })
+                        .collect();
+                    let mask = Wide::load(simd, &chosen).equal(Wide::splat_in(simd, 1.0));
+                    let mut out = [0xA5u8; 4 * MAX_LANES + 4];
+                    r.rgba_where(g, b, mask, &mut out);
+                    for (k, &c) in chosen.iter().enumerate() {
+                        let want = if c == 1.0 {
+                            &whole[4 * k..4 * k + 4]
+                        } else {
+                            &[0xA5; 4]
+                        };
+                        assert_eq!(&out[4 * k..4 * k + 4], want, "{n} lanes, {chosen:?}");
+                    }
+                    assert!(out[4 * n..].iter().all(|&o| o == 0xA5), "past the group");
+                }
+            }
+        }
         // Every instruction set this CPU has, the one-lane backend of other CPUs included.
         for arch in every_instruction_set() {
             arch.dispatch(Check);
+            arch.dispatch(Blend);
         }
     }
 }
