@@ -374,11 +374,16 @@ pub fn draw_gouraud(
         vertex_colours,
         shader,
     };
-    // Span by span (each span in lanes inside `fill_span`): the buffered rows pass takes fewer
-    // instructions for Gouraud too, but measured slower in time (1024 px, 6,400 vertices, one
-    // thread, quiet machine: 12.7–13.0 ms against 11.6), its attribute buffer costing more in
-    // memory traffic than the lerp it saves; Phong's longer per-pixel program gains from it.
-    draw(pixmap, &regions(camera, mesh), &program);
+    // Through the buffered rows where there are several lanes, as Phong: span by span it had
+    // measured faster until session 18 (12.7–13.0 ms against 11.6 on Zen 3 and AVX2, the buffer's
+    // memory traffic costing more than the lerp it saves); since the rows pass blends short spans
+    // and partly covered groups, the rows measured faster on AVX-512 (3.80 → 3.21 ms, 1.19×, 11 of
+    // 12 rounds, 1024 px, one thread) and on AVX2 (1.06×). The one-lane backend stays span by span.
+    let regions = regions(camera, mesh);
+    match crate::shading::lanes::several_lanes() {
+        Some(arch) => rows::draw_rows(pixmap, &regions, &program, arch),
+        None => draw(pixmap, &regions, &program),
+    }
 }
 
 /// Phong shading: the averaged vertex normals (and the depth) interpolated across each triangle,
