@@ -379,11 +379,7 @@ pub fn draw_gouraud(
     // memory traffic costing more than the lerp it saves); since the rows pass blends short spans
     // and partly covered groups, the rows measured faster on AVX-512 (3.80 → 3.21 ms, 1.19×, 11 of
     // 12 rounds, 1024 px, one thread) and on AVX2 (1.06×). The one-lane backend stays span by span.
-    let regions = regions(camera, mesh);
-    match crate::shading::lanes::several_lanes() {
-        Some(arch) => rows::draw_rows(pixmap, &regions, &program, arch),
-        None => draw(pixmap, &regions, &program),
-    }
+    draw_buffered_or_spans(pixmap, &regions(camera, mesh), Some(&program), &program);
 }
 
 /// Phong shading: the averaged vertex normals (and the depth) interpolated across each triangle,
@@ -401,12 +397,23 @@ pub fn draw_phong(
         vertex_normals,
         shader,
     };
-    let regions = regions(camera, mesh);
-    match crate::shading::lanes::several_lanes() {
-        Some(arch) if shader.one_light_from_afar() => {
-            rows::draw_rows(pixmap, &regions, &modes::PhongFromAfar(&program), arch)
-        }
-        _ => draw(pixmap, &regions, &program),
+    let from_afar = modes::PhongFromAfar(&program);
+    let buffered = shader.one_light_from_afar().then_some(&from_afar);
+    draw_buffered_or_spans(pixmap, &regions(camera, mesh), buffered, &program);
+}
+
+/// Fills the regions through the buffered rows ([`rows::draw_rows`], with `buffered`'s
+/// attributes) where the instruction set has several lanes and the mode has such a program,
+/// else span by span with `program` (the same bytes either way).
+fn draw_buffered_or_spans<A: modes::Attributes, P: PixelProgram>(
+    pixmap: &mut Pixmap,
+    regions: &[Region],
+    buffered: Option<&A>,
+    program: &P,
+) {
+    match (crate::shading::lanes::several_lanes(), buffered) {
+        (Some(arch), Some(buffered)) => rows::draw_rows(pixmap, regions, buffered, arch),
+        _ => draw(pixmap, regions, program),
     }
 }
 

@@ -219,27 +219,25 @@ impl<A: Attributes> pulp::WithSimd for ShadeBand<'_, '_, A> {
             let mut start = lo as usize;
             while start < hi as usize {
                 let at = row_values + start;
-                let covered = &band.covered[at..at + lanes];
-                let mask = Wide::load(simd, covered).equal(stamp);
+                let mask = Wide::load(simd, &band.covered[at..]).equal(stamp);
                 if stamp.any(mask) {
                     let load = |values: &Vec<f32>| Wide::load(simd, &values[at..at + lanes]);
                     let [a, b, c] = &band.values;
                     let colour: V3<Wide<S>> = self.program.colour_of([load(a), load(b), load(c)]);
                     let levels = shader.levels(colour);
+                    // The covered pixels of the group, the others kept, in one blend.
                     let out = row_pixels + 4 * start;
                     if start + lanes <= width {
-                        // The covered pixels of the group, the others kept, in one blend.
                         let group = &mut self.target.data[out..out + 4 * lanes];
                         levels.x.rgba_where(levels.y, levels.z, mask, group);
                     } else {
-                        // The row's last group reaches past the image's edge.
-                        levels.x.rgba(levels.y, levels.z, &mut bytes);
-                        for (k, &c) in covered.iter().enumerate() {
-                            if c == band.stamp {
-                                let (o, b) = (out + 4 * k, 4 * k);
-                                self.target.data[o..o + 4].copy_from_slice(&bytes[b..b + 4]);
-                            }
-                        }
+                        // The row's last group reaches past the image's edge: blended in a copy
+                        // of the pixels it has (no lane past the edge is covered).
+                        let pixels = &mut self.target.data[out..row_pixels + 4 * width];
+                        let n = pixels.len();
+                        bytes[..n].copy_from_slice(pixels);
+                        levels.x.rgba_where(levels.y, levels.z, mask, &mut bytes);
+                        pixels.copy_from_slice(&bytes[..n]);
                     }
                 }
                 start += lanes;
