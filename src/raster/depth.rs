@@ -15,7 +15,7 @@ use glam::{Vec2, Vec3};
 use tiny_skia::{Mask, PathBuilder, Pixmap};
 
 use super::per_pixel::{Planes, covered_pixels};
-use super::{BAND_ROWS, PixelProgram, Region, bin_by_band, for_each_band, mask_of};
+use super::{PixelProgram, Region, band_rows, bin_by_band, for_each_band, mask_of};
 use crate::Error;
 use crate::scene::Camera;
 use crate::triangulate::Mesh;
@@ -38,9 +38,10 @@ pub fn draw_depth<P: PixelProgram>(
     depth: &[f32],
     program: &P,
 ) {
-    let bins = bin_by_band(regions, pixmap.height(), BAND_ROWS);
     let width = pixmap.width();
-    for_each_band(pixmap, BAND_ROWS, |band, target| {
+    let band_rows = band_rows(width, pixmap.height());
+    let bins = bin_by_band(regions, pixmap.height(), band_rows);
+    for_each_band(pixmap, band_rows, |band, target| {
         let first = target.rows.start;
         let mut nearest = vec![f32::NEG_INFINITY; (width * target.rows.len() as u32) as usize];
         for &index in &bins[band] {

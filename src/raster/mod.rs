@@ -36,10 +36,32 @@ pub use per_pixel::covered_pixels;
 /// How far the skirts reach beyond the silhouette, in pixels: more than the anti-aliasing fringe.
 pub const SKIRT_PIXELS: f32 = 1.5;
 
-/// Rows per band of the parallel passes. Bands, not threads, divide the work, and every pixel's
-/// colour depends only on its own position and triangle, so the image is the same byte for byte
-/// on any number of threads.
-pub const BAND_ROWS: u32 = 32;
+/// Rows per band of the parallel passes for an image `width` × `height` pixels. Bands, not
+/// threads, divide the work, and every pixel's colour depends only on its own position and
+/// triangle, so the image is the same byte for byte on any number of threads (and with any
+/// bands: the rows depend on the image's size only, to keep the bytes the same anyway).
+///
+/// Every region reaching into a band is set up again there (its edges' walks, its planes), so
+/// taller bands set up fewer regions twice: at 1024 px and 6,400 vertices a region is about
+/// eight rows tall, and 64-row bands against 32 measured faster in two runs of 10 and 12 rounds
+/// (flat 1.14× / 1.09×, Gouraud 1.05× / 1.01×, Phong 1.01× / 1.07×). A band's buffers of the
+/// buffered rows (16 bytes a pixel) are kept to about two megabytes ([`BAND_PIXELS`]), so wider
+/// images get lower bands (peak memory at 4096 px as with 32 rows), and an image has at least
+/// [`MIN_BANDS`] bands, so two threads still share small images evenly.
+pub fn band_rows(width: u32, height: u32) -> u32 {
+    let by_buffer = BAND_PIXELS / width.max(1);
+    let by_count = height / MIN_BANDS;
+    by_buffer.min(by_count).clamp(MIN_BAND_ROWS, MAX_BAND_ROWS)
+}
+
+/// The most pixels a band holds, unless [`MIN_BAND_ROWS`] rows hold more: 64 rows of 2048.
+const BAND_PIXELS: u32 = 1 << 17;
+/// The fewest bands an image is cut into, unless its bands would be lower than
+/// [`MIN_BAND_ROWS`].
+const MIN_BANDS: u32 = 16;
+/// The lowest and the tallest bands.
+const MIN_BAND_ROWS: u32 = 8;
+const MAX_BAND_ROWS: u32 = 64;
 
 /// A new, fully transparent image of the camera's size.
 pub fn new_pixmap(camera: Camera) -> Result<Pixmap, Error> {
@@ -221,9 +243,10 @@ fn for_each_band(
 /// plain per-pixel path where only one lane would run), not per span: entering code compiled for
 /// it is a call that cannot be inlined, and most spans are a few pixels long.
 pub fn draw<P: PixelProgram>(pixmap: &mut Pixmap, regions: &[Region], program: &P) {
-    let bins = bin_by_band(regions, pixmap.height(), BAND_ROWS);
+    let band_rows = band_rows(pixmap.width(), pixmap.height());
+    let bins = bin_by_band(regions, pixmap.height(), band_rows);
     let arch = crate::shading::lanes::several_lanes();
-    for_each_band(pixmap, BAND_ROWS, |band, target| {
+    for_each_band(pixmap, band_rows, |band, target| {
         let pass = BandPass {
             regions,
             bin: &bins[band],
@@ -492,6 +515,39 @@ fn coverage_mix(c: u8, b: u16, m: u16) -> u8 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn bands_are_tall_where_narrow_and_keep_their_buffers_and_count() {
+        let rows = |size: u32| band_rows(size, size);
+        assert_eq!(
+            [1, 64, 256, 512, 1024, 2048, 4096, 8192, 16384].map(rows),
+            [8, 8, 16, 32, 64, 64, 32, 16, 8]
+        );
+        assert_eq!(band_rows(0, 0), MIN_BAND_ROWS);
+        // Every size: within the bounds, and the buffer's and the count's limits kept wherever
+        // the lowest bands do not overrule them.
+        for (width, height) in [
+            (1, 1),
+            (100, 3000),
+            (3000, 100),
+            (777, 1999),
+            (32768, 32768),
+        ] {
+            let r = band_rows(width, height);
+            assert!(
+                (MIN_BAND_ROWS..=MAX_BAND_ROWS).contains(&r),
+                "{width}×{height}: {r}"
+            );
+            assert!(
+                r == MIN_BAND_ROWS || r * width <= BAND_PIXELS,
+                "{width}×{height}: {r}"
+            );
+            assert!(
+                r == MIN_BAND_ROWS || height / r >= MIN_BANDS,
+                "{width}×{height}: {r}"
+            );
+        }
+    }
 
     #[test]
     fn rows_reached_are_floor_and_ceil_clamped() {
