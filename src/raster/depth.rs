@@ -15,7 +15,7 @@ use glam::{Vec2, Vec3};
 use tiny_skia::{Mask, PathBuilder, Pixmap};
 
 use super::per_pixel::{Planes, covered_pixels};
-use super::{PixelProgram, Region, band_rows, bin_by_band, for_each_band, mask_of};
+use super::{PixelProgram, Region, bin_by_band, for_each_band, mask_of};
 use crate::Error;
 use crate::scene::Camera;
 use crate::triangulate::Mesh;
@@ -39,9 +39,8 @@ pub fn draw_depth<P: PixelProgram>(
     program: &P,
 ) {
     let width = pixmap.width();
-    let band_rows = band_rows(width, pixmap.height());
-    let bins = bin_by_band(regions, pixmap.height(), band_rows);
-    for_each_band(pixmap, band_rows, |band, target| {
+    let bins = bin_by_band(regions, pixmap);
+    for_each_band(pixmap, |band, target| {
         let first = target.rows.start;
         let mut nearest = vec![f32::NEG_INFINITY; (width * target.rows.len() as u32) as usize];
         for &index in &bins[band] {

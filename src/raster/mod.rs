@@ -48,7 +48,7 @@ pub const SKIRT_PIXELS: f32 = 1.5;
 /// buffered rows (16 bytes a pixel) are kept to about two megabytes ([`BAND_PIXELS`]), so wider
 /// images get lower bands (peak memory at 4096 px as with 32 rows), and an image has at least
 /// [`MIN_BANDS`] bands, so two threads still share small images evenly.
-pub fn band_rows(width: u32, height: u32) -> u32 {
+fn band_rows(width: u32, height: u32) -> u32 {
     let by_buffer = BAND_PIXELS / width.max(1);
     let by_count = height / MIN_BANDS;
     by_buffer.min(by_count).clamp(MIN_BAND_ROWS, MAX_BAND_ROWS)
@@ -161,8 +161,11 @@ pub fn regions(camera: Camera, mesh: &Mesh) -> Vec<Region> {
     regions
 }
 
-/// For each band of `band_rows` rows, the regions that reach into it, in region order.
-fn bin_by_band(regions: &[Region], height: u32, band_rows: u32) -> Vec<Vec<u32>> {
+/// For each band of the pixmap's rows ([`band_rows`], as [`for_each_band`] draws them), the
+/// regions that reach into it, in region order.
+fn bin_by_band(regions: &[Region], pixmap: &Pixmap) -> Vec<Vec<u32>> {
+    let height = pixmap.height();
+    let band_rows = band_rows(pixmap.width(), height);
     let bands = height.div_ceil(band_rows) as usize;
     let limit = bands * band_rows as usize;
     // Each region's bands on every core, then the bins filled in region order.
@@ -204,8 +207,8 @@ fn rows_reached(top: f32, bottom: f32, limit: usize) -> (usize, usize) {
     (top as usize, below + usize::from((below as f32) < bottom))
 }
 
-/// Runs `draw` on every band of `band_rows` rows of the pixmap, in parallel on the current rayon
-/// pool, one band a task.
+/// Runs `draw` on every band of the pixmap's rows ([`band_rows`]), in parallel on the current
+/// rayon pool, one band a task.
 ///
 /// Bands cost unequally (the highlight's bands take the specular lobe's `exp` and `ln`; the
 /// top and bottom bands of a sphere are nearly empty), and rayon's adaptive split of an indexed
@@ -213,12 +216,9 @@ fn rows_reached(top: f32, bottom: f32, limit: usize) -> (usize, usize) {
 /// (Phong, 6,400 vertices, two threads) one thread finished 4.5 ms before the other, a fifth of
 /// the pass. One band a task (`with_max_len(1)`) keeps both busy to the end; a band's work
 /// (0.1–1 ms) dwarfs a task's cost.
-fn for_each_band(
-    pixmap: &mut Pixmap,
-    band_rows: u32,
-    draw: impl Fn(usize, &mut Target<'_>) + Sync,
-) {
+fn for_each_band(pixmap: &mut Pixmap, draw: impl Fn(usize, &mut Target<'_>) + Sync) {
     let (width, height) = (pixmap.width(), pixmap.height());
+    let band_rows = band_rows(width, height);
     let band_bytes = 4 * (width * band_rows) as usize;
     pixmap
         .data_mut()
@@ -243,10 +243,9 @@ fn for_each_band(
 /// plain per-pixel path where only one lane would run), not per span: entering code compiled for
 /// it is a call that cannot be inlined, and most spans are a few pixels long.
 pub fn draw<P: PixelProgram>(pixmap: &mut Pixmap, regions: &[Region], program: &P) {
-    let band_rows = band_rows(pixmap.width(), pixmap.height());
-    let bins = bin_by_band(regions, pixmap.height(), band_rows);
+    let bins = bin_by_band(regions, pixmap);
     let arch = crate::shading::lanes::several_lanes();
-    for_each_band(pixmap, band_rows, |band, target| {
+    for_each_band(pixmap, |band, target| {
         let pass = BandPass {
             regions,
             bin: &bins[band],

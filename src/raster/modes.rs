@@ -9,7 +9,7 @@ use super::Region;
 use super::per_pixel::{Planes, RowPlanes};
 use crate::scene::Camera;
 use crate::shading::Shader;
-use crate::shading::lanes::{self, Lane, Vector, Wide};
+use crate::shading::lanes::{Lane, Vector};
 use crate::triangulate::Mesh;
 
 /// One shading mode as the per-pixel pass runs it: a setup once per region, then a colour per
@@ -65,67 +65,12 @@ fn write_span(
     }
 }
 
-/// What a span's colour is along one row, before encoding: at column centres x of one pixel
-/// (`Vec3`) or of several at once ([`lanes`]), by one formula.
+/// What a span's colour is along one row, before encoding, at column centres x: the span pass's
+/// per-pixel path (with several lanes, Gouraud and Phong from afar go through the buffered rows,
+/// [`super::rows`], by their [`Attributes`]).
 trait RowColour: Sync {
     /// The unclamped colour at column centres `x`.
     fn colour<V: Vector>(&self, x: V::Lane) -> V;
-}
-
-/// A span's [`RowColour`] on one instruction set, in groups of as many pixels as it has lanes,
-/// the last group ending at the span's end and overlapping the one before (an overlapped pixel
-/// gets the same bytes again); a span shorter than a group is one group whose spare lanes are
-/// computed and not written. The plain per-pixel path is [`write_span`] of the row's `Vec3`
-/// colour.
-struct RowPass<'a, C> {
-    shader: &'a Shader,
-    row: &'a C,
-    start: u32,
-    pixels: &'a mut [u8],
-}
-
-impl<C: RowColour> pulp::WithSimd for RowPass<'_, C> {
-    type Output = ();
-    #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, simd: S) {
-        let width = S::F32_LANES;
-        let (shader, row, start) = (self.shader, self.row, self.start);
-        let pixels = self.pixels.len() / 4;
-        if pixels < width {
-            return group(simd, shader, row, start, self.pixels);
-        }
-        let mut n = 0;
-        while n + width <= pixels {
-            let out = &mut self.pixels[4 * n..4 * (n + width)];
-            group(simd, shader, row, start + n as u32, out);
-            n += width;
-        }
-        if n < pixels {
-            let last = pixels - width;
-            group(
-                simd,
-                shader,
-                row,
-                start + last as u32,
-                &mut self.pixels[4 * last..],
-            );
-        }
-    }
-}
-
-/// The pixels from column `first` of a row, a group of lanes, into `out` (up to its length): not
-/// a closure, which would be compiled out of line, without the instruction set of its caller.
-#[inline(always)]
-fn group<S: pulp::Simd, C: RowColour>(
-    simd: S,
-    shader: &Shader,
-    row: &C,
-    first: u32,
-    out: &mut [u8],
-) {
-    let x = lanes::centres(simd, first);
-    let colour = shader.levels(row.colour::<lanes::V3<Wide<S>>>(x));
-    colour.x.rgba(colour.y, colour.z, out);
 }
 
 /// A mode whose colour at a pixel depends on three attributes interpolated there and on nothing
@@ -138,7 +83,7 @@ pub trait Attributes: Sync {
     /// The region's planes of the three attributes, or `None` if it is degenerate.
     fn planes(&self, region: &Region) -> Option<Planes<3>>;
     /// The unclamped colour from the attributes interpolated at a pixel, for one pixel (`Vec3`)
-    /// or several at once ([`lanes`]).
+    /// or several at once ([`lanes`](crate::shading::lanes)).
     fn colour_of<V: Vector>(&self, attributes: [V::Lane; 3]) -> V;
 }
 
@@ -364,26 +309,6 @@ impl PixelProgram for GouraudProgram<'_> {
         let row = GouraudRow(planes.row(j as f32 + 0.5));
         write_span(self.shader, columns, pixels, |_, x| row.colour::<Vec3>(x));
     }
-    #[inline(always)]
-    fn fill_span_in<S: pulp::Simd>(
-        &self,
-        simd: S,
-        planes: &Planes<3>,
-        j: u32,
-        columns: Range<u32>,
-        pixels: &mut [u8],
-    ) {
-        let row = GouraudRow(planes.row(j as f32 + 0.5));
-        pulp::WithSimd::with_simd(
-            RowPass {
-                shader: self.shader,
-                row: &row,
-                start: columns.start,
-                pixels,
-            },
-            simd,
-        );
-    }
 }
 
 /// Phong shading: the vertex normals (and depth) interpolated, renormalised and lit per pixel.
@@ -441,7 +366,7 @@ impl PixelProgram for PhongProgram<'_> {
 
 /// The interpolated normal renormalised (Z if it has no length, which interpolating the unit
 /// normals of one triangle cannot give): one square root and one division, for one pixel
-/// (`Vec3`) or several at once ([`lanes`]).
+/// (`Vec3`) or several at once ([`lanes`](crate::shading::lanes)).
 #[inline(always)]
 fn unit<V: Vector>(normal: V) -> V {
     let length_squared = normal.dot(normal);

@@ -16,7 +16,7 @@ use pulp::Simd;
 
 use super::modes::Attributes;
 use super::per_pixel::{Planes, RowPlanes, Spans, Target, visit_spans};
-use super::{Region, band_rows, bin_by_band, for_each_band};
+use super::{Region, bin_by_band, for_each_band};
 use crate::shading::lanes::{self, Lane, MAX_LANES, V3, Wide};
 
 /// One band's buffered attributes, reused from band to band on each thread.
@@ -83,9 +83,8 @@ pub fn draw_rows<A: Attributes>(
     arch: pulp::Arch,
 ) {
     let width = pixmap.width();
-    let band_rows = band_rows(width, pixmap.height());
-    let bins = bin_by_band(regions, pixmap.height(), band_rows);
-    for_each_band(pixmap, band_rows, |band_index, target| {
+    let bins = bin_by_band(regions, pixmap);
+    for_each_band(pixmap, |band_index, target| {
         BAND.with_borrow_mut(|band| {
             band.prepare(width, target.rows.len());
             arch.dispatch(ShadeBand {

@@ -5,7 +5,7 @@ use glam::{Vec2, Vec3};
 use rayon::prelude::*;
 use tiny_skia::{Mask, PathBuilder, Rect};
 
-use super::{band_rows, disc_mask, for_each_band, mask_of};
+use super::{disc_mask, for_each_band, mask_of};
 use crate::Error;
 use crate::object::{Object, fitted};
 use crate::scene::Camera;
@@ -83,7 +83,7 @@ fn draw_sphere_rows(
 ) {
     let coverage = mask.data();
     let width = camera.size as usize;
-    for_each_band(pixmap, band_rows(camera.size, camera.size), |_, target| {
+    for_each_band(pixmap, |_, target| {
         let first = target.rows.start as usize;
         for (r, pixels) in target.data.chunks_exact_mut(4 * width).enumerate() {
             let row = first + r;
@@ -209,7 +209,7 @@ pub fn draw_seen(
 ) {
     let coverage = mask.data();
     let width = camera.size as usize;
-    for_each_band(pixmap, band_rows(camera.size, camera.size), |_, target| {
+    for_each_band(pixmap, |_, target| {
         let first = target.rows.start as usize * width;
         let band_coverage = &coverage[first..first + target.data.len() / 4];
         for (index, pixel) in target.data.chunks_exact_mut(4).enumerate() {
