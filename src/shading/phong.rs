@@ -181,7 +181,8 @@ pub struct Lighting {
 }
 
 impl Lighting {
-    /// lightColour times each strength: the per-frame constants of [`Lighting::terms`].
+    /// lightColour times each strength: the per-frame constants of
+    /// [`TermColours::terms_at`].
     pub fn term_colours(&self) -> TermColours {
         TermColours::new(
             self.light_colour,
