@@ -6,7 +6,7 @@ use std::ops::Range;
 use glam::{Vec2, Vec3};
 
 use super::Region;
-use super::per_pixel::{Planes, RowPlanes};
+use super::per_pixel::Planes;
 use crate::scene::Camera;
 use crate::shading::Shader;
 use crate::shading::lanes::{Lane, Vector};
@@ -65,14 +65,6 @@ fn write_span(
     }
 }
 
-/// What a span's colour is along one row, before encoding, at column centres x: the span pass's
-/// per-pixel path (with several lanes, Gouraud and Phong from afar go through the buffered rows,
-/// [`super::rows`], by their [`Attributes`]).
-trait RowColour: Sync {
-    /// The unclamped colour at column centres `x`.
-    fn colour<V: Vector>(&self, x: V::Lane) -> V;
-}
-
 /// A mode whose colour at a pixel depends on three attributes interpolated there and on nothing
 /// else (Gouraud; Phong under the lecture's one light seen from afar): a band of it can first be
 /// rasterised into a buffer of those attributes, then shaded whole rows at a time
@@ -85,17 +77,6 @@ pub trait Attributes: Sync {
     /// The unclamped colour from the attributes interpolated at a pixel, for one pixel (`Vec3`)
     /// or several at once ([`lanes`](crate::shading::lanes)).
     fn colour_of<V: Vector>(&self, attributes: [V::Lane; 3]) -> V;
-}
-
-/// Gouraud's row: the interpolated colour.
-struct GouraudRow(RowPlanes<3>);
-
-impl RowColour for GouraudRow {
-    #[inline(always)]
-    fn colour<V: Vector>(&self, x: V::Lane) -> V {
-        let [r, g, b] = self.0.at(x);
-        V::from_lanes(r, g, b)
-    }
 }
 
 impl Attributes for GouraudProgram<'_> {
@@ -136,21 +117,6 @@ impl Attributes for PhongFromAfar<'_> {
 fn lit_from_afar<V: Vector>(shader: &Shader, [nx, ny, nz]: [V::Lane; 3]) -> V {
     let normal = unit(V::from_lanes(nx, ny, nz));
     shader.lit_by_one_light(normal, normal.splat(shader.view_dir))
-}
-
-/// Phong's row under the lecture's one directional light seen from afar: the interpolated
-/// normal, renormalised and lit.
-struct PhongRow<'a> {
-    shader: &'a Shader,
-    planes: RowPlanes<4>,
-}
-
-impl RowColour for PhongRow<'_> {
-    #[inline(always)]
-    fn colour<V: Vector>(&self, x: V::Lane) -> V {
-        let [nx, ny, nz, _] = self.planes.at(x);
-        lit_from_afar(self.shader, [nx, ny, nz])
-    }
 }
 
 /// The pixel centre in screen coordinates, where the planes are evaluated.
@@ -306,8 +272,11 @@ impl PixelProgram for GouraudProgram<'_> {
     }
     #[inline]
     fn fill_span(&self, planes: &Planes<3>, j: u32, columns: Range<u32>, pixels: &mut [u8]) {
-        let row = GouraudRow(planes.row(j as f32 + 0.5));
-        write_span(self.shader, columns, pixels, |_, x| row.colour::<Vec3>(x));
+        // The buffered rows' colour ([`Attributes::colour_of`]) for one pixel at a time.
+        let row = planes.row(j as f32 + 0.5);
+        write_span(self.shader, columns, pixels, |_, x| {
+            self.colour_of::<Vec3>(row.at(x))
+        });
     }
 }
 
@@ -350,11 +319,11 @@ impl PixelProgram for PhongProgram<'_> {
                 self.lit(shader, row.at(x), i, j)
             });
         } else if shader.one_light_from_afar() {
-            let row = PhongRow {
-                shader,
-                planes: row,
-            };
-            write_span(shader, columns, pixels, |_, x| row.colour::<Vec3>(x));
+            // As the buffered rows light it ([`PhongFromAfar`]), one pixel at a time.
+            write_span(shader, columns, pixels, |_, x| {
+                let [nx, ny, nz, _] = row.at(x);
+                lit_from_afar::<Vec3>(shader, [nx, ny, nz])
+            });
         } else {
             write_span(shader, columns, pixels, |_, x| {
                 let [nx, ny, nz, _] = row.at(x);

@@ -62,7 +62,9 @@ pub trait Lane:
     /// one per lane, into `out` (up to its length).
     fn levels(self, out: &mut [u8]);
     /// The opaque RGBA bytes [round(r), round(g), round(b), 255] of values in [0, 255], `self`
-    /// being r, one pixel per lane, into `out` (4 bytes a pixel, up to its length).
+    /// being r, one pixel per lane, into the start of `out`, which holds a whole group (4 bytes a
+    /// lane; a shorter `out` panics). The passes write a span's covered pixels by
+    /// [`Wide::rgba_where`].
     fn rgba(self, g: Self, b: Self, out: &mut [u8]);
 }
 
@@ -129,14 +131,12 @@ impl Lane for f32 {
     }
     #[inline(always)]
     fn rgba(self, g: f32, b: f32, out: &mut [u8]) {
-        if let Some(pixel) = out.get_mut(..4) {
-            pixel.copy_from_slice(&[
-                round_to_level(self),
-                round_to_level(g),
-                round_to_level(b),
-                255,
-            ]);
-        }
+        out[..4].copy_from_slice(&[
+            round_to_level(self),
+            round_to_level(g),
+            round_to_level(b),
+            255,
+        ]);
     }
 }
 
@@ -332,24 +332,7 @@ impl<S: Simd> Lane for Wide<S> {
     fn rgba(self, g: Self, b: Self, out: &mut [u8]) {
         let pixels = self.rgba_words(g, b);
         let bytes: &[u8] = bytemuck::cast_slice(std::slice::from_ref(&pixels));
-        if let Some(all) = out.get_mut(..bytes.len()) {
-            all.copy_from_slice(bytes);
-            return;
-        }
-        // Fewer pixels than lanes (a span shorter than a group): copied in pieces of half the
-        // lanes, a quarter, …, one pixel, each of a constant size. A loop over the pixels was
-        // compiled into a `memcpy` call of the run's length, one a span (1.85 M instructions
-        // inside `memcpy`, of the 42.6 M of a 1024 px Gouraud pass, session 13).
-        let (pixels, mut at) = (out.len() / 4, 0);
-        let mut piece = S::F32_LANES / 2;
-        while piece > 0 {
-            if pixels - at >= piece {
-                let range = 4 * at..4 * (at + piece);
-                out[range.clone()].copy_from_slice(&bytes[range]);
-                at += piece;
-            }
-            piece /= 2;
-        }
+        out[..bytes.len()].copy_from_slice(bytes);
     }
 }
 
@@ -739,15 +722,6 @@ mod tests {
                         let mut one = [0u8; 4];
                         v.rgba(v, v, &mut one);
                         assert_eq!(rgba[4 * k..4 * k + 4], one, "{v}");
-                    }
-                    // Into fewer pixels than lanes (a short span), and a length that is not
-                    // whole pixels: the first pixels as into a whole group, nothing past them.
-                    for len in 0..4 * n {
-                        let mut part = [7u8; 4 * MAX_LANES];
-                        w.rgba(w, w, &mut part[..len]);
-                        let whole = len / 4 * 4;
-                        assert_eq!(part[..whole], rgba[..whole], "{len} bytes");
-                        assert!(part[whole..].iter().all(|&b| b == 7), "{len} bytes");
                     }
                 }
                 // The lobe's logarithm and exponential, bit for bit, over their domains and
