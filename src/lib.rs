@@ -79,6 +79,7 @@ extern crate self as phong_figures;
 
 pub use error::Error;
 pub use frame::{Frame, ShadedMesh, StageTimes};
+pub use object::without_mesh_cache;
 pub use pipeline::{frame_float_colours, render, render_frame, render_oblique_frame};
 pub use scene::{
     Attenuation, Background, Camera, DirectionalLight, Light, LightKind, Material, MeshKind,

@@ -100,11 +100,15 @@ pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
         };
         let mut plan = phong_figures::figure::Figure::new(vec![panel], layout, config.overlays);
         plan.title = config.title.clone().unwrap_or_default();
-        return figure_run::write_figure(&config, &plan, &args.output, format);
+        return phong_figures::without_mesh_cache(|| {
+            figure_run::write_figure(&config, &plan, &args.output, format)
+        });
     }
     output::check_writable(&args.output)?;
     phong_figures::budget::check_scene(&config.scene, config.overlays)?;
-    output::write_atomic(&args.output, &figure_run::render_bytes(&config, format)?)
+    // One frame, then the process ends: no later frame would use a kept copy of its mesh.
+    let bytes = phong_figures::without_mesh_cache(|| figure_run::render_bytes(&config, format))?;
+    output::write_atomic(&args.output, &bytes)
 }
 
 /// A number as a person would write it: `1e30`, not thirty-one digits.
