@@ -246,10 +246,17 @@ static CACHE_OFF: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsiz
 /// otherwise time the cache's copy.
 pub fn without_mesh_cache<R>(f: impl FnOnce() -> R) -> R {
     use std::sync::atomic::Ordering;
+    /// Turns the cache back on when `f` returns or unwinds (a caught panic would otherwise leave
+    /// it off for the rest of the process).
+    struct On;
+    impl Drop for On {
+        fn drop(&mut self) {
+            CACHE_OFF.fetch_sub(1, Ordering::SeqCst);
+        }
+    }
     CACHE_OFF.fetch_add(1, Ordering::SeqCst);
-    let result = f();
-    CACHE_OFF.fetch_sub(1, Ordering::SeqCst);
-    result
+    let _on = On;
+    f()
 }
 
 impl MeshKey {
