@@ -48,8 +48,8 @@ pub fn oblique_mesh(scene: &Scene, shader: &Shader) -> Result<(Mesh, Vec<Vec3>, 
 }
 
 /// The mesh a scene's oblique view draws, in world space, with face and (unless flat) vertex
-/// normals (`oblique_mesh` in the tests), timing its stages into `times` (the dense mesh of the analytic mode counts
-/// as triangulation; it has no normals).
+/// normals (`oblique_mesh` in the tests), timing its stages into `times` (the dense mesh of the
+/// analytic mode counts as triangulation; it has no normals).
 pub(crate) fn timed_oblique_mesh(
     scene: &Scene,
     shader: &Shader,

@@ -69,6 +69,12 @@ pub fn configure(args: &RenderArgs, matches: &ArgMatches) -> Result<Config, Erro
 
 /// Validates everything, then renders and writes the PNG.
 pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
+    // One frame, then the process ends: no later frame would use a kept copy of its mesh.
+    phong_figures::without_mesh_cache(|| render_one(args, matches))
+}
+
+/// [`run`]'s one frame (or one-panel figure), written.
+fn render_one(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
     let format = figure_run::format_of(&args.output, args.format, &output::STILL)?;
     let config = configure(args, matches)?;
     if figure_run::print_scene(&config, &args.run, "render")? {
@@ -100,15 +106,11 @@ pub fn run(args: &RenderArgs, matches: &ArgMatches) -> Result<(), Error> {
         };
         let mut plan = phong_figures::figure::Figure::new(vec![panel], layout, config.overlays);
         plan.title = config.title.clone().unwrap_or_default();
-        return phong_figures::without_mesh_cache(|| {
-            figure_run::write_figure(&config, &plan, &args.output, format)
-        });
+        return figure_run::write_figure(&config, &plan, &args.output, format);
     }
     output::check_writable(&args.output)?;
     phong_figures::budget::check_scene(&config.scene, config.overlays)?;
-    // One frame, then the process ends: no later frame would use a kept copy of its mesh.
-    let bytes = phong_figures::without_mesh_cache(|| figure_run::render_bytes(&config, format))?;
-    output::write_atomic(&args.output, &bytes)
+    output::write_atomic(&args.output, &figure_run::render_bytes(&config, format)?)
 }
 
 /// A number as a person would write it: `1e30`, not thirty-one digits.
