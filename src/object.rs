@@ -242,8 +242,8 @@ static CACHE_OFF: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsiz
 /// Runs `f` with the mesh cache bypassed (neither read nor filled): for a process that draws
 /// one frame and exits (the command line's `render`: keeping a copy of a mesh no later frame
 /// will use cost it 146 of its 2,691 page faults at 1024 px and 6,400 vertices, and the copy),
-/// and for measurements of what meshing costs (`tradeoff`, the stage table), whose warm renders would
-/// otherwise time the cache's copy.
+/// and for measurements of what meshing costs (`tradeoff`, the stage table), whose warm renders
+/// would otherwise time the cache's copy.
 pub fn without_mesh_cache<R>(f: impl FnOnce() -> R) -> R {
     use std::sync::atomic::Ordering;
     /// Turns the cache back on when `f` returns or unwinds (a caught panic would otherwise leave

@@ -181,9 +181,9 @@ impl Shader {
     }
 
     /// fragColour at a surface point with unit normal `normal`, before clamping. Several lights or
-    /// Blinn–Phong go through [`SceneLights::shade`]; the lecture's single directional light is its
-    /// sum of three terms ([`TermColours::terms`], [`phong::PhongTerms::frag_colour`]), with the
-    /// per-frame colours hoisted and the specular power skipped where
+    /// Blinn–Phong go through [`SceneLights::shade`]; the lecture's single directional light is
+    /// its sum of three terms ([`TermColours::terms`], [`phong::PhongTerms::frag_colour`]), with
+    /// the per-frame colours hoisted and the specular power skipped where
     /// [`Shader::highlight_may_show`] says it cannot show.
     #[inline(always)]
     pub fn shade(&self, position: Vec3, normal: Vec3) -> Vec3 {
